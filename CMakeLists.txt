@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(rumex VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Plans and drives a weeding robot: Dubins TSP + NMPC with generated derivatives")
+
+# Three worlds that never include each other's headers:
+#   generator/  symbols -> C text (knows nothing of robots or Ipopt)
+#   generated/  plain C99 that knows only rumex_nlp.h
+#   runtime/    Ipopt and robots (knows nothing of symbols)
+# models/ is where the first meets a problem: it defines models with the
+# generator API, and rumex-gen turns them into generated/.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Wall;-Wextra;-Wpedantic>")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(fmt 9 REQUIRED)
+
+# The compile flags generated C must pass: the contract that it is clean C99.
+set(RUMEX_GENERATED_C_FLAGS -std=c99 -Wall -Wextra -pedantic -Werror -O2)
+
+# A library from one checked-in generated module, generated/<stem>.c.
+function(rumex_add_generated_module target stem)
+  add_library(${target} STATIC ${PROJECT_SOURCE_DIR}/generated/${stem}.c)
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/generated)
+  target_compile_options(${target} PRIVATE ${RUMEX_GENERATED_C_FLAGS})
+  target_link_libraries(${target} PUBLIC m)
+endfunction()
+
+add_subdirectory(generator)
+add_subdirectory(models)
+rumex_add_generated_module(rumex_generated_hs071 hs071_nlp)
+add_subdirectory(runtime)
+
+# Rewrites generated/ from models/. Commit the result; a test checks it is current.
+add_custom_target(regenerate
+  COMMAND rumex-gen --all --out ${PROJECT_SOURCE_DIR}/generated
+  DEPENDS rumex-gen
+  COMMENT "Regenerating generated/ from models/"
+  VERBATIM)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(benchmarks)

@@ -1,0 +1,75 @@
+/* rumex_nlp.h: the contract between generated NLP modules and every runtime.
+ *
+ * A generated module describes one parametric nonlinear program
+ *
+ *     minimize    f(x; p)          over x in R^n
+ *     subject to  g_lower <= g(x; p) <= g_upper     (g: R^n -> R^m)
+ *                 x_lower <= x <= x_upper
+ *
+ * through one `rumex_nlp` descriptor, so a runtime can drive any module without
+ * knowing its name. This file is model-independent and plain C99; the generator
+ * writes it verbatim next to every module. */
+#ifndef RUMEX_NLP_H
+#define RUMEX_NLP_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Bumped whenever a field below changes meaning, moves or is added. */
+#define RUMEX_NLP_ABI_VERSION 1
+
+/* Evaluates one output at (x, p).
+ *   x    [n]          decision variables, read only
+ *   p    [np]         parameters, read only (may be NULL when np == 0)
+ *   out  [len]        written; NULL skips the output (the work is still done)
+ *   w    [work_size]  caller-owned scratch, contents irrelevant on entry
+ * Reentrant: no globals, no allocation; distinct w allow concurrent calls. */
+typedef void (*rumex_nlp_eval_fn)(const double* x, const double* p, double* out, double* w);
+
+/* Evaluates the Hessian of the Lagrangian  sigma * f + sum_i lam_g[i] * g_i
+ * (lower triangle, nonzeros only) at (x, p).
+ *   sigma [1]  objective factor;  lam_g [m]  constraint multipliers.
+ * Other arguments as for rumex_nlp_eval_fn. */
+typedef void (*rumex_nlp_hess_fn)(const double* x, const double* p, const double* sigma,
+                                  const double* lam_g, double* out, double* w);
+
+typedef struct rumex_nlp {
+  int abi_version;             /* RUMEX_NLP_ABI_VERSION the module was generated for */
+  const char* name;            /* model name, e.g. "hs071" */
+  const char* definition_hash; /* 16 hex digits, changes with the model's definition */
+
+  int n;          /* number of decision variables */
+  int m;          /* number of constraints */
+  int np;         /* number of parameters */
+  int nnz_jac_g;  /* nonzeros of the constraint Jacobian */
+  int nnz_hess_l; /* nonzeros of the lower triangle of the Lagrangian's Hessian */
+  int work_size;  /* doubles of scratch any function below needs in w */
+
+  /* Bounds and defaults; -INFINITY / INFINITY mark a missing bound.
+   * Arrays of length 0 are NULL. */
+  const double* x_lower;   /* [n] */
+  const double* x_upper;   /* [n] */
+  const double* g_lower;   /* [m] */
+  const double* g_upper;   /* [m] */
+  const double* x_init;    /* [n]  default initial point */
+  const double* p_default; /* [np] default parameter values */
+
+  rumex_nlp_eval_fn f;      /* out [1]          objective */
+  rumex_nlp_eval_fn grad_f; /* out [n]          gradient of f */
+  rumex_nlp_eval_fn g;      /* out [m]          constraints */
+  rumex_nlp_eval_fn jac_g;  /* out [nnz_jac_g]  Jacobian values, in pattern order */
+  rumex_nlp_hess_fn hess_l; /* out [nnz_hess_l] Hessian values, in pattern order */
+
+  /* Sparsity patterns, 0-based, sorted by (row, col); Hessian rows >= cols. */
+  const int* jac_g_rows;  /* [nnz_jac_g] constraint index */
+  const int* jac_g_cols;  /* [nnz_jac_g] variable index */
+  const int* hess_l_rows; /* [nnz_hess_l] */
+  const int* hess_l_cols; /* [nnz_hess_l] */
+} rumex_nlp;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* RUMEX_NLP_H */

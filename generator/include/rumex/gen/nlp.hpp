@@ -1,0 +1,64 @@
+// A parametric nonlinear program written with symbols, and its translation into
+// the five functions of the ABI (f, grad_f, g, jac_g, hess_l) plus a descriptor.
+// Nothing here knows what the variables mean: a model gives them meaning.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "rumex/gen/c_emitter.hpp"
+#include "rumex/gen/function.hpp"
+
+namespace rumex::gen {
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+//   minimize f(x; p)  s.t.  g_lower <= g(x; p) <= g_upper,  x_lower <= x <= x_upper
+class NlpProblem {
+ public:
+  // `name` becomes the C prefix "<name>_nlp". n variables, np parameters.
+  NlpProblem(std::string name, std::size_t n, std::size_t np);
+
+  const std::string& name() const { return name_; }
+  const SymbolVector& x() const { return x_; }
+  const SymbolVector& p() const { return p_; }
+
+  void set_objective(Expr f) { objective_ = f; }
+  void set_variable(std::size_t i, double lower, double upper, double initial);
+  std::size_t add_constraint(Expr g, double lower, double upper);  // returns its row
+  void set_parameter_default(std::size_t i, double value);
+
+  Expr objective() const { return objective_; }
+  const std::vector<Expr>& constraints() const { return constraints_; }
+  const std::vector<double>& x_lower() const { return x_lower_; }
+  const std::vector<double>& x_upper() const { return x_upper_; }
+  const std::vector<double>& x_init() const { return x_init_; }
+  const std::vector<double>& g_lower() const { return g_lower_; }
+  const std::vector<double>& g_upper() const { return g_upper_; }
+  const std::vector<double>& p_default() const { return p_default_; }
+
+  // Changes whenever anything above changes; independent of build history.
+  std::uint64_t definition_hash() const;
+
+ private:
+  std::string name_;
+  SymbolVector x_;
+  SymbolVector p_;
+  Expr objective_;
+  std::vector<Expr> constraints_;
+  std::vector<double> x_lower_, x_upper_, x_init_, g_lower_, g_upper_, p_default_;
+};
+
+// f(x,p), grad_f(x,p), g(x,p), jac_g(x,p) and hess_l(x,p,sigma,lam_g), named
+// "<name>_nlp_<what>" with the output named <what>.
+std::vector<Function> nlp_functions(const NlpProblem& problem);
+
+// The module "<name>_nlp.{h,c}" with its `const rumex_nlp <name>_nlp` descriptor.
+EmittedModule emit_nlp_module(const NlpProblem& problem);
+
+// rumex_nlp.h, the ABI header every module includes.
+EmittedFile abi_header();
+
+}  // namespace rumex::gen

@@ -1,0 +1,152 @@
+// NLP problems: validation, derivative functions and the module with its descriptor.
+#include "rumex/gen/nlp.hpp"
+
+#include <fmt/format.h>
+
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+
+#include "rumex/gen/derivatives.hpp"
+#include "rumex/gen/templates.hpp"
+
+namespace rumex::gen {
+namespace {
+
+void check_bounds(double lower, double upper, const std::string& what) {
+  if (std::isnan(lower) || std::isnan(upper) || lower > upper || lower == kInfinity || upper == -kInfinity)
+    throw std::invalid_argument(fmt::format("{}: bounds [{}, {}] are not an interval", what, lower, upper));
+}
+
+std::uint64_t combine(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h * 0xff51afd7ed558ccdULL;
+}
+
+std::uint64_t combine(std::uint64_t h, const std::vector<double>& values) {
+  for (double v : values) h = combine(h, std::bit_cast<std::uint64_t>(v));
+  return combine(h, values.size());
+}
+
+// A pointer field of the descriptor: the array's name, or NULL when it is empty.
+std::string array_ref(const std::string& name, std::size_t size) { return size == 0 ? "NULL" : name; }
+
+}  // namespace
+
+NlpProblem::NlpProblem(std::string name, std::size_t n, std::size_t np)
+    : name_(std::move(name)),
+      x_("x", n),
+      p_("p", np),
+      x_lower_(n, -kInfinity),
+      x_upper_(n, kInfinity),
+      x_init_(n, 0.0),
+      p_default_(np, 0.0) {
+  require_c_identifier(name_, "model name");
+}
+
+void NlpProblem::set_variable(std::size_t i, double lower, double upper, double initial) {
+  const std::string what = fmt::format("model {}: variable x[{}]", name_, i);
+  if (i >= x_.size()) throw std::out_of_range(what + " does not exist");
+  check_bounds(lower, upper, what);
+  if (!std::isfinite(initial)) throw std::invalid_argument(what + ": initial value is not finite");
+  x_lower_[i] = lower;
+  x_upper_[i] = upper;
+  x_init_[i] = initial;
+}
+
+std::size_t NlpProblem::add_constraint(Expr g, double lower, double upper) {
+  check_bounds(lower, upper, fmt::format("model {}: constraint g[{}]", name_, constraints_.size()));
+  constraints_.push_back(g);
+  g_lower_.push_back(lower);
+  g_upper_.push_back(upper);
+  return constraints_.size() - 1;
+}
+
+void NlpProblem::set_parameter_default(std::size_t i, double value) {
+  if (i >= p_.size()) throw std::out_of_range(fmt::format("model {}: parameter p[{}] does not exist", name_, i));
+  if (!std::isfinite(value)) throw std::invalid_argument(fmt::format("model {}: p[{}] default is not finite", name_, i));
+  p_default_[i] = value;
+}
+
+std::uint64_t NlpProblem::definition_hash() const {
+  std::uint64_t h = 0;
+  for (unsigned char c : name_) h = combine(h, c);
+  h = combine(h, objective_.node()->hash);
+  for (Expr g : constraints_) h = combine(h, g.node()->hash);
+  for (const auto* v : {&x_lower_, &x_upper_, &x_init_, &g_lower_, &g_upper_, &p_default_}) h = combine(h, *v);
+  return combine(h, p_.size());
+}
+
+std::vector<Function> nlp_functions(const NlpProblem& problem) {
+  const std::string prefix = problem.name() + "_nlp_";
+  const SymbolVector& x = problem.x();
+  const SymbolVector& p = problem.p();
+  const SymbolVector sigma("sigma", 1);
+  const SymbolVector lam_g("lam_g", problem.constraints().size());
+
+  Expr lagrangian = sigma[0] * problem.objective();
+  for (std::size_t i = 0; i < problem.constraints().size(); ++i) lagrangian += lam_g[i] * problem.constraints()[i];
+
+  std::vector<Function> functions;
+  functions.emplace_back(prefix + "f", std::vector{x, p},
+                         std::vector{FunctionOutput::dense("f", {problem.objective()})});
+  functions.emplace_back(prefix + "grad_f", std::vector{x, p},
+                         std::vector{FunctionOutput::dense("grad_f", gradient(problem.objective(), x.elements()))});
+  functions.emplace_back(prefix + "g", std::vector{x, p}, std::vector{FunctionOutput::dense("g", problem.constraints())});
+  functions.emplace_back(prefix + "jac_g", std::vector{x, p},
+                         std::vector{FunctionOutput::sparse("jac_g", jacobian(problem.constraints(), x.elements()))});
+  functions.emplace_back(prefix + "hess_l", std::vector{x, p, sigma, lam_g},
+                         std::vector{FunctionOutput::sparse("hess_l", hessian_lower(lagrangian, x.elements()))});
+  return functions;
+}
+
+EmittedModule emit_nlp_module(const NlpProblem& problem) {
+  const std::string prefix = problem.name() + "_nlp";
+  const std::string hash = fmt::format("{:016x}", problem.definition_hash());
+  std::vector<Function> functions = nlp_functions(problem);
+  const std::size_t nnz_jac = functions[3].outputs()[0].values.size();
+  const std::size_t nnz_hess = functions[4].outputs()[0].values.size();
+
+  std::string data;
+  const std::pair<const char*, const std::vector<double>*> arrays[] = {
+      {"x_lower", &problem.x_lower()}, {"x_upper", &problem.x_upper()}, {"g_lower", &problem.g_lower()},
+      {"g_upper", &problem.g_upper()}, {"x_init", &problem.x_init()},   {"p_default", &problem.p_default()}};
+  std::map<std::string, std::string> fields{
+      {"prefix", prefix},
+      {"macro_prefix", c_macro_name(prefix)},
+      {"model", problem.name()},
+      {"hash", hash},
+      {"n", std::to_string(problem.x().size())},
+      {"m", std::to_string(problem.constraints().size())},
+      {"np", std::to_string(problem.p().size())},
+      {"nnz_jac_g", std::to_string(nnz_jac)},
+      {"nnz_hess_l", std::to_string(nnz_hess)},
+      {"jac_g_rows", array_ref(prefix + "_jac_g_row_index", nnz_jac)},
+      {"jac_g_cols", array_ref(prefix + "_jac_g_col_index", nnz_jac)},
+      {"hess_l_rows", array_ref(prefix + "_hess_l_row_index", nnz_hess)},
+      {"hess_l_cols", array_ref(prefix + "_hess_l_col_index", nnz_hess)},
+  };
+  for (const auto& [name, values] : arrays) {
+    const std::string array_name = prefix + "_" + name;
+    data += c_array("double", array_name, *values);
+    fields[name] = array_ref(array_name, values->size());
+  }
+
+  CModuleSpec spec;
+  spec.stem = prefix;
+  spec.banner = fmt::format(
+      "Generated by rumex-gen from model \"{}\" (definition hash {}). Do not edit: change models/ and "
+      "build the regenerate target.",
+      problem.name(), hash);
+  spec.functions = std::move(functions);
+  spec.data = data;
+  spec.descriptor = fill_template("descriptor.c.in", fields);
+  spec.extra_declarations =
+      fmt::format("/* The descriptor: sizes, bounds, functions and patterns of this NLP. */\nextern const rumex_nlp {};\n",
+                  prefix);
+  return emit_c_module(spec);
+}
+
+EmittedFile abi_header() { return {"rumex_nlp.h", std::string(template_text("rumex_nlp.h"))}; }
+
+}  // namespace rumex::gen

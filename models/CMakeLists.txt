@@ -1,0 +1,9 @@
+# Models written with the generator API, and the rumex-gen command over them.
+add_library(rumex_models STATIC
+  catalog.cpp
+  hs071/hs071.cpp)
+target_include_directories(rumex_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rumex_models PUBLIC rumex::generator)
+
+add_executable(rumex-gen rumex_gen_main.cpp)
+target_link_libraries(rumex-gen PRIVATE rumex_models)

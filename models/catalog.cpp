@@ -1,0 +1,20 @@
+// The list of models; each entry says how to build its C files.
+#include "catalog.hpp"
+
+#include "hs071/hs071.hpp"
+#include "rumex/gen/nlp.hpp"
+
+namespace rumex::models {
+
+rumex::gen::ModelCatalog catalog() {
+  using rumex::gen::EmittedFile;
+  auto nlp_files = [](const rumex::gen::NlpProblem& problem) {
+    const auto module = rumex::gen::emit_nlp_module(problem);
+    return std::vector<EmittedFile>{module.header, module.source};
+  };
+  return {
+      {"hs071", "Hock-Schittkowski problem 71, Ipopt's textbook example", [=] { return nlp_files(hs071()); }},
+  };
+}
+
+}  // namespace rumex::models

@@ -1,0 +1,98 @@
+// Solves any generated NLP (a rumex_nlp descriptor) with Ipopt and exact
+// Hessians. Built once, solved many times: the Ipopt application, its options
+// and all buffers are created in the constructor, so a solve allocates only
+// what Ipopt itself allocates.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "rumex_nlp.h"
+
+namespace rumex::nlp {
+
+enum class SolveStatus {
+  kSolved,
+  kSolvedToAcceptableLevel,
+  kInfeasible,
+  kMaxIterations,
+  kTimeBudgetExceeded,  // stopped by set_time_budget()
+  kFailed,              // any other Ipopt failure (restoration failed, NaN, ...)
+};
+
+const char* to_string(SolveStatus status);
+
+struct IpoptOptions {
+  int print_level = 0;   // Ipopt's verbosity, 0 (silent) .. 12
+  int max_iter = 3000;
+  double tol = 1e-8;
+  std::string linear_solver = "mumps";
+  // Any further Ipopt options, by Ipopt's own names; applied after the above.
+  std::map<std::string, std::string> string_options;
+  std::map<std::string, int> integer_options;
+  std::map<std::string, double> numeric_options;
+};
+
+// A primal-dual point, as Ipopt returns it and takes it back for a warm start.
+struct PrimalDual {
+  std::vector<double> x;         // [n]
+  std::vector<double> lambda_g;  // [m] constraint multipliers
+  std::vector<double> z_lower;   // [n] lower-bound multipliers (>= 0)
+  std::vector<double> z_upper;   // [n] upper-bound multipliers (>= 0)
+};
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::kFailed;
+  std::string ipopt_status;  // Ipopt's own return code, for logs
+  int iterations = 0;
+  double objective = 0.0;
+  PrimalDual solution;         // the last iterate, also when the solve failed
+  std::vector<double> g;       // [m] constraint values at solution.x
+  double wall_time_s = 0.0;    // whole solve, including Ipopt's set-up
+  double eval_time_s = 0.0;    // of that, time in the generated functions
+  bool success() const {
+    return status == SolveStatus::kSolved || status == SolveStatus::kSolvedToAcceptableLevel;
+  }
+};
+
+class IpoptSolver {
+ public:
+  // `nlp` must outlive the solver (generated descriptors are static). Throws
+  // std::invalid_argument for an ABI mismatch or an option Ipopt rejects.
+  explicit IpoptSolver(const rumex_nlp& nlp, const IpoptOptions& options = {});
+  ~IpoptSolver();
+  IpoptSolver(const IpoptSolver&) = delete;
+  IpoptSolver& operator=(const IpoptSolver&) = delete;
+
+  const rumex_nlp& nlp() const;
+
+  // Parameter vector p [np]; starts at the descriptor's defaults.
+  void set_parameters(std::span<const double> p);
+  std::span<const double> parameters() const;
+
+  // Cold start from x [n] (default: the descriptor's x_init); clears any warm start.
+  void set_initial_point(std::span<const double> x);
+  // Primal-dual warm start for the next solves (Ipopt's warm_start_init_point).
+  void set_warm_start(const PrimalDual& start);
+  void clear_warm_start();
+
+  // Stop a solve after this much wall time (checked once per iteration; Ipopt
+  // 3.11 has no time limit of its own). 0 or less: no budget.
+  void set_time_budget(double seconds);
+
+  // Changes an Ipopt option between solves.
+  void set_option(const std::string& name, const std::string& value);
+  void set_option(const std::string& name, int value);
+  void set_option(const std::string& name, double value);
+
+  SolveResult solve();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rumex::nlp

@@ -1,0 +1,27 @@
+# Tests mirror the tree: tests/generator for generator/, tests/runtime for runtime/.
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(rumex_catch_main OBJECT catch_main.cpp)
+target_link_libraries(rumex_catch_main PUBLIC Catch2::Catch2)
+
+# One test executable per area; every TEST_CASE becomes its own ctest test.
+function(rumex_add_test_executable name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${arg_SOURCES} $<TARGET_OBJECTS:rumex_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${arg_LIBRARIES})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+rumex_add_test_executable(generator_tests
+  SOURCES
+    generator/expression_graph_test.cpp
+    generator/derivatives_test.cpp
+    generator/c_emission_test.cpp
+    generator/generated_files_test.cpp
+  LIBRARIES rumex::generator rumex_models)
+target_compile_definitions(generator_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+
+rumex_add_test_executable(runtime_nlp_tests
+  SOURCES runtime/nlp/ipopt_solver_test.cpp
+  LIBRARIES rumex::nlp rumex_generated_hs071)
