@@ -19,6 +19,7 @@ rumex_add_test_executable(generator_tests
     generator/derivatives_test.cpp
     generator/c_emission_test.cpp
     generator/generated_files_test.cpp
+    generator/generator_cli_test.cpp
   LIBRARIES rumex::generator rumex_models)
 target_compile_definitions(generator_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
