@@ -26,3 +26,8 @@ target_compile_definitions(generator_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT
 rumex_add_test_executable(runtime_nlp_tests
   SOURCES runtime/nlp/ipopt_solver_test.cpp
   LIBRARIES rumex::nlp rumex_generated_hs071)
+
+rumex_add_test_executable(runtime_dubins_tests
+  SOURCES runtime/dubins/dubins_test.cpp
+  LIBRARIES rumex::dubins)
+target_compile_definitions(runtime_dubins_tests PRIVATE "RUMEX_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
