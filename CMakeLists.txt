@@ -39,6 +39,8 @@ endfunction()
 add_subdirectory(generator)
 add_subdirectory(models)
 rumex_add_generated_module(rumex_generated_hs071 hs071_nlp)
+rumex_add_generated_module(rumex_generated_dubins_segment dubins_segment)
+rumex_add_generated_module(rumex_generated_unicycle unicycle_nlp)
 add_subdirectory(runtime)
 
 # Rewrites generated/ from models/. Commit the result; a test checks it is current.

@@ -1,7 +1,11 @@
 # Models written with the generator API, and the rumex-gen command over them.
 add_library(rumex_models STATIC
   catalog.cpp
-  hs071/hs071.cpp)
+  hs071/hs071.cpp
+  ocp/dubins_reference.cpp
+  ocp/multiple_shooting.cpp
+  dubins_segment/dubins_segment.cpp
+  unicycle/unicycle.cpp)
 target_include_directories(rumex_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rumex_models PUBLIC rumex::generator)
 

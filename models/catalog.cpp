@@ -1,7 +1,9 @@
 // The list of models; each entry says how to build its C files.
 #include "catalog.hpp"
 
+#include "dubins_segment/dubins_segment.hpp"
 #include "hs071/hs071.hpp"
+#include "unicycle/unicycle.hpp"
 #include "rumex/gen/nlp.hpp"
 
 namespace rumex::models {
@@ -14,6 +16,9 @@ rumex::gen::ModelCatalog catalog() {
   };
   return {
       {"hs071", "Hock-Schittkowski problem 71, Ipopt's textbook example", [=] { return nlp_files(hs071()); }},
+      {"dubins_segment", "the artificial reference p(s) on one Dubins segment, alone", [] { return dubins_segment_module(); }},
+      {"unicycle", "the paper's NMPC: unicycle, RK4, N = 20, dt = 0.1 s, artificial reference",
+       [=] { return nlp_files(unicycle_nmpc()); }},
   };
 }
 

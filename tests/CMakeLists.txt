@@ -20,6 +20,7 @@ rumex_add_test_executable(generator_tests
     generator/c_emission_test.cpp
     generator/generated_files_test.cpp
     generator/generator_cli_test.cpp
+    generator/nlp_problem_test.cpp
   LIBRARIES rumex::generator rumex_models)
 target_compile_definitions(generator_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
@@ -31,3 +32,9 @@ rumex_add_test_executable(runtime_dubins_tests
   SOURCES runtime/dubins/dubins_test.cpp
   LIBRARIES rumex::dubins)
 target_compile_definitions(runtime_dubins_tests PRIVATE "RUMEX_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
+
+rumex_add_test_executable(runtime_nmpc_tests
+  SOURCES
+    runtime/nmpc/dubins_reference_test.cpp
+    runtime/nmpc/unicycle_ocp_test.cpp
+  LIBRARIES rumex::nlp rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle)

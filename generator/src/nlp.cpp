@@ -68,12 +68,64 @@ void NlpProblem::set_parameter_default(std::size_t i, double value) {
   p_default_[i] = value;
 }
 
+namespace {
+
+void add_block(std::vector<NlpProblem::Block>& blocks, const std::string& model, const char* vector,
+               std::size_t vector_size, const std::string& name, std::size_t offset, std::size_t size) {
+  require_c_identifier(name, "block name");
+  const std::string what = fmt::format("model {}: block {}.{}", model, vector, name);
+  if (size == 0 || offset + size > vector_size)
+    throw std::invalid_argument(fmt::format("{} [{}, {}) does not fit in {} of size {}", what, offset, offset + size,
+                                            vector, vector_size));
+  for (const auto& b : blocks) {
+    if (c_macro_name(b.name) == c_macro_name(name)) throw std::invalid_argument(what + " is named twice (ignoring case)");
+    if (offset < b.offset + b.size && b.offset < offset + size)
+      throw std::invalid_argument(what + " overlaps block " + b.name);
+  }
+  blocks.push_back({name, offset, size});
+}
+
+std::string block_macros(const std::string& prefix, const char* vector, const std::vector<NlpProblem::Block>& blocks) {
+  std::string text;
+  for (const auto& b : blocks) {
+    const std::string macro = c_macro_name(fmt::format("{}_{}_{}", prefix, vector, b.name));
+    text += fmt::format("#define {} {}\n#define {}_SIZE {}\n", macro, b.offset, macro, b.size);
+  }
+  return text;
+}
+
+}  // namespace
+
+void NlpProblem::name_variables(const std::string& name, std::size_t offset, std::size_t size) {
+  add_block(variable_blocks_, name_, "x", x_.size(), name, offset, size);
+}
+
+void NlpProblem::name_parameters(const std::string& name, std::size_t offset, std::size_t size) {
+  add_block(parameter_blocks_, name_, "p", p_.size(), name, offset, size);
+}
+
+void NlpProblem::define_constant(const std::string& name, double value) {
+  require_c_identifier(name, "constant name");
+  if (!std::isfinite(value)) throw std::invalid_argument("model " + name_ + ": constant " + name + " is not finite");
+  constants_.emplace_back(name, value);
+}
+
 std::uint64_t NlpProblem::definition_hash() const {
   std::uint64_t h = 0;
   for (unsigned char c : name_) h = combine(h, c);
   h = combine(h, objective_.node()->hash);
   for (Expr g : constraints_) h = combine(h, g.node()->hash);
   for (const auto* v : {&x_lower_, &x_upper_, &x_init_, &g_lower_, &g_upper_, &p_default_}) h = combine(h, *v);
+  for (const auto* blocks : {&variable_blocks_, &parameter_blocks_}) {
+    for (const Block& b : *blocks) {
+      for (unsigned char c : b.name) h = combine(h, c);
+      h = combine(combine(h, b.offset), b.size);
+    }
+  }
+  for (const auto& [name, value] : constants_) {
+    for (unsigned char c : name) h = combine(h, c);
+    h = combine(h, std::bit_cast<std::uint64_t>(value));
+  }
   return combine(h, p_.size());
 }
 
@@ -141,9 +193,20 @@ EmittedModule emit_nlp_module(const NlpProblem& problem) {
   spec.functions = std::move(functions);
   spec.data = data;
   spec.descriptor = fill_template("descriptor.c.in", fields);
-  spec.extra_declarations =
-      fmt::format("/* The descriptor: sizes, bounds, functions and patterns of this NLP. */\nextern const rumex_nlp {};\n",
-                  prefix);
+  std::string layout;
+  for (const auto& [name, value] : problem.constants()) {
+    const bool integral = value == std::floor(value) && std::fabs(value) < 1e15;
+    layout += fmt::format("#define {} {}\n", c_macro_name(prefix + "_" + name),
+                          integral ? fmt::format("{}", static_cast<long long>(value)) : c_double_literal(value));
+  }
+  if (!layout.empty()) layout = "/* Settings the module was generated with. */\n" + layout + "\n";
+  if (!problem.variable_blocks().empty() || !problem.parameter_blocks().empty())
+    layout += fmt::format("/* Where each named block of x and p starts, and its length. */\n{}{}\n",
+                         block_macros(prefix, "x", problem.variable_blocks()),
+                         block_macros(prefix, "p", problem.parameter_blocks()));
+  spec.extra_declarations = fmt::format(
+      "{}/* The descriptor: sizes, bounds, functions and patterns of this NLP. */\nextern const rumex_nlp {};\n", layout,
+      prefix);
   return emit_c_module(spec);
 }
 

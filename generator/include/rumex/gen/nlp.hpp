@@ -30,6 +30,22 @@ class NlpProblem {
   std::size_t add_constraint(Expr g, double lower, double upper);  // returns its row
   void set_parameter_default(std::size_t i, double value);
 
+  // Names a stretch of x or p, so that the module's header tells a runtime
+  // where each block lives (<PREFIX>_X_<NAME>, <PREFIX>_P_<NAME> and _SIZE)
+  // and nobody does index arithmetic by hand. Blocks must not overlap.
+  struct Block {
+    std::string name;
+    std::size_t offset = 0;
+    std::size_t size = 0;
+  };
+  void name_variables(const std::string& name, std::size_t offset, std::size_t size);
+  void name_parameters(const std::string& name, std::size_t offset, std::size_t size);
+  // A named number for the header, e.g. the horizon: #define <PREFIX>_<NAME> value.
+  void define_constant(const std::string& name, double value);
+  const std::vector<std::pair<std::string, double>>& constants() const { return constants_; }
+  const std::vector<Block>& variable_blocks() const { return variable_blocks_; }
+  const std::vector<Block>& parameter_blocks() const { return parameter_blocks_; }
+
   Expr objective() const { return objective_; }
   const std::vector<Expr>& constraints() const { return constraints_; }
   const std::vector<double>& x_lower() const { return x_lower_; }
@@ -49,6 +65,8 @@ class NlpProblem {
   Expr objective_;
   std::vector<Expr> constraints_;
   std::vector<double> x_lower_, x_upper_, x_init_, g_lower_, g_upper_, p_default_;
+  std::vector<Block> variable_blocks_, parameter_blocks_;
+  std::vector<std::pair<std::string, double>> constants_;
 };
 
 // f(x,p), grad_f(x,p), g(x,p), jac_g(x,p) and hess_l(x,p,sigma,lam_g), named

@@ -1,0 +1,132 @@
+#include "multiple_shooting.hpp"
+
+#include <stdexcept>
+
+namespace rumex::models {
+
+using rumex::gen::Expr;
+using rumex::gen::kInfinity;
+
+const Vec& ParameterView::operator()(const std::string& block) const {
+  auto it = blocks_.find(block);
+  if (it == blocks_.end()) throw std::invalid_argument("no parameter block named " + block);
+  return it->second;
+}
+
+Vec rk4_step(const std::function<Vec(const Vec&, const Vec&)>& f, const Vec& x, const Vec& u, double dt) {
+  auto shifted = [&](const Vec& k, double h) {
+    Vec z(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) z[i] = x[i] + h * k[i];
+    return z;
+  };
+  const Vec k1 = f(x, u), k2 = f(shifted(k1, dt / 2), u), k3 = f(shifted(k2, dt / 2), u), k4 = f(shifted(k3, dt), u);
+  Vec next(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) next[i] = x[i] + dt / 6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  return next;
+}
+
+rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSettings& settings) {
+  const std::size_t nx = model.nx, nu = model.nu, N = settings.horizon, slots = settings.obstacle_slots;
+  if (nx < 3) throw std::invalid_argument("model " + model.name + ": the first three states must be x, y, heading");
+  if (N == 0 || settings.rk4_substeps < 1 || !(settings.dt_s > 0))
+    throw std::invalid_argument("model " + model.name + ": horizon, substeps and dt must be positive");
+
+  // Parameter layout: common blocks first, then the model's own.
+  std::vector<ParameterBlock> blocks{{"x0", std::vector<double>(nx, 0.0)},
+                                     {"u_prev", std::vector<double>(nu, 0.0)},
+                                     {"segment", std::vector<double>(kSegmentParameters, 0.0)},
+                                     {"obstacles", {}},
+                                     {"robot_radius", {0.3}}};
+  // Each slot is [centre x, centre y, radius, enabled]; unused slots are
+  // disabled, with a centre far away so that no prediction sits on it.
+  for (std::size_t j = 0; j < slots; ++j) blocks[3].defaults.insert(blocks[3].defaults.end(), {1e6, 1e6, 0.0, 0.0});
+  blocks.insert(blocks.end(), model.parameters.begin(), model.parameters.end());
+  std::size_t np = 0;
+  for (const auto& b : blocks) np += b.defaults.size();
+
+  const std::size_t stage = nu + nx;
+  rumex::gen::NlpProblem nlp(model.name, N * stage + 1, np);
+  ParameterView p;
+  std::size_t offset = 0;
+  for (const auto& b : blocks) {
+    if (b.defaults.empty()) continue;
+    nlp.name_parameters(b.name, offset, b.defaults.size());
+    Vec values;
+    for (std::size_t i = 0; i < b.defaults.size(); ++i) {
+      nlp.set_parameter_default(offset + i, b.defaults[i]);
+      values.push_back(nlp.p()[offset + i]);
+    }
+    p.add(b.name, values);
+    offset += b.defaults.size();
+  }
+
+  auto u = [&](std::size_t k) {
+    Vec v;
+    for (std::size_t i = 0; i < nu; ++i) v.push_back(nlp.x()[k * stage + i]);
+    return v;
+  };
+  auto x = [&](std::size_t k) {  // x(0) is the measured state, a parameter
+    if (k == 0) return p("x0");
+    Vec v;
+    for (std::size_t i = 0; i < nx; ++i) v.push_back(nlp.x()[(k - 1) * stage + nu + i]);
+    return v;
+  };
+  const std::size_t s_index = N * stage;
+  const Expr s = nlp.x()[s_index];
+  std::array<Expr, kSegmentParameters> segment;
+  for (std::size_t i = 0; i < kSegmentParameters; ++i) segment[i] = p("segment")[i];
+  const SymbolicPose reference = dubins_reference(s, segment);
+
+  for (std::size_t k = 0; k < N; ++k) {
+    for (std::size_t i = 0; i < nu; ++i)
+      nlp.set_variable(k * stage + i, model.input_lower[i], model.input_upper[i], 0.0);
+    for (std::size_t i = 0; i < nx; ++i)
+      nlp.set_variable(k * stage + nu + i, model.state_lower[i], model.state_upper[i], 0.0);
+  }
+  nlp.set_variable(s_index, 0.0, 1.0, 0.0);
+  nlp.name_variables("u0", 0, nu);
+  nlp.name_variables("x1", nu, nx);
+  nlp.name_variables("s", s_index, 1);
+
+  Expr cost = model.offset_cost(s, p);
+  for (std::size_t k = 0; k < N; ++k) {
+    const Vec xk = x(k), uk = u(k);
+    cost += model.stage_cost(xk, uk, reference, p);
+    // Shooting: x(k+1) = F(x(k), u(k)) with rk4_substeps RK4 steps.
+    Vec next = xk;
+    for (int sub = 0; sub < settings.rk4_substeps; ++sub)
+      next = rk4_step(model.dynamics, next, uk, settings.dt_s / settings.rk4_substeps);
+    const Vec x_next = x(k + 1);
+    for (std::size_t i = 0; i < nx; ++i) nlp.add_constraint(x_next[i] - next[i], 0.0, 0.0);
+    for (const Row& r : model.stage_constraints(xk, uk, k == 0 ? p("u_prev") : u(k - 1), p))
+      nlp.add_constraint(r.value, r.lower, r.upper);
+    // Obstacles, on the predicted positions x(1..N), as clearance in metres:
+    // |pos - c| - (r + r_robot) >= 0. The squared form has the same feasible
+    // set, but its values and gradients grow with the distance, which hurts
+    // Ipopt's scaling. A disabled slot is the constant row 1 >= 0: strictly
+    // feasible, so its slack never meets its bound.
+    const Vec& obstacles = p("obstacles");
+    for (std::size_t j = 0; j < slots; ++j) {
+      const Expr cx = obstacles[4 * j], cy = obstacles[4 * j + 1], r = obstacles[4 * j + 2], on = obstacles[4 * j + 3];
+      const Expr distance = sqrt(square(x_next[0] - cx) + square(x_next[1] - cy));
+      nlp.add_constraint(on * (distance - (r + p("robot_radius")[0])) + (1.0 - on), 0.0, kInfinity);
+    }
+  }
+  // Terminal equality: the predicted pose ends on the artificial reference.
+  const Vec x_end = x(N);
+  nlp.add_constraint(x_end[0] - reference.x, 0.0, 0.0);
+  nlp.add_constraint(x_end[1] - reference.y, 0.0, 0.0);
+  nlp.add_constraint(x_end[2] - reference.heading, 0.0, 0.0);
+  for (const Row& r : model.terminal_constraints(x_end, u(N - 1), p)) nlp.add_constraint(r.value, r.lower, r.upper);
+  nlp.set_objective(cost);
+
+  nlp.define_constant("horizon", static_cast<double>(N));
+  nlp.define_constant("dt_s", settings.dt_s);
+  nlp.define_constant("nx", static_cast<double>(nx));
+  nlp.define_constant("nu", static_cast<double>(nu));
+  nlp.define_constant("stage_size", static_cast<double>(stage));
+  nlp.define_constant("obstacle_slots", static_cast<double>(slots));
+  return nlp;
+}
+
+}  // namespace rumex::models

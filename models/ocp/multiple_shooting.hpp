@@ -1,0 +1,76 @@
+// The generic transcription of an NMPC with an artificial reference (Lorenzen
+// et al., as used by Ghorab & Lorenzen): direct multiple shooting with RK4,
+// variables ordered stage by stage [u(0), x(1), u(1), ..., u(N-1), x(N), s],
+// terminal equality pose(x(N)) = p(s) on a Dubins segment, circle obstacles.
+// A model supplies only its dynamics, costs and constraints.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ocp/dubins_reference.hpp"
+#include "rumex/gen/nlp.hpp"
+
+namespace rumex::models {
+
+using Vec = std::vector<rumex::gen::Expr>;
+
+// Parameters by block name, e.g. p("Q")[0].
+class ParameterView {
+ public:
+  const Vec& operator()(const std::string& block) const;
+  void add(const std::string& block, Vec values) { blocks_[block] = std::move(values); }
+
+ private:
+  std::map<std::string, Vec> blocks_;
+};
+
+struct ParameterBlock {
+  std::string name;
+  std::vector<double> defaults;  // its size is the block's size
+};
+
+// One constraint row: lower <= value <= upper.
+struct Row {
+  rumex::gen::Expr value;
+  double lower;
+  double upper;
+};
+
+struct ShootingSettings {
+  std::size_t horizon = 20;      // N, paper value
+  double dt_s = 0.1;             // sampling time, paper value
+  int rk4_substeps = 1;          // RK4 steps per interval
+  std::size_t obstacle_slots = 4;
+};
+
+struct ShootingModel {
+  std::string name;
+  std::size_t nx = 0;  // the first three states are the pose (x, y, heading)
+  std::size_t nu = 0;
+  std::vector<double> input_lower, input_upper;  // [nu]
+  std::vector<double> state_lower, state_upper;  // [nx], also on x(N)
+  std::vector<ParameterBlock> parameters;        // the model's own
+  std::function<Vec(const Vec& x, const Vec& u)> dynamics;  // dx/dt
+  // l(x(k), u(k)) given the reference pose p(s); k = 0..N-1.
+  std::function<rumex::gen::Expr(const Vec& x, const Vec& u, const SymbolicPose& reference, const ParameterView& p)>
+      stage_cost;
+  std::function<rumex::gen::Expr(rumex::gen::Expr s, const ParameterView& p)> offset_cost;
+  // Rows on u(k) and u(k-1) (u(-1) is the parameter u_prev) for k = 0..N-1.
+  std::function<std::vector<Row>(const Vec& x, const Vec& u, const Vec& u_before, const ParameterView& p)>
+      stage_constraints;
+  // Rows on x(N) and u(N-1), e.g. what lets the robot stop at p(s).
+  std::function<std::vector<Row>(const Vec& x_end, const Vec& u_last, const ParameterView& p)> terminal_constraints;
+};
+
+// The NLP, with blocks x0, u_prev, segment, obstacles, robot_radius and the
+// model's parameters named in p; u0, x1, s named in x; and the constants
+// horizon, dt_s, nx, nu, stage_size, obstacle_slots in the header.
+rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSettings& settings);
+
+// One RK4 step of dx/dt = f(x, u) over dt.
+Vec rk4_step(const std::function<Vec(const Vec&, const Vec&)>& f, const Vec& x, const Vec& u, double dt);
+
+}  // namespace rumex::models

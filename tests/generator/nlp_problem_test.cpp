@@ -1,0 +1,33 @@
+// NlpProblem: validation of bounds and named blocks, and what the header says.
+#include <catch2/catch.hpp>
+
+#include "rumex/gen/nlp.hpp"
+
+using namespace rumex::gen;
+
+TEST_CASE("named blocks and constants appear in the module header", "[nlp][layout]") {
+  NlpProblem nlp("layout", 4, 3);
+  nlp.set_objective(square(nlp.x()[0]) + nlp.p()[2] * nlp.x()[3]);
+  nlp.name_variables("u", 0, 2);
+  nlp.name_parameters("gain", 2, 1);
+  nlp.define_constant("horizon", 20);
+  nlp.define_constant("dt_s", 0.1);
+  const std::string header = emit_nlp_module(nlp).header.text;
+  CHECK_THAT(header, Catch::Contains("#define LAYOUT_NLP_X_U 0\n#define LAYOUT_NLP_X_U_SIZE 2\n"));
+  CHECK_THAT(header, Catch::Contains("#define LAYOUT_NLP_P_GAIN 2\n#define LAYOUT_NLP_P_GAIN_SIZE 1\n"));
+  CHECK_THAT(header, Catch::Contains("#define LAYOUT_NLP_HORIZON 20\n"));
+  CHECK_THAT(header, Catch::Contains("#define LAYOUT_NLP_DT_S 0.10000000000000001\n"));
+}
+
+TEST_CASE("a problem refuses inconsistent definitions, naming what is wrong", "[nlp][errors]") {
+  NlpProblem nlp("bad", 3, 2);
+  CHECK_THROWS_WITH(nlp.set_variable(0, 2.0, 1.0, 0.0), Catch::Contains("x[0]") && Catch::Contains("not an interval"));
+  CHECK_THROWS_WITH(nlp.set_variable(5, 0.0, 1.0, 0.0), Catch::Contains("x[5] does not exist"));
+  CHECK_THROWS_WITH(nlp.set_variable(1, 0.0, 1.0, std::nan("")), Catch::Contains("initial value"));
+  CHECK_THROWS_WITH(nlp.add_constraint(nlp.x()[0], kInfinity, kInfinity), Catch::Contains("g[0]"));
+  nlp.name_variables("a", 0, 2);
+  CHECK_THROWS_WITH(nlp.name_variables("b", 1, 2), Catch::Contains("overlaps block a"));
+  CHECK_THROWS_WITH(nlp.name_variables("A", 2, 1), Catch::Contains("named twice"));
+  CHECK_THROWS_WITH(nlp.name_parameters("q", 1, 2), Catch::Contains("does not fit"));
+  CHECK_THROWS_WITH(NlpProblem("not valid", 1, 0), Catch::Contains("not a C identifier"));
+}
