@@ -118,6 +118,15 @@ Tape record_tape(const Function& function) {
     return op;
   };
 
+  auto store = [&](std::size_t output, std::size_t element, const Node* value) {
+    Step step;
+    step.kind = Step::Kind::kStore;
+    step.output = output;
+    step.element = element;
+    step.args[0] = operand(value);
+    tape.steps.push_back(step);
+  };
+
   // Stores of each computed node go right after its computation, so a value
   // that is only an output dies at once and frees its slot.
   std::unordered_map<const Node*, std::vector<std::pair<std::size_t, std::size_t>>> stores_of;
@@ -127,12 +136,7 @@ Tape record_tape(const Function& function) {
     for (std::size_t e = 0; e < values.size(); ++e) {
       const Node* n = values[e].node();
       if (n->arity == 0) {
-        Step store;
-        store.kind = Step::Kind::kStore;
-        store.output = k;
-        store.element = e;
-        store.args[0] = operand(n);
-        tape.steps.push_back(store);
+        store(k, e, n);
       } else {
         stores_of[n].emplace_back(k, e);
       }
@@ -168,16 +172,8 @@ Tape record_tape(const Function& function) {
     tape.uses_special_functions = tape.uses_special_functions || needs_special_functions(n->op);
     tape.steps.push_back(step);
 
-    if (auto it = stores_of.find(n); it != stores_of.end()) {
-      for (auto [k, e] : it->second) {
-        Step store;
-        store.kind = Step::Kind::kStore;
-        store.output = k;
-        store.element = e;
-        store.args[0] = operand(n);
-        tape.steps.push_back(store);
-      }
-    }
+    if (auto it = stores_of.find(n); it != stores_of.end())
+      for (auto [k, e] : it->second) store(k, e, n);
     if (last_use.at(n) == t) free_slots.insert(step.slot);  // an output nobody reads
   }
   return tape;
