@@ -1,5 +1,6 @@
 # Tests mirror the tree: tests/generator for generator/, tests/runtime for runtime/.
 find_package(Catch2 2.13 REQUIRED)
+find_package(Threads REQUIRED)
 include(Catch)
 
 add_library(rumex_catch_main OBJECT catch_main.cpp)
@@ -37,4 +38,5 @@ rumex_add_test_executable(runtime_nmpc_tests
   SOURCES
     runtime/nmpc/dubins_reference_test.cpp
     runtime/nmpc/unicycle_ocp_test.cpp
-  LIBRARIES rumex::nlp rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle)
+    runtime/nmpc/generated_reentrancy_test.cpp
+  LIBRARIES rumex::nlp rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle Threads::Threads)
