@@ -172,4 +172,13 @@ const rumex_nlp hs071_nlp = {
   .jac_g_cols = hs071_nlp_jac_g_col_index,
   .hess_l_rows = hs071_nlp_hess_l_row_index,
   .hess_l_cols = hs071_nlp_hess_l_col_index,
+  .n_x_blocks = 0,
+  .x_blocks = NULL,
+  .n_p_blocks = 0,
+  .p_blocks = NULL,
+  .n_constants = 0,
+  .constants = NULL,
+  .ode = NULL,
+  .ode_nx = 0,
+  .ode_nu = 0,
 };

@@ -17,7 +17,7 @@ extern "C" {
 #endif
 
 /* Bumped whenever a field below changes meaning, moves or is added. */
-#define RUMEX_NLP_ABI_VERSION 1
+#define RUMEX_NLP_ABI_VERSION 2
 
 /* Evaluates one output at (x, p).
  *   x    [n]          decision variables, read only
@@ -33,6 +33,24 @@ typedef void (*rumex_nlp_eval_fn)(const double* x, const double* p, double* out,
  * Other arguments as for rumex_nlp_eval_fn. */
 typedef void (*rumex_nlp_hess_fn)(const double* x, const double* p, const double* sigma,
                                   const double* lam_g, double* out, double* w);
+
+/* dx/dt = ode(x, u): the continuous model an optimal-control NLP discretises,
+ * so that a simulator can integrate exactly the model the controller predicts with.
+ *   x [nx], u [nu] read only;  xdot [nx] written (NULL skips);  w [work_size]. */
+typedef void (*rumex_ode_fn)(const double* x, const double* u, double* xdot, double* w);
+
+/* A named stretch of x or p: elements offset .. offset + size - 1. */
+typedef struct rumex_nlp_block {
+  const char* name;
+  int offset;
+  int size;
+} rumex_nlp_block;
+
+/* A named setting the module was generated with, e.g. the horizon. */
+typedef struct rumex_nlp_constant {
+  const char* name;
+  double value;
+} rumex_nlp_constant;
 
 typedef struct rumex_nlp {
   int abi_version;             /* RUMEX_NLP_ABI_VERSION the module was generated for */
@@ -66,6 +84,19 @@ typedef struct rumex_nlp {
   const int* jac_g_cols;  /* [nnz_jac_g] variable index */
   const int* hess_l_rows; /* [nnz_hess_l] */
   const int* hess_l_cols; /* [nnz_hess_l] */
+
+  /* Layout tables, so a runtime can find blocks by name once, at start-up. */
+  int n_x_blocks;
+  const rumex_nlp_block* x_blocks; /* [n_x_blocks] */
+  int n_p_blocks;
+  const rumex_nlp_block* p_blocks; /* [n_p_blocks] */
+  int n_constants;
+  const rumex_nlp_constant* constants; /* [n_constants] */
+
+  /* Optimal-control modules only, else NULL / 0. */
+  rumex_ode_fn ode;
+  int ode_nx; /* states of the ode */
+  int ode_nu; /* inputs of the ode */
 } rumex_nlp;
 
 #ifdef __cplusplus

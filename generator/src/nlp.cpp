@@ -85,6 +85,23 @@ void add_block(std::vector<NlpProblem::Block>& blocks, const std::string& model,
   blocks.push_back({name, offset, size});
 }
 
+// `static const rumex_nlp_block NAME[] = {...};`, or nothing when there are none.
+std::string block_table(const std::string& name, const std::vector<NlpProblem::Block>& blocks) {
+  if (blocks.empty()) return {};
+  std::string text = fmt::format("static const rumex_nlp_block {}[{}] = {{\n", name, blocks.size());
+  for (const auto& b : blocks)
+    text += fmt::format("  {{.name = \"{}\", .offset = {}, .size = {}}},\n", b.name, b.offset, b.size);
+  return text + "};\n";
+}
+
+std::string constant_table(const std::string& name, const std::vector<std::pair<std::string, double>>& constants) {
+  if (constants.empty()) return {};
+  std::string text = fmt::format("static const rumex_nlp_constant {}[{}] = {{\n", name, constants.size());
+  for (const auto& [key, value] : constants)
+    text += fmt::format("  {{.name = \"{}\", .value = {}}},\n", key, c_double_literal(value));
+  return text + "};\n";
+}
+
 std::string block_macros(const std::string& prefix, const char* vector, const std::vector<NlpProblem::Block>& blocks) {
   std::string text;
   for (const auto& b : blocks) {
@@ -102,6 +119,12 @@ void NlpProblem::name_variables(const std::string& name, std::size_t offset, std
 
 void NlpProblem::name_parameters(const std::string& name, std::size_t offset, std::size_t size) {
   add_block(parameter_blocks_, name_, "p", p_.size(), name, offset, size);
+}
+
+void NlpProblem::set_ode(Ode ode) {
+  if (ode.xdot.size() != ode.state.size())
+    throw std::invalid_argument("model " + name_ + ": the ode needs one derivative per state");
+  ode_ = std::move(ode);
 }
 
 void NlpProblem::define_constant(const std::string& name, double value) {
@@ -126,6 +149,8 @@ std::uint64_t NlpProblem::definition_hash() const {
     for (unsigned char c : name) h = combine(h, c);
     h = combine(h, std::bit_cast<std::uint64_t>(value));
   }
+  if (ode_)
+    for (Expr e : ode_->xdot) h = combine(h, e.node()->hash);
   return combine(h, p_.size());
 }
 
@@ -149,6 +174,11 @@ std::vector<Function> nlp_functions(const NlpProblem& problem) {
                          std::vector{FunctionOutput::sparse("jac_g", jacobian(problem.constraints(), x.elements()))});
   functions.emplace_back(prefix + "hess_l", std::vector{x, p, sigma, lam_g},
                          std::vector{FunctionOutput::sparse("hess_l", hessian_lower(lagrangian, x.elements()))});
+  if (problem.ode()) {
+    const auto& ode = *problem.ode();
+    functions.emplace_back(prefix + "ode", std::vector{ode.state, ode.input},
+                           std::vector{FunctionOutput::dense("xdot", ode.xdot)});
+  }
   return functions;
 }
 
@@ -183,6 +213,19 @@ EmittedModule emit_nlp_module(const NlpProblem& problem) {
     data += c_array("double", array_name, *values);
     fields[name] = array_ref(array_name, values->size());
   }
+
+  data += block_table(prefix + "_x_blocks", problem.variable_blocks());
+  data += block_table(prefix + "_p_blocks", problem.parameter_blocks());
+  data += constant_table(prefix + "_constants", problem.constants());
+  fields["n_x_blocks"] = std::to_string(problem.variable_blocks().size());
+  fields["x_blocks"] = array_ref(prefix + "_x_blocks", problem.variable_blocks().size());
+  fields["n_p_blocks"] = std::to_string(problem.parameter_blocks().size());
+  fields["p_blocks"] = array_ref(prefix + "_p_blocks", problem.parameter_blocks().size());
+  fields["n_constants"] = std::to_string(problem.constants().size());
+  fields["constants"] = array_ref(prefix + "_constants", problem.constants().size());
+  fields["ode"] = problem.ode() ? prefix + "_ode" : "NULL";
+  fields["ode_nx"] = std::to_string(problem.ode() ? problem.ode()->state.size() : 0);
+  fields["ode_nu"] = std::to_string(problem.ode() ? problem.ode()->input.size() : 0);
 
   CModuleSpec spec;
   spec.stem = prefix;

@@ -89,7 +89,9 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   nlp.name_variables("s", s_index, 1);
 
   Expr cost = model.offset_cost(s, p);
+  std::size_t stage_rows = 0;  // rows of one stage: shooting, model rows, obstacles
   for (std::size_t k = 0; k < N; ++k) {
+    const std::size_t rows_before = nlp.constraints().size();
     const Vec xk = x(k), uk = u(k);
     cost += model.stage_cost(xk, uk, reference, p);
     // Shooting: x(k+1) = F(x(k), u(k)) with rk4_substeps RK4 steps.
@@ -111,7 +113,9 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
       const Expr distance = sqrt(square(x_next[0] - cx) + square(x_next[1] - cy));
       nlp.add_constraint(on * (distance - (r + p("robot_radius")[0])) + (1.0 - on), 0.0, kInfinity);
     }
+    stage_rows = nlp.constraints().size() - rows_before;
   }
+  const std::size_t terminal_start = nlp.constraints().size();
   // Terminal equality: the predicted pose ends on the artificial reference.
   const Vec x_end = x(N);
   nlp.add_constraint(x_end[0] - reference.x, 0.0, 0.0);
@@ -126,6 +130,11 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   nlp.define_constant("nu", static_cast<double>(nu));
   nlp.define_constant("stage_size", static_cast<double>(stage));
   nlp.define_constant("obstacle_slots", static_cast<double>(slots));
+  nlp.define_constant("stage_rows", static_cast<double>(stage_rows));
+  nlp.define_constant("terminal_rows", static_cast<double>(nlp.constraints().size() - terminal_start));
+
+  const rumex::gen::SymbolVector state("state", nx), input("input", nu);
+  nlp.set_ode({state, input, model.dynamics(state.elements(), input.elements())});
   return nlp;
 }
 

@@ -66,8 +66,10 @@ struct ShootingModel {
 };
 
 // The NLP, with blocks x0, u_prev, segment, obstacles, robot_radius and the
-// model's parameters named in p; u0, x1, s named in x; and the constants
-// horizon, dt_s, nx, nu, stage_size, obstacle_slots in the header.
+// model's parameters named in p; u0, x1, s named in x; the constants horizon,
+// dt_s, nx, nu, stage_size, obstacle_slots, stage_rows, terminal_rows; and the
+// model's ode. Constraint rows come stage by stage (shooting, model rows,
+// obstacles), then the terminal rows (pose equality, then the model's).
 rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSettings& settings);
 
 // One RK4 step of dx/dt = f(x, u) over dt.

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,17 @@ class NlpProblem {
   };
   void name_variables(const std::string& name, std::size_t offset, std::size_t size);
   void name_parameters(const std::string& name, std::size_t offset, std::size_t size);
+  // For optimal-control problems: the continuous model dx/dt = f(state, input)
+  // the NLP discretises, emitted as <prefix>_ode so simulators integrate the
+  // very model the controller predicts with. `xdot` uses only `state`, `input`.
+  struct Ode {
+    SymbolVector state;
+    SymbolVector input;
+    std::vector<Expr> xdot;
+  };
+  void set_ode(Ode ode);
+  const std::optional<Ode>& ode() const { return ode_; }
+
   // A named number for the header, e.g. the horizon: #define <PREFIX>_<NAME> value.
   void define_constant(const std::string& name, double value);
   const std::vector<std::pair<std::string, double>>& constants() const { return constants_; }
@@ -67,6 +79,7 @@ class NlpProblem {
   std::vector<double> x_lower_, x_upper_, x_init_, g_lower_, g_upper_, p_default_;
   std::vector<Block> variable_blocks_, parameter_blocks_;
   std::vector<std::pair<std::string, double>> constants_;
+  std::optional<Ode> ode_;
 };
 
 // f(x,p), grad_f(x,p), g(x,p), jac_g(x,p) and hess_l(x,p,sigma,lam_g), named
