@@ -10,3 +10,18 @@ add_library(rumex::nlp ALIAS rumex_nlp)
 add_library(rumex_dubins STATIC dubins/src/dubins.cpp)
 target_include_directories(rumex_dubins PUBLIC dubins/include)
 add_library(rumex::dubins ALIAS rumex_dubins)
+
+# The controller: NMPC on generated OCPs, and the segment-by-segment tour logic.
+add_library(rumex_nmpc STATIC
+  nmpc/src/ocp_layout.cpp
+  nmpc/src/nmpc_controller.cpp
+  nmpc/src/tour_follower.cpp)
+target_include_directories(rumex_nmpc PUBLIC nmpc/include)
+target_link_libraries(rumex_nmpc PUBLIC rumex::nlp rumex::dubins)
+add_library(rumex::nmpc ALIAS rumex_nmpc)
+
+# Closed-loop simulation of a tour.
+add_library(rumex_sim STATIC sim/src/closed_loop.cpp)
+target_include_directories(rumex_sim PUBLIC sim/include)
+target_link_libraries(rumex_sim PUBLIC rumex::nmpc)
+add_library(rumex::sim ALIAS rumex_sim)

@@ -1,0 +1,112 @@
+// The NMPC with an artificial reference (Ghorab & Lorenzen, Sec. "NMPC
+// Algorithm"): at every sample, solve the generated OCP from the measured state
+// toward p(s) on the current Dubins segment and return the first input.
+//
+// Built once: the Ipopt application, its options and every buffer are created
+// in the constructor. Each step warm-starts from the previous solution shifted
+// by one stage (primal and dual). A failed solve never yields garbage: the
+// controller applies the next input of the last good prediction, which
+// satisfies every constraint, and after N failures in a row it applies zero.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "rumex/dubins/dubins.hpp"
+#include "rumex/nlp/ipopt_solver.hpp"
+#include "rumex/nmpc/ocp_layout.hpp"
+
+namespace rumex::nmpc {
+
+struct Circle {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double radius_m = 0.0;
+};
+
+// Parameters of the model's cost and limits. Empty fields keep the module's
+// defaults (the paper's values for models/unicycle).
+struct Tuning {
+  std::vector<double> Q;       // state weights, one per pose component
+  std::vector<double> R;       // input weights, one per input
+  std::optional<double> q_s;   // offset-cost weight
+  std::optional<double> r_min_m;
+  std::vector<double> du_max;  // input change per sample, one per input
+};
+
+struct NmpcSettings {
+  nlp::IpoptOptions ipopt = default_ipopt_options();
+  double time_budget_s = 0.1;  // per solve: the paper's sample time; <= 0: none
+  double robot_radius_m = 0.3;
+  // Barrier parameter a warm-started solve begins with. The previous solution
+  // is nearly complementary; restarting at Ipopt's default 0.1 throws that away.
+  double warm_start_mu_init = 1e-6;
+  // Warm start with the shifted multipliers too (else the shifted primal only).
+  bool warm_start_duals = true;
+
+  // Options measured to suit warm-started NMPC (benchmarks/RESULTS.md).
+  static nlp::IpoptOptions default_ipopt_options();
+};
+
+struct StepResult {
+  std::vector<double> input;                          // [nu] to apply now
+  double s = 0.0;                                     // s of the prediction used
+  std::vector<std::vector<double>> predicted_states;  // x(0..N), x(0) the measurement
+  nlp::SolveStatus status = nlp::SolveStatus::kFailed;
+  std::string ipopt_status;
+  int iterations = 0;
+  double solve_time_s = 0.0;
+  double eval_time_s = 0.0;  // of which in generated code
+  bool fallback = false;     // true: the solve failed, `input` is from an earlier prediction
+};
+
+class NmpcController {
+ public:
+  // `model` must be an optimal-control module of models/ocp and outlive the controller.
+  explicit NmpcController(const rumex_nlp& model, const NmpcSettings& settings = {});
+
+  const OcpLayout& layout() const { return layout_; }
+  const rumex_nlp& model() const { return model_; }
+
+  // The segment to drive along. Its start heading is moved by a multiple of
+  // 2 pi to the branch nearest `robot_heading_rad`, so that the heading
+  // equality never fails by a whole turn. Clears the warm start.
+  void set_segment(const dubins::Path& segment, double robot_heading_rad);
+  const dubins::Path& segment() const { return segment_; }
+
+  // At most layout().obstacle_slots circles; the others are disabled.
+  void set_obstacles(std::span<const Circle> obstacles);
+  void set_robot_radius(double radius_m);
+  void set_tuning(const Tuning& tuning);
+  // The input applied before the next step (u(-1) of the rate limits).
+  void set_last_input(std::span<const double> input);
+
+  StepResult step(std::span<const double> state);
+
+  int failed_solves() const { return failed_solves_; }
+
+ private:
+  void write_block(const BlockRef& block, std::span<const double> values, const char* what);
+  void prepare_start(std::span<const double> state);
+  void shift_into_warm_start();
+
+  const rumex_nlp& model_;
+  OcpLayout layout_;
+  nlp::IpoptSolver solver_;
+  std::vector<double> p_;
+  std::vector<double> last_input_;
+  dubins::Path segment_;
+
+  nlp::PrimalDual warm_;                  // scratch for the shifted start
+  std::optional<nlp::PrimalDual> last_good_;
+  int steps_since_good_ = 0;
+  bool warm_valid_ = false;               // last_good_ belongs to the current segment
+  int failed_solves_ = 0;
+  double warm_start_mu_init_;
+  bool warm_start_duals_;
+  double cold_start_mu_init_;
+};
+
+}  // namespace rumex::nmpc

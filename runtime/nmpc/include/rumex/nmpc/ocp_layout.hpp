@@ -1,0 +1,46 @@
+// Where things live in a generated optimal-control NLP (models/ocp): found by
+// name in the descriptor's tables once, at start-up, so that nothing later does
+// index arithmetic and a module that lacks a block fails at construction.
+#pragma once
+
+#include <string>
+
+#include "rumex_nlp.h"
+
+namespace rumex::nmpc {
+
+// A resolved block of x or p.
+struct BlockRef {
+  int offset = 0;
+  int size = 0;
+  bool present() const { return size > 0; }
+};
+
+struct OcpLayout {
+  int horizon = 0;     // N
+  double dt_s = 0.0;   // sampling time
+  int nx = 0;          // model states (the first three are x, y, heading)
+  int nu = 0;          // model inputs
+  int stage_size = 0;  // variables per stage: nu + nx
+  int stage_rows = 0;  // constraint rows per stage
+  int terminal_rows = 0;
+  int obstacle_slots = 0;
+
+  // In x: u(0), x(1) (later stages follow at stage_size strides) and s.
+  BlockRef u0, x1, s;
+  // In p: common to every model of models/ocp.
+  BlockRef x0, u_prev, segment, obstacles, robot_radius;
+  // In p: tuning blocks; absent ones have size 0.
+  BlockRef Q, R, q_s, r_min, du_max;
+
+  int u(int k) const { return u0.offset + k * stage_size; }        // first element of u(k), k < N
+  int x(int k) const { return x1.offset + (k - 1) * stage_size; }  // first element of x(k), 1 <= k <= N
+};
+
+// Throws std::invalid_argument naming the module and what it lacks.
+OcpLayout resolve_layout(const rumex_nlp& nlp);
+
+// A block of p by name, or size 0 if there is none.
+BlockRef find_parameter_block(const rumex_nlp& nlp, const std::string& name);
+
+}  // namespace rumex::nmpc

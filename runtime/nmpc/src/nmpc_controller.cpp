@@ -1,0 +1,211 @@
+// One NMPC step: parameters in, warm start shifted, Ipopt, fallback on failure.
+#include "rumex/nmpc/nmpc_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace rumex::nmpc {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+void require_finite(std::span<const double> values, const char* what) {
+  for (double v : values)
+    if (!std::isfinite(v)) throw std::invalid_argument(std::string("NMPC: ") + what + " is not finite");
+}
+
+// Moves blocks of `stride` one stage earlier: stage k takes stage k+1, the
+// last stage keeps its values. Elements past `count` strides stay.
+void shift_stages(std::vector<double>& v, int first, int stride, int stages) {
+  for (int k = 0; k + 1 < stages; ++k)
+    std::copy_n(v.begin() + first + (k + 1) * stride, stride, v.begin() + first + k * stride);
+}
+
+}  // namespace
+
+nlp::IpoptOptions NmpcSettings::default_ipopt_options() {
+  nlp::IpoptOptions o;
+  o.max_iter = 200;
+  o.tol = 1e-8;
+  // A warm start sits close to the optimum: do not push it back into the interior.
+  o.numeric_options = {{"warm_start_bound_push", 1e-9},
+                       {"warm_start_bound_frac", 1e-9},
+                       {"warm_start_slack_bound_push", 1e-9},
+                       {"warm_start_slack_bound_frac", 1e-9},
+                       {"warm_start_mult_bound_push", 1e-9}};
+  return o;
+}
+
+NmpcController::NmpcController(const rumex_nlp& model, const NmpcSettings& settings)
+    : model_(model),
+      layout_(resolve_layout(model)),
+      solver_(model, settings.ipopt),
+      p_(model.p_default, model.p_default + model.np),
+      last_input_(static_cast<std::size_t>(layout_.nu), 0.0),
+      warm_start_mu_init_(settings.warm_start_mu_init),
+      warm_start_duals_(settings.warm_start_duals),
+      cold_start_mu_init_(settings.ipopt.numeric_options.count("mu_init") ? settings.ipopt.numeric_options.at("mu_init")
+                                                                           : 0.1) {
+  solver_.set_time_budget(settings.time_budget_s);
+  set_robot_radius(settings.robot_radius_m);
+  warm_.x.resize(model.n);
+  warm_.lambda_g.resize(model.m);
+  warm_.z_lower.resize(model.n);
+  warm_.z_upper.resize(model.n);
+}
+
+void NmpcController::write_block(const BlockRef& block, std::span<const double> values, const char* what) {
+  if (!block.present()) throw std::invalid_argument(std::string("NMPC: model ") + model_.name + " has no " + what);
+  if (static_cast<int>(values.size()) != block.size)
+    throw std::invalid_argument(std::string("NMPC: ") + what + " needs " + std::to_string(block.size) +
+                                " values, got " + std::to_string(values.size()));
+  require_finite(values, what);
+  std::copy(values.begin(), values.end(), p_.begin() + block.offset);
+}
+
+void NmpcController::set_segment(const dubins::Path& segment, double robot_heading_rad) {
+  segment_ = segment;
+  segment_.start.heading_rad +=
+      kTwoPi * std::round((robot_heading_rad - segment.start.heading_rad) / kTwoPi);
+  const double values[9] = {segment_.start.x_m,
+                            segment_.start.y_m,
+                            segment_.start.heading_rad,
+                            segment_.pieces[0].curvature_per_m,
+                            segment_.pieces[0].length_m,
+                            segment_.pieces[1].curvature_per_m,
+                            segment_.pieces[1].length_m,
+                            segment_.pieces[2].curvature_per_m,
+                            segment_.pieces[2].length_m};
+  write_block(layout_.segment, values, "segment");
+  warm_valid_ = false;
+}
+
+void NmpcController::set_obstacles(std::span<const Circle> obstacles) {
+  if (static_cast<int>(obstacles.size()) > layout_.obstacle_slots)
+    throw std::invalid_argument("NMPC: " + std::to_string(obstacles.size()) + " obstacles, but model " + model_.name +
+                                " has " + std::to_string(layout_.obstacle_slots) + " slots");
+  std::vector<double> values;
+  for (int j = 0; j < layout_.obstacle_slots; ++j) {
+    if (j < static_cast<int>(obstacles.size())) {
+      const Circle& c = obstacles[j];
+      if (!(c.radius_m >= 0.0)) throw std::invalid_argument("NMPC: obstacle radius must be >= 0");
+      values.insert(values.end(), {c.x_m, c.y_m, c.radius_m, 1.0});
+    } else {
+      values.insert(values.end(), {1e6, 1e6, 0.0, 0.0});  // disabled slot, far away
+    }
+  }
+  write_block(layout_.obstacles, values, "obstacles");
+}
+
+void NmpcController::set_robot_radius(double radius_m) {
+  if (!(radius_m >= 0.0)) throw std::invalid_argument("NMPC: robot radius must be >= 0");
+  write_block(layout_.robot_radius, std::span(&radius_m, 1), "robot_radius");
+}
+
+void NmpcController::set_tuning(const Tuning& t) {
+  if (!t.Q.empty()) write_block(layout_.Q, t.Q, "Q");
+  if (!t.R.empty()) write_block(layout_.R, t.R, "R");
+  if (t.q_s) write_block(layout_.q_s, std::span(&*t.q_s, 1), "q_s");
+  if (t.r_min_m) write_block(layout_.r_min, std::span(&*t.r_min_m, 1), "r_min");
+  if (!t.du_max.empty()) {
+    for (double d : t.du_max)
+      if (!(d > 0.0)) throw std::invalid_argument("NMPC: du_max must be positive");
+    write_block(layout_.du_max, t.du_max, "du_max");
+  }
+}
+
+void NmpcController::set_last_input(std::span<const double> input) {
+  if (static_cast<int>(input.size()) != layout_.nu) throw std::invalid_argument("NMPC: last input has the wrong size");
+  require_finite(input, "last input");
+  last_input_.assign(input.begin(), input.end());
+}
+
+void NmpcController::shift_into_warm_start() {
+  const nlp::PrimalDual& prev = *last_good_;
+  warm_ = prev;
+  const OcpLayout& l = layout_;
+  for (auto* v : {&warm_.x, &warm_.z_lower, &warm_.z_upper}) shift_stages(*v, l.u0.offset, l.stage_size, l.horizon);
+  shift_stages(warm_.lambda_g, 0, l.stage_rows, l.horizon);
+}
+
+// Primal start without duals: the robot held where it is, inputs as last
+// applied (clamped to the bounds), the reference where the last good solution
+// left it on this segment (at rest there, this start is feasible), else at 0.
+void NmpcController::prepare_start(std::span<const double> state) {
+  const OcpLayout& l = layout_;
+  std::vector<double> x(model_.n, 0.0);
+  for (int k = 0; k < l.horizon; ++k) {
+    for (int i = 0; i < l.nu; ++i)
+      x[l.u(k) + i] = std::clamp(last_input_[i], model_.x_lower[l.u(k) + i], model_.x_upper[l.u(k) + i]);
+    std::copy(state.begin(), state.end(), x.begin() + l.x(k + 1));
+  }
+  x[l.s.offset] = (warm_valid_ && last_good_) ? last_good_->x[l.s.offset] : 0.0;
+  solver_.set_initial_point(x);
+}
+
+StepResult NmpcController::step(std::span<const double> state) {
+  const OcpLayout& l = layout_;
+  if (static_cast<int>(state.size()) != l.nx) throw std::invalid_argument("NMPC: state has the wrong size");
+  require_finite(state, "state");
+  std::copy(state.begin(), state.end(), p_.begin() + l.x0.offset);
+  std::copy(last_input_.begin(), last_input_.end(), p_.begin() + l.u_prev.offset);
+  solver_.set_parameters(p_);
+
+  if (warm_valid_ && steps_since_good_ == 0) {
+    shift_into_warm_start();
+    if (warm_start_duals_) {
+      solver_.set_warm_start(warm_);
+      solver_.set_option("mu_init", warm_start_mu_init_);
+    } else {
+      solver_.set_initial_point(warm_.x);
+      solver_.set_option("mu_init", cold_start_mu_init_);
+    }
+  } else {
+    prepare_start(state);
+    solver_.set_option("mu_init", cold_start_mu_init_);
+  }
+  const nlp::SolveResult r = solver_.solve();
+
+  StepResult out;
+  out.status = r.status;
+  out.ipopt_status = r.ipopt_status;
+  out.iterations = r.iterations;
+  out.solve_time_s = r.wall_time_s;
+  out.eval_time_s = r.eval_time_s;
+  out.input.resize(l.nu);
+
+  const nlp::PrimalDual* source = nullptr;
+  int k_used = 0;
+  if (r.success()) {
+    last_good_ = r.solution;
+    steps_since_good_ = 0;
+    warm_valid_ = true;
+    source = &*last_good_;
+  } else {
+    ++failed_solves_;
+    out.fallback = true;
+    if (last_good_ && warm_valid_) {
+      k_used = ++steps_since_good_;
+      source = &*last_good_;
+    }
+  }
+
+  if (source != nullptr && k_used < l.horizon) {
+    std::copy_n(source->x.begin() + l.u(k_used), l.nu, out.input.begin());
+    out.s = source->x[l.s.offset];
+    out.predicted_states.emplace_back(state.begin(), state.end());
+    for (int k = k_used + 1; k <= l.horizon; ++k)
+      out.predicted_states.emplace_back(source->x.begin() + l.x(k), source->x.begin() + l.x(k) + l.nx);
+  } else {
+    // The last good prediction is used up (its last input was within the rate
+    // limits of zero) or there never was one: stand still.
+    std::fill(out.input.begin(), out.input.end(), 0.0);
+    out.predicted_states.emplace_back(state.begin(), state.end());
+  }
+  last_input_ = out.input;
+  return out;
+}
+
+}  // namespace rumex::nmpc

@@ -1,0 +1,73 @@
+#include "rumex/nmpc/ocp_layout.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rumex::nmpc {
+namespace {
+
+BlockRef find(const rumex_nlp_block* blocks, int count, const std::string& name) {
+  for (int i = 0; i < count; ++i)
+    if (name == blocks[i].name) return {blocks[i].offset, blocks[i].size};
+  return {};
+}
+
+BlockRef require(const rumex_nlp& nlp, const rumex_nlp_block* blocks, int count, const char* vector,
+                 const std::string& name, int expected_size) {
+  const BlockRef b = find(blocks, count, name);
+  if (!b.present())
+    throw std::invalid_argument(std::string("module ") + nlp.name + " has no block " + vector + "." + name +
+                                ": is it an optimal-control model from models/ocp?");
+  if (expected_size > 0 && b.size != expected_size)
+    throw std::invalid_argument(std::string("module ") + nlp.name + ": block " + vector + "." + name + " has " +
+                                std::to_string(b.size) + " elements, expected " + std::to_string(expected_size));
+  return b;
+}
+
+int constant(const rumex_nlp& nlp, const std::string& name) {
+  for (int i = 0; i < nlp.n_constants; ++i)
+    if (name == nlp.constants[i].name) return static_cast<int>(std::lround(nlp.constants[i].value));
+  throw std::invalid_argument(std::string("module ") + nlp.name + " has no constant " + name);
+}
+
+}  // namespace
+
+BlockRef find_parameter_block(const rumex_nlp& nlp, const std::string& name) {
+  return find(nlp.p_blocks, nlp.n_p_blocks, name);
+}
+
+OcpLayout resolve_layout(const rumex_nlp& nlp) {
+  OcpLayout l;
+  l.horizon = constant(nlp, "horizon");
+  l.nx = constant(nlp, "nx");
+  l.nu = constant(nlp, "nu");
+  l.stage_size = constant(nlp, "stage_size");
+  l.stage_rows = constant(nlp, "stage_rows");
+  l.terminal_rows = constant(nlp, "terminal_rows");
+  l.obstacle_slots = constant(nlp, "obstacle_slots");
+  for (int i = 0; i < nlp.n_constants; ++i)
+    if (std::string("dt_s") == nlp.constants[i].name) l.dt_s = nlp.constants[i].value;
+  if (!(l.dt_s > 0.0)) throw std::invalid_argument(std::string("module ") + nlp.name + " has no positive dt_s");
+  if (nlp.ode == nullptr || nlp.ode_nx != l.nx || nlp.ode_nu != l.nu)
+    throw std::invalid_argument(std::string("module ") + nlp.name + " has no ode matching its states and inputs");
+  if (l.horizon * l.stage_rows + l.terminal_rows != nlp.m || l.horizon * l.stage_size + 1 != nlp.n)
+    throw std::invalid_argument(std::string("module ") + nlp.name + ": sizes disagree with its stage layout");
+
+  l.u0 = require(nlp, nlp.x_blocks, nlp.n_x_blocks, "x", "u0", l.nu);
+  l.x1 = require(nlp, nlp.x_blocks, nlp.n_x_blocks, "x", "x1", l.nx);
+  l.s = require(nlp, nlp.x_blocks, nlp.n_x_blocks, "x", "s", 1);
+  l.x0 = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "x0", l.nx);
+  l.u_prev = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "u_prev", l.nu);
+  l.segment = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "segment", 9);
+  l.robot_radius = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "robot_radius", 1);
+  if (l.obstacle_slots > 0)
+    l.obstacles = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "obstacles", 4 * l.obstacle_slots);
+  l.Q = find_parameter_block(nlp, "Q");
+  l.R = find_parameter_block(nlp, "R");
+  l.q_s = find_parameter_block(nlp, "q_s");
+  l.r_min = find_parameter_block(nlp, "r_min");
+  l.du_max = find_parameter_block(nlp, "du_max");
+  return l;
+}
+
+}  // namespace rumex::nmpc

@@ -1,0 +1,155 @@
+// The whole local layer in closed loop: generated unicycle NMPC, tour follower
+// and simulated plant, over a fixed tour with a tight turn and a CCC segment.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "rumex/sim/closed_loop.hpp"
+#include "unicycle_nlp.h"
+
+using namespace rumex;
+constexpr double kPi = std::numbers::pi;
+
+namespace {
+
+// The controller never turns tighter than r_min = 0.5 m (the paper's value).
+// The tour is planned with 10 % margin: with the planner's radius equal to
+// r_min, arcs sit exactly on the controller's curvature limit, and after any
+// shortcut the robot cannot rejoin them; Ipopt then fails on nearly infeasible
+// problems (measured: Maximum_Iterations_Exceeded, then
+// Infeasible_Problem_Detected, inside the RLR loop of this tour).
+constexpr double kRadius = 0.55;
+
+// Ten weeds visited in order from the robot's start at the origin.
+std::vector<dubins::Path> fixed_tour() {
+  const std::vector<dubins::Pose> poses = {
+      {0.0, 0.0, 0.0},          // robot start
+      {2.0, 0.0, 0.0},          // straight ahead
+      {3.0, 1.0, kPi / 2},      // a quarter turn of radius 1
+      {2.0, 2.0, kPi},          // a tight half turn
+      {2.3, 2.0, 0.0},          // 0.3 m away, heading reversed: a CCC word
+      {4.0, 3.0, 0.5},
+      {5.0, 1.5, -kPi / 2},
+      {6.5, 1.0, 0.0},
+      {7.0, 3.0, kPi / 2},
+      {5.5, 4.0, kPi},
+      {3.0, 4.5, kPi},
+  };
+  std::vector<dubins::Path> tour;
+  for (std::size_t i = 1; i < poses.size(); ++i) tour.push_back(dubins::shortest_path(poses[i - 1], poses[i], kRadius));
+  return tour;
+}
+
+bool is_ccc(dubins::Word w) { return w == dubins::Word::kLRL || w == dubins::Word::kRLR; }
+
+// Box, rate and turning-radius limits of the applied inputs, as the model states them.
+void check_applied_inputs(const sim::SimulationResult& r) {
+  const double v_max = 0.5, w_max = 1.9, r_min = 0.5, dv = 0.05, dw = 0.19, tol = 1e-6;
+  std::vector<double> before{0.0, 0.0};
+  for (const auto& row : r.log) {
+    INFO("t = " << row.t_s << " s, v = " << row.input[0] << ", omega = " << row.input[1]);
+    CHECK(row.input[0] <= v_max + tol);
+    CHECK(row.input[0] >= -tol);
+    CHECK(std::fabs(row.input[1]) <= w_max + tol);
+    CHECK(row.input[0] >= r_min * std::fabs(row.input[1]) - tol);
+    CHECK(std::fabs(row.input[0] - before[0]) <= dv + tol);
+    CHECK(std::fabs(row.input[1] - before[1]) <= dw + tol);
+    before = row.input;
+  }
+}
+
+// Solves are checked for convergence, not for wall time: timing belongs to
+// nmpc_bench, and a budget would make the test depend on the machine's speed.
+nmpc::NmpcSettings untimed() {
+  nmpc::NmpcSettings s;
+  s.time_budget_s = 0.0;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the fixed tour has what the closed-loop test needs", "[sim][tour]") {
+  const auto tour = fixed_tour();
+  REQUIRE(tour.size() == 10);
+  bool has_ccc = false, has_tight_turn = false;
+  for (const auto& seg : tour) {
+    has_ccc = has_ccc || is_ccc(seg.word);
+    for (const auto& piece : seg.pieces)
+      has_tight_turn = has_tight_turn || (piece.curvature_per_m != 0.0 && piece.length_m >= kPi * kRadius * 0.9);
+  }
+  CHECK(has_ccc);
+  CHECK(has_tight_turn);
+}
+
+TEST_CASE("closed loop over ten weeds: every weed within 5 cm, every constraint, every solve", "[sim][closed-loop]") {
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  const auto result = sim::simulate(controller, fixed_tour(), {0.0, 0.0, 0.0});
+  REQUIRE(result.finished);
+  REQUIRE(result.visits.size() == 10);
+  for (const auto& v : result.visits) {
+    INFO("weed " << v.segment);
+    CHECK(v.final_error_m <= 0.05);
+  }
+  CHECK(result.solver_failures == 0);
+  for (const auto& row : result.log) CHECK_FALSE(row.fallback);
+  check_applied_inputs(result);
+}
+
+TEST_CASE("an obstacle beside the path, in the way of the robot's shortcut, keeps its clearance",
+          "[sim][closed-loop][obstacle]") {
+  // Left of segment 5, 1 cm outside the clearance disc of the planned path,
+  // where the unconstrained robot cuts the corner (measured: 6.7 cm inside).
+  const nmpc::Circle obstacle{4.4923, 2.5916, 0.05};
+  const double robot_radius = 0.25, clearance = obstacle.radius_m + robot_radius;
+  const auto tour = fixed_tour();
+  double path_distance = 1e9;
+  for (const auto& pose : dubins::sample(tour[5], 0.005))
+    path_distance = std::min(path_distance, std::hypot(pose.x_m - obstacle.x_m, pose.y_m - obstacle.y_m));
+  REQUIRE(path_distance > clearance);  // the planned path itself is clear
+
+  auto closest_approach = [&](const sim::SimulationResult& r) {
+    double closest = 1e9;
+    for (const auto& row : r.log) closest = std::min(closest, std::hypot(row.state[0] - obstacle.x_m, row.state[1] - obstacle.y_m));
+    return closest;
+  };
+  nmpc::NmpcSettings settings = untimed();
+  settings.robot_radius_m = robot_radius;
+  {
+    nmpc::NmpcController blind(unicycle_nlp, settings);
+    REQUIRE(closest_approach(sim::simulate(blind, tour, {0.0, 0.0, 0.0})) < clearance);  // it would hit
+  }
+  nmpc::NmpcController controller(unicycle_nlp, settings);
+  controller.set_obstacles(std::vector{obstacle});
+  const auto result = sim::simulate(controller, tour, {0.0, 0.0, 0.0});
+  REQUIRE(result.finished);
+  REQUIRE(result.visits.size() == 10);
+  for (const auto& v : result.visits) CHECK(v.final_error_m <= 0.05);
+  CHECK(closest_approach(result) >= clearance - 1e-6);
+  CHECK(result.solver_failures == 0);
+  check_applied_inputs(result);
+}
+
+TEST_CASE("on a straight segment the robot converges to the end and stops", "[sim][closed-loop]") {
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  const std::vector tour{dubins::shortest_path({0, 0, 0}, {3.0, 0.0, 0.0}, kRadius)};
+  sim::SimulationSettings settings;
+  settings.follower.dwell_s = 3.0;
+  const auto result = sim::simulate(controller, tour, {0.0, 0.0, 0.0}, settings);
+  REQUIRE(result.finished);
+  REQUIRE(result.visits.size() == 1);
+  CHECK(result.visits[0].final_error_m <= 0.01);
+  const auto& last = result.log.back();
+  CHECK(std::fabs(last.state[0] - 3.0) <= 0.01);
+  CHECK(std::fabs(last.state[1]) <= 1e-6);
+  // During the dwell the robot stands (below the stop speed) and keeps closing
+  // in on the weed without overshoot: x rises monotonically toward 3.
+  double previous_x = 0.0;
+  for (const auto& row : result.log) {
+    if (row.phase != nmpc::Phase::kDwelling) continue;
+    CHECK(row.input[0] < settings.follower.stop_speed_mps);
+    CHECK(row.state[0] >= previous_x);
+    CHECK(row.state[0] <= 3.0 + 1e-9);
+    previous_x = row.state[0];
+  }
+}
