@@ -30,6 +30,11 @@ set(RUMEX_GENERATED_C_FLAGS -std=c99 -Wall -Wextra -pedantic -Werror -O2)
 
 # A library from one checked-in generated module, generated/<stem>.c.
 function(rumex_add_generated_module target stem)
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/generated/${stem}.c)
+    # A model just added to models/: generate it first, then configure again.
+    message(WARNING "generated/${stem}.c does not exist yet: build the regenerate target, then re-run cmake")
+    return()
+  endif()
   add_library(${target} STATIC ${PROJECT_SOURCE_DIR}/generated/${stem}.c)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/generated)
   target_compile_options(${target} PRIVATE ${RUMEX_GENERATED_C_FLAGS})
@@ -41,6 +46,7 @@ add_subdirectory(models)
 rumex_add_generated_module(rumex_generated_hs071 hs071_nlp)
 rumex_add_generated_module(rumex_generated_dubins_segment dubins_segment)
 rumex_add_generated_module(rumex_generated_unicycle unicycle_nlp)
+rumex_add_generated_module(rumex_generated_unicycle_accel unicycle_accel_nlp)
 add_subdirectory(runtime)
 
 # Rewrites generated/ from models/. Commit the result; a test checks it is current.

@@ -2,3 +2,6 @@
 add_executable(generator_bench generator_bench.cpp)
 target_link_libraries(generator_bench PRIVATE rumex::generator)
 target_include_directories(generator_bench PRIVATE ${PROJECT_SOURCE_DIR}/generated)
+
+add_executable(nmpc_bench nmpc_bench.cpp)
+target_link_libraries(nmpc_bench PRIVATE rumex::sim rumex_generated_unicycle fmt::fmt)

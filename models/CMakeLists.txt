@@ -5,7 +5,8 @@ add_library(rumex_models STATIC
   ocp/dubins_reference.cpp
   ocp/multiple_shooting.cpp
   dubins_segment/dubins_segment.cpp
-  unicycle/unicycle.cpp)
+  unicycle/unicycle.cpp
+  unicycle_accel/unicycle_accel.cpp)
 target_include_directories(rumex_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rumex_models PUBLIC rumex::generator)
 

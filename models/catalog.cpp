@@ -4,6 +4,7 @@
 #include "dubins_segment/dubins_segment.hpp"
 #include "hs071/hs071.hpp"
 #include "unicycle/unicycle.hpp"
+#include "unicycle_accel/unicycle_accel.hpp"
 #include "rumex/gen/nlp.hpp"
 
 namespace rumex::models {
@@ -19,6 +20,8 @@ rumex::gen::ModelCatalog catalog() {
       {"dubins_segment", "the artificial reference p(s) on one Dubins segment, alone", [] { return dubins_segment_module(); }},
       {"unicycle", "the paper's NMPC: unicycle, RK4, N = 20, dt = 0.1 s, artificial reference",
        [=] { return nlp_files(unicycle_nmpc()); }},
+      {"unicycle_accel", "the same NMPC with v, omega as states and accelerations as inputs",
+       [=] { return nlp_files(unicycle_accel_nmpc()); }},
   };
 }
 

@@ -43,4 +43,4 @@ rumex_add_test_executable(runtime_nmpc_tests
 
 rumex_add_test_executable(runtime_sim_tests
   SOURCES runtime/sim/closed_loop_test.cpp
-  LIBRARIES rumex::sim rumex_generated_unicycle)
+  LIBRARIES rumex::sim rumex_generated_unicycle rumex_generated_unicycle_accel)

@@ -92,16 +92,17 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   std::size_t stage_rows = 0;  // rows of one stage: shooting, model rows, obstacles
   for (std::size_t k = 0; k < N; ++k) {
     const std::size_t rows_before = nlp.constraints().size();
-    const Vec xk = x(k), uk = u(k);
+    const Vec xk = x(k), uk = u(k), x_next = x(k + 1);
     cost += model.stage_cost(xk, uk, reference, p);
     // Shooting: x(k+1) = F(x(k), u(k)) with rk4_substeps RK4 steps.
     Vec next = xk;
     for (int sub = 0; sub < settings.rk4_substeps; ++sub)
       next = rk4_step(model.dynamics, next, uk, settings.dt_s / settings.rk4_substeps);
-    const Vec x_next = x(k + 1);
     for (std::size_t i = 0; i < nx; ++i) nlp.add_constraint(x_next[i] - next[i], 0.0, 0.0);
     for (const Row& r : model.stage_constraints(xk, uk, k == 0 ? p("u_prev") : u(k - 1), p))
       nlp.add_constraint(r.value, r.lower, r.upper);
+    if (model.state_constraints)
+      for (const Row& r : model.state_constraints(x_next, p)) nlp.add_constraint(r.value, r.lower, r.upper);
     // Obstacles, on the predicted positions x(1..N), as clearance in metres:
     // |pos - c| - (r + r_robot) >= 0. The squared form has the same feasible
     // set, but its values and gradients grow with the distance, which hurts

@@ -61,6 +61,9 @@ struct ShootingModel {
   // Rows on u(k) and u(k-1) (u(-1) is the parameter u_prev) for k = 0..N-1.
   std::function<std::vector<Row>(const Vec& x, const Vec& u, const Vec& u_before, const ParameterView& p)>
       stage_constraints;
+  // Rows on each predicted state x(1..N), e.g. limits on velocity states.
+  // Optional: leave empty when the model has none.
+  std::function<std::vector<Row>(const Vec& x, const ParameterView& p)> state_constraints;
   // Rows on x(N) and u(N-1), e.g. what lets the robot stop at p(s).
   std::function<std::vector<Row>(const Vec& x_end, const Vec& u_last, const ParameterView& p)> terminal_constraints;
 };
@@ -69,7 +72,7 @@ struct ShootingModel {
 // model's parameters named in p; u0, x1, s named in x; the constants horizon,
 // dt_s, nx, nu, stage_size, obstacle_slots, stage_rows, terminal_rows; and the
 // model's ode. Constraint rows come stage by stage (shooting, model rows,
-// obstacles), then the terminal rows (pose equality, then the model's).
+// state rows on x(k+1), obstacles), then the terminal rows (pose equality, then the model's).
 rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSettings& settings);
 
 // One RK4 step of dx/dt = f(x, u) over dt.

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "../../support/fixed_tour.hpp"
 #include "rumex/sim/closed_loop.hpp"
+#include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
 
 using namespace rumex;
@@ -13,33 +15,8 @@ constexpr double kPi = std::numbers::pi;
 
 namespace {
 
-// The controller never turns tighter than r_min = 0.5 m (the paper's value).
-// The tour is planned with 10 % margin: with the planner's radius equal to
-// r_min, arcs sit exactly on the controller's curvature limit, and after any
-// shortcut the robot cannot rejoin them; Ipopt then fails on nearly infeasible
-// problems (measured: Maximum_Iterations_Exceeded, then
-// Infeasible_Problem_Detected, inside the RLR loop of this tour).
-constexpr double kRadius = 0.55;
-
-// Ten weeds visited in order from the robot's start at the origin.
-std::vector<dubins::Path> fixed_tour() {
-  const std::vector<dubins::Pose> poses = {
-      {0.0, 0.0, 0.0},          // robot start
-      {2.0, 0.0, 0.0},          // straight ahead
-      {3.0, 1.0, kPi / 2},      // a quarter turn of radius 1
-      {2.0, 2.0, kPi},          // a tight half turn
-      {2.3, 2.0, 0.0},          // 0.3 m away, heading reversed: a CCC word
-      {4.0, 3.0, 0.5},
-      {5.0, 1.5, -kPi / 2},
-      {6.5, 1.0, 0.0},
-      {7.0, 3.0, kPi / 2},
-      {5.5, 4.0, kPi},
-      {3.0, 4.5, kPi},
-  };
-  std::vector<dubins::Path> tour;
-  for (std::size_t i = 1; i < poses.size(); ++i) tour.push_back(dubins::shortest_path(poses[i - 1], poses[i], kRadius));
-  return tour;
-}
+using rumex::test::fixed_tour;
+constexpr double kRadius = rumex::test::kTourRadius;
 
 bool is_ccc(dubins::Word w) { return w == dubins::Word::kLRL || w == dubins::Word::kRLR; }
 
@@ -151,5 +128,26 @@ TEST_CASE("on a straight segment the robot converges to the end and stops", "[si
     CHECK(row.state[0] >= previous_x);
     CHECK(row.state[0] <= 3.0 + 1e-9);
     previous_x = row.state[0];
+  }
+}
+
+TEST_CASE("the acceleration model drives the same tour with the same controller and simulator",
+          "[sim][closed-loop][model]") {
+  // models/unicycle_accel: v and omega are states, accelerations the inputs.
+  nmpc::NmpcController controller(unicycle_accel_nlp, untimed());
+  REQUIRE(controller.layout().nx == 5);
+  const auto result = sim::simulate(controller, fixed_tour(), {0.0, 0.0, 0.0, 0.0, 0.0});
+  REQUIRE(result.finished);
+  REQUIRE(result.visits.size() == 10);
+  for (const auto& v : result.visits) CHECK(v.final_error_m <= 0.05);
+  CHECK(result.solver_failures == 0);
+  const double tol = 1e-6;
+  for (const auto& row : result.log) {
+    INFO("t = " << row.t_s << " s");
+    CHECK(std::fabs(row.input[0]) <= 0.5 + tol);  // the paper's rate limits, as bounds
+    CHECK(std::fabs(row.input[1]) <= 1.9 + tol);
+    const double v = row.state[3], w = row.state[4];
+    CHECK(v <= 0.5 + tol);
+    CHECK(v >= 0.5 * std::fabs(w) - tol);  // turning radius, on the velocity states
   }
 }

@@ -42,7 +42,7 @@ struct NmpcSettings {
   double robot_radius_m = 0.3;
   // Barrier parameter a warm-started solve begins with. The previous solution
   // is nearly complementary; restarting at Ipopt's default 0.1 throws that away.
-  double warm_start_mu_init = 1e-6;
+  double warm_start_mu_init = 1e-7;
   // Warm start with the shifted multipliers too (else the shifted primal only).
   bool warm_start_duals = true;
 
