@@ -145,6 +145,29 @@ void NmpcController::prepare_start(std::span<const double> state) {
   solver_.set_initial_point(x);
 }
 
+void NmpcController::replay_last_prediction(std::span<const double> state, StepResult& out) const {
+  const OcpLayout& l = layout_;
+  out.input.assign(static_cast<std::size_t>(l.nu), 0.0);
+  out.predicted_states.assign(1, std::vector<double>(state.begin(), state.end()));
+  const int k = steps_since_good_;
+  // After a segment change the old prediction leads elsewhere: stand still.
+  if (!last_good_ || !warm_valid_ || k >= l.horizon) return;
+  std::copy_n(last_good_->x.begin() + l.u(k), l.nu, out.input.begin());
+  out.s = last_good_->x[l.s.offset];
+  for (int j = k + 1; j <= l.horizon; ++j)
+    out.predicted_states.emplace_back(last_good_->x.begin() + l.x(j), last_good_->x.begin() + l.x(j) + l.nx);
+}
+
+StepResult NmpcController::hold(std::span<const double> state) {
+  StepResult out;
+  out.status = nlp::SolveStatus::kSolved;
+  out.ipopt_status = "hold";
+  ++steps_since_good_;
+  replay_last_prediction(state, out);
+  last_input_ = out.input;
+  return out;
+}
+
 StepResult NmpcController::step(std::span<const double> state) {
   const OcpLayout& l = layout_;
   if (static_cast<int>(state.size()) != l.nx) throw std::invalid_argument("NMPC: state has the wrong size");
@@ -176,34 +199,16 @@ StepResult NmpcController::step(std::span<const double> state) {
   out.eval_time_s = r.eval_time_s;
   out.input.resize(l.nu);
 
-  const nlp::PrimalDual* source = nullptr;
-  int k_used = 0;
   if (r.success()) {
     last_good_ = r.solution;
     steps_since_good_ = 0;
     warm_valid_ = true;
-    source = &*last_good_;
   } else {
     ++failed_solves_;
     out.fallback = true;
-    if (last_good_ && warm_valid_) {
-      k_used = ++steps_since_good_;
-      source = &*last_good_;
-    }
+    ++steps_since_good_;
   }
-
-  if (source != nullptr && k_used < l.horizon) {
-    std::copy_n(source->x.begin() + l.u(k_used), l.nu, out.input.begin());
-    out.s = source->x[l.s.offset];
-    out.predicted_states.emplace_back(state.begin(), state.end());
-    for (int k = k_used + 1; k <= l.horizon; ++k)
-      out.predicted_states.emplace_back(source->x.begin() + l.x(k), source->x.begin() + l.x(k) + l.nx);
-  } else {
-    // The last good prediction is used up (its last input was within the rate
-    // limits of zero) or there never was one: stand still.
-    std::fill(out.input.begin(), out.input.end(), 0.0);
-    out.predicted_states.emplace_back(state.begin(), state.end());
-  }
+  replay_last_prediction(state, out);
   last_input_ = out.input;
   return out;
 }

@@ -51,7 +51,7 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     phase_ = Phase::kDriving;
   }
 
-  out.step = controller_.step(state);
+  out.step = phase_ == Phase::kDwelling ? controller_.hold(state) : controller_.step(state);
   out.segment = segment_;
   if (phase_ == Phase::kDriving && error <= settings_.position_tolerance_m && out.step.s >= 1.0 - settings_.s_epsilon) {
     phase_ = Phase::kStopping;

@@ -151,3 +151,28 @@ TEST_CASE("the acceleration model drives the same tour with the same controller 
     CHECK(v >= 0.5 * std::fabs(w) - tol);  // turning radius, on the velocity states
   }
 }
+
+TEST_CASE("with seeded noise the robot still stops on every weed, and the same seed repeats the run",
+          "[sim][closed-loop][noise]") {
+  auto tour = fixed_tour();
+  tour.resize(3);  // straight, quarter turn, tight half turn
+  sim::SimulationSettings settings;
+  settings.plant.process_noise_std = 0.001;      // 1 mm / 1 mrad per sample
+  settings.plant.measurement_noise_std = 0.002;  // 2 mm / 2 mrad
+  settings.plant.seed = 42;
+  auto run = [&] {
+    nmpc::NmpcController controller(unicycle_nlp, untimed());
+    return sim::simulate(controller, tour, {0.0, 0.0, 0.0}, settings);
+  };
+  const auto first = run();
+  REQUIRE(first.finished);
+  REQUIRE(first.visits.size() == 3);
+  for (const auto& v : first.visits) CHECK(v.final_error_m <= 0.05);
+  // Not asserted here: under noise, solves fail as the robot closes in on a
+  // weed (measured: 138 of ~300, all within the last few centimetres), because
+  // the exact terminal pose cannot absorb millimetre jitter; the fallback
+  // keeps the robot on its last good prediction. Open in issue 3.
+  const auto second = run();
+  REQUIRE(second.log.size() == first.log.size());
+  CHECK(second.log.back().state == first.log.back().state);
+}

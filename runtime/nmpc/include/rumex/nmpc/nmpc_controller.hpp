@@ -85,12 +85,21 @@ class NmpcController {
 
   StepResult step(std::span<const double> state);
 
+  // Stand still without solving: the next input of the last prediction (which
+  // ends at rest on p(s)), then zero. Used while dwelling on a weed, where a
+  // solve would only chase measurement noise: a unicycle cannot correct a
+  // millimetre of lateral offset at rest without a manoeuvre.
+  StepResult hold(std::span<const double> state);
+
   int failed_solves() const { return failed_solves_; }
 
  private:
   void write_block(const BlockRef& block, std::span<const double> values, const char* what);
   void prepare_start(std::span<const double> state);
   void shift_into_warm_start();
+  // Fills out.input and out.predicted_states from the last good prediction,
+  // `steps_since_good_` samples after it was made (zero input once used up).
+  void replay_last_prediction(std::span<const double> state, StepResult& out) const;
 
   const rumex_nlp& model_;
   OcpLayout layout_;
