@@ -25,3 +25,14 @@ add_library(rumex_sim STATIC sim/src/closed_loop.cpp)
 target_include_directories(rumex_sim PUBLIC sim/include)
 target_link_libraries(rumex_sim PUBLIC rumex::nmpc)
 add_library(rumex::sim ALIAS rumex_sim)
+
+# The global planner: Dubins TSP (coupled, decoupled), Euclidean tour, bound.
+find_package(Threads REQUIRED)
+add_library(rumex_dtsp STATIC
+  dtsp/src/field_checks.cpp
+  dtsp/src/euclidean.cpp
+  dtsp/src/dubins_costs.cpp
+  dtsp/src/coupled.cpp)
+target_include_directories(rumex_dtsp PUBLIC dtsp/include)
+target_link_libraries(rumex_dtsp PUBLIC rumex::dubins PRIVATE Threads::Threads)
+add_library(rumex::dtsp ALIAS rumex_dtsp)

@@ -44,3 +44,7 @@ rumex_add_test_executable(runtime_nmpc_tests
 rumex_add_test_executable(runtime_sim_tests
   SOURCES runtime/sim/closed_loop_test.cpp
   LIBRARIES rumex::sim rumex_generated_unicycle rumex_generated_unicycle_accel)
+
+rumex_add_test_executable(runtime_dtsp_tests
+  SOURCES runtime/dtsp/planner_test.cpp
+  LIBRARIES rumex::dtsp)

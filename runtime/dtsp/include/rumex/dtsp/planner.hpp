@@ -1,0 +1,57 @@
+// The global planner (Ghorab & Lorenzen, Sec. "DTSP Algorithm"): the order in
+// which to visit the weeds and the heading at each, so that the closed tour of
+// Dubins paths is short. Three methods side by side:
+//   coupled    K candidate headings per weed (Le Ny), order and headings chosen
+//              together by local search on the generalized TSP;
+//   decoupled  Euclidean TSP order, then headings by the Alternating Algorithm
+//              (Savla, Frazzoli & Bullo 2005);
+//   euclidean  the straight-line tour, a lower reference with no headings.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace rumex::dtsp {
+
+struct Weed {
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
+struct PlanOptions {
+  double turning_radius_m = 0.5;
+  int headings = 10;        // K, candidate headings k 2 pi / K per weed
+  std::uint64_t seed = 1;   // the perturbations of the coupled search
+  int rounds = 200;         // perturbation rounds of the coupled search
+  double time_limit_s = 5;  // stops the rounds early (then results depend on speed)
+};
+
+// A closed tour: visit weeds[order[0]], weeds[order[1]], ... and back, with
+// heading headings_rad[i] at the i-th visited weed.
+struct Plan {
+  std::vector<int> order;
+  std::vector<double> headings_rad;
+  double length_m = 0.0;  // closed Dubins tour through exactly these poses
+};
+
+// Closed Dubins tour length through the given poses.
+double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
+                          const std::vector<double>& headings_rad, double turning_radius_m);
+
+// Throws std::invalid_argument for fewer than 2 weeds, non-finite
+// coordinates, duplicate weeds, a non-positive radius or K < 1.
+Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options);
+Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options);
+
+struct EuclideanTour {
+  std::vector<int> order;
+  double length_m = 0.0;
+};
+// 2-opt and Or-opt from a nearest-neighbour start.
+EuclideanTour euclidean_tour(const std::vector<Weed>& weeds);
+
+// Held-Karp 1-tree bound of the Euclidean instance by subgradient ascent: no
+// closed tour through the weeds, Dubins or not, is shorter.
+double held_karp_bound(const std::vector<Weed>& weeds, int iterations = 300);
+
+}  // namespace rumex::dtsp

@@ -1,0 +1,225 @@
+// The coupled planner: generalized-TSP local search over order and headings.
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "dubins_costs.hpp"
+#include "field_checks.hpp"
+#include "rumex/dubins/dubins.hpp"
+#include "rumex/dtsp/planner.hpp"
+
+namespace rumex::dtsp {
+namespace {
+
+using detail::DubinsCosts;
+
+struct Tour {
+  std::vector<int> order;     // weeds in visiting order
+  std::vector<int> heading;   // heading index at each position
+};
+
+double length(const DubinsCosts& c, const Tour& t) {
+  double total = 0.0;
+  const std::size_t n = t.order.size();
+  for (std::size_t i = 0; i < n; ++i)
+    total += c(t.order[i], t.heading[i], t.order[(i + 1) % n], t.heading[(i + 1) % n]);
+  return total;
+}
+
+// Optimal headings for a fixed order: dynamic programming around the cycle,
+// once per heading of the first weed. O(n K^3).
+void best_headings(const DubinsCosts& c, Tour& t) {
+  const int n = static_cast<int>(t.order.size()), k = c.headings();
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> cost(k), next(k);
+  std::vector<std::vector<int>> from(n, std::vector<int>(k));
+  std::vector<int> best_heading(n);
+  for (int h0 = 0; h0 < k; ++h0) {
+    std::fill(cost.begin(), cost.end(), std::numeric_limits<double>::infinity());
+    cost[h0] = 0.0;
+    for (int i = 1; i < n; ++i) {
+      for (int b = 0; b < k; ++b) {
+        next[b] = std::numeric_limits<double>::infinity();
+        for (int a = 0; a < k; ++a) {
+          const double v = cost[a] + c(t.order[i - 1], a, t.order[i], b);
+          if (v < next[b]) next[b] = v, from[i][b] = a;
+        }
+      }
+      std::swap(cost, next);
+    }
+    for (int b = 0; b < k; ++b) {
+      const double v = cost[b] + c(t.order[n - 1], b, t.order[0], h0);
+      if (v < best - 1e-12) {
+        best = v;
+        best_heading[n - 1] = b;
+        for (int i = n - 1; i > 0; --i) best_heading[i - 1] = from[i][best_heading[i]];
+        best_heading[0] = h0;
+      }
+    }
+  }
+  t.heading = best_heading;
+}
+
+// Moves one weed to its best place and heading, if that shortens the tour.
+bool relocate(const DubinsCosts& c, Tour& t) {
+  const int n = static_cast<int>(t.order.size()), k = c.headings();
+  if (n < 4) return false;
+  for (int i = 0; i < n; ++i) {
+    const int p = (i + n - 1) % n, q = (i + 1) % n;
+    const double gain = c(t.order[p], t.heading[p], t.order[i], t.heading[i]) +
+                        c(t.order[i], t.heading[i], t.order[q], t.heading[q]) -
+                        c(t.order[p], t.heading[p], t.order[q], t.heading[q]);
+    for (int j = 0; j < n; ++j) {
+      const int jn = (j + 1) % n;
+      if (j == i || jn == i || j == p) continue;  // j == p: the same place
+      const double base = c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
+      for (int h = 0; h < k; ++h) {
+        const double added = c(t.order[j], t.heading[j], t.order[i], h) + c(t.order[i], h, t.order[jn], t.heading[jn]) - base;
+        if (added < gain - 1e-9) {
+          const int weed = t.order[i];
+          t.order.erase(t.order.begin() + i);
+          t.heading.erase(t.heading.begin() + i);
+          const int at = (j < i ? j : j - 1) + 1;
+          t.order.insert(t.order.begin() + at, weed);
+          t.heading.insert(t.heading.begin() + at, h);
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+// 2-opt with headings: reversing a stretch and turning its headings by pi
+// keeps every inner edge's length (D(a, b) = D(b + pi, a + pi)), so only the
+// two boundary edges change. Needs K even, so that pi is a candidate turn.
+bool reverse_stretch(const DubinsCosts& c, Tour& t) {
+  const int n = static_cast<int>(t.order.size()), k = c.headings();
+  if (k % 2 != 0 || n < 4) return false;
+  auto flip = [&](int h) { return (h + k / 2) % k; };
+  for (int i = 0; i < n - 1; ++i)
+    for (int j = i + 2; j < n; ++j) {
+      const int jn = (j + 1) % n;
+      if (jn == i) continue;
+      const double before = c(t.order[i], t.heading[i], t.order[i + 1], t.heading[i + 1]) +
+                            c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
+      const double after = c(t.order[i], t.heading[i], t.order[j], flip(t.heading[j])) +
+                           c(t.order[i + 1], flip(t.heading[i + 1]), t.order[jn], t.heading[jn]);
+      if (after < before - 1e-9) {
+        std::reverse(t.order.begin() + i + 1, t.order.begin() + j + 1);
+        std::reverse(t.heading.begin() + i + 1, t.heading.begin() + j + 1);
+        for (int m = i + 1; m <= j; ++m) t.heading[m] = flip(t.heading[m]);
+        return true;
+      }
+    }
+  return false;
+}
+
+void local_search(const DubinsCosts& c, Tour& t) {
+  for (;;) {
+    while (relocate(c, t) || reverse_stretch(c, t)) {
+    }
+    const double before = length(c, t);
+    best_headings(c, t);
+    if (length(c, t) >= before - 1e-9) return;
+  }
+}
+
+// Double bridge: cut the tour in four and reconnect A C B D.
+void double_bridge(Tour& t, std::mt19937_64& rng) {
+  const int n = static_cast<int>(t.order.size());
+  if (n < 8) {
+    std::uniform_int_distribution<int> pick(0, n - 1);
+    std::swap(t.order[pick(rng)], t.order[pick(rng)]);
+    return;
+  }
+  std::uniform_int_distribution<int> pick(1, n - 1);
+  std::array<int, 3> cut{pick(rng), pick(rng), pick(rng)};
+  std::sort(cut.begin(), cut.end());
+  if (cut[0] == cut[1] || cut[1] == cut[2]) return;
+  Tour next;
+  for (auto [from, to] : {std::pair{0, cut[0]}, {cut[1], cut[2]}, {cut[0], cut[1]}, {cut[2], n}}) {
+    next.order.insert(next.order.end(), t.order.begin() + from, t.order.begin() + to);
+    next.heading.insert(next.heading.end(), t.heading.begin() + from, t.heading.begin() + to);
+  }
+  t = next;
+}
+
+Plan to_plan(const std::vector<Weed>& weeds, const DubinsCosts& c, Tour t, double rho) {
+  // Start at weed 0, as every plan does.
+  const auto at = std::find(t.order.begin(), t.order.end(), 0) - t.order.begin();
+  std::rotate(t.order.begin(), t.order.begin() + at, t.order.end());
+  std::rotate(t.heading.begin(), t.heading.begin() + at, t.heading.end());
+  Plan plan;
+  plan.order = t.order;
+  for (int h : t.heading) plan.headings_rad.push_back(c.heading_rad(h));
+  plan.length_m = dubins_tour_length(weeds, plan.order, plan.headings_rad, rho);
+  return plan;
+}
+
+}  // namespace
+
+double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
+                          const std::vector<double>& headings_rad, double rho) {
+  double total = 0.0;
+  const std::size_t n = order.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Weed& a = weeds.at(order[i]);
+    const Weed& b = weeds.at(order[(i + 1) % n]);
+    total += dubins::shortest_path({a.x_m, a.y_m, headings_rad[i]}, {b.x_m, b.y_m, headings_rad[(i + 1) % n]}, rho)
+                 .length_m();
+  }
+  return total;
+}
+
+Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
+  detail::check_field(weeds);
+  detail::check_options(options);
+  const auto start = std::chrono::steady_clock::now();
+  const DubinsCosts costs(weeds, options.headings, options.turning_radius_m);
+
+  Tour best{euclidean_tour(weeds).order, std::vector<int>(weeds.size(), 0)};
+  best_headings(costs, best);
+  local_search(costs, best);
+  double best_length = length(costs, best);
+
+  std::mt19937_64 rng(options.seed);
+  for (int round = 0; round < options.rounds; ++round) {
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.time_limit_s) break;
+    Tour candidate = best;
+    double_bridge(candidate, rng);
+    best_headings(costs, candidate);
+    local_search(costs, candidate);
+    const double l = length(costs, candidate);
+    if (l < best_length - 1e-9) {
+      best = std::move(candidate);
+      best_length = l;
+    }
+  }
+  return to_plan(weeds, costs, best, options.turning_radius_m);
+}
+
+Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
+  detail::check_field(weeds);
+  detail::check_options(options);
+  const std::vector<int> order = euclidean_tour(weeds).order;
+  const std::size_t n = order.size();
+  // Alternating Algorithm: odd-numbered edges (1st, 3rd, ...) are driven
+  // straight, so both of their ends take that edge's direction; the even
+  // edges are whatever Dubins path joins the resulting poses.
+  std::vector<double> headings(n);
+  for (std::size_t i = 0; i < n; i += 2) {
+    const Weed& a = weeds[order[i]];
+    const Weed& b = weeds[order[(i + 1) % n]];
+    const double direction = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
+    headings[i] = direction;
+    if (i + 1 < n) headings[i + 1] = direction;
+  }
+  Plan plan{order, headings, 0.0};
+  plan.length_m = dubins_tour_length(weeds, order, headings, options.turning_radius_m);
+  return plan;
+}
+
+}  // namespace rumex::dtsp

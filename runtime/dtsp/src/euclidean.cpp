@@ -1,0 +1,173 @@
+// The Euclidean TSP: a tour by 2-opt and Or-opt, and the Held-Karp bound.
+#include <algorithm>
+#include <array>
+#include <random>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "field_checks.hpp"
+#include "rumex/dtsp/planner.hpp"
+
+namespace rumex::dtsp {
+namespace {
+
+using detail::distance;
+
+double closed_length(const std::vector<Weed>& w, const std::vector<int>& order) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < order.size(); ++i) total += distance(w[order[i]], w[order[(i + 1) % order.size()]]);
+  return total;
+}
+
+std::vector<int> nearest_neighbour(const std::vector<Weed>& w) {
+  std::vector<int> order{0};
+  std::vector<char> used(w.size(), 0);
+  used[0] = 1;
+  while (order.size() < w.size()) {
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < static_cast<int>(w.size()); ++j)
+      if (!used[j] && distance(w[order.back()], w[j]) < best_d) best_d = distance(w[order.back()], w[best = j]);
+    used[best] = 1;
+    order.push_back(best);
+  }
+  return order;
+}
+
+// One improving 2-opt move, if any: reverse order[i+1..j].
+bool two_opt(const std::vector<Weed>& w, std::vector<int>& o) {
+  const int n = static_cast<int>(o.size());
+  for (int i = 0; i < n - 1; ++i)
+    for (int j = i + 2; j < n; ++j) {
+      const int a = o[i], b = o[i + 1], c = o[j], d = o[(j + 1) % n];
+      if (a == d) continue;
+      if (distance(w[a], w[c]) + distance(w[b], w[d]) < distance(w[a], w[b]) + distance(w[c], w[d]) - 1e-12) {
+        std::reverse(o.begin() + i + 1, o.begin() + j + 1);
+        return true;
+      }
+    }
+  return false;
+}
+
+// One improving Or-opt move: a run of 1 to 3 weeds moved elsewhere, either way round.
+bool or_opt(const std::vector<Weed>& w, std::vector<int>& o) {
+  const int n = static_cast<int>(o.size());
+  for (int len = 1; len <= 3 && len < n - 1; ++len)
+    for (int i = 0; i < n; ++i) {
+      std::vector<int> run, rest;
+      for (int k = 0; k < len; ++k) run.push_back(o[(i + k) % n]);
+      for (int k = len; k < n; ++k) rest.push_back(o[(i + k) % n]);
+      const double removed = distance(w[rest.back()], w[run.front()]) + distance(w[run.back()], w[rest.front()]) -
+                             distance(w[rest.back()], w[rest.front()]);
+      for (int j = 0; j + 1 < static_cast<int>(rest.size()); ++j) {
+        const Weed& p = w[rest[j]];
+        const Weed& q = w[rest[j + 1]];
+        const double base = distance(p, q);
+        const double forward = distance(p, w[run.front()]) + distance(w[run.back()], q) - base;
+        const double backward = distance(p, w[run.back()]) + distance(w[run.front()], q) - base;
+        if (std::min(forward, backward) < removed - 1e-12) {
+          if (backward < forward) std::reverse(run.begin(), run.end());
+          rest.insert(rest.begin() + j + 1, run.begin(), run.end());
+          o = rest;
+          return true;
+        }
+      }
+    }
+  return false;
+}
+
+}  // namespace
+
+EuclideanTour euclidean_tour(const std::vector<Weed>& weeds) {
+  detail::check_field(weeds);
+  std::vector<int> order = nearest_neighbour(weeds);
+  auto improve = [&](std::vector<int>& o) {
+    while (two_opt(weeds, o) || or_opt(weeds, o)) {
+    }
+  };
+  improve(order);
+  // Iterated local search: a double-bridge kick (which 2-opt cannot undo),
+  // then local search again; keep the better tour. Fixed seed and round count,
+  // so the tour depends on the field only.
+  const int n = static_cast<int>(order.size());
+  if (n >= 8) {
+    std::mt19937_64 rng(12345);
+    std::uniform_int_distribution<int> pick(1, n - 1);
+    double best = closed_length(weeds, order);
+    for (int round = 0; round < 100; ++round) {
+      std::array<int, 3> cut{pick(rng), pick(rng), pick(rng)};
+      std::sort(cut.begin(), cut.end());
+      if (cut[0] == cut[1] || cut[1] == cut[2]) continue;
+      std::vector<int> kicked(order.begin(), order.begin() + cut[0]);
+      kicked.insert(kicked.end(), order.begin() + cut[1], order.begin() + cut[2]);
+      kicked.insert(kicked.end(), order.begin() + cut[0], order.begin() + cut[1]);
+      kicked.insert(kicked.end(), order.begin() + cut[2], order.end());
+      improve(kicked);
+      const double l = closed_length(weeds, kicked);
+      if (l < best - 1e-12) best = l, order = std::move(kicked);
+    }
+  }
+  // Start at weed 0, as every plan does, so tours compare position by position.
+  std::rotate(order.begin(), std::find(order.begin(), order.end(), 0), order.end());
+  return {order, closed_length(weeds, order)};
+}
+
+double held_karp_bound(const std::vector<Weed>& weeds, int iterations) {
+  detail::check_field(weeds);
+  const int n = static_cast<int>(weeds.size());
+  if (n == 2) return 2.0 * distance(weeds[0], weeds[1]);
+  const double upper = euclidean_tour(weeds).length_m;
+  std::vector<double> pi(n, 0.0);
+  std::vector<int> degree(n);
+  double best = 0.0, step_scale = 2.0;
+  int since_improvement = 0;
+  auto cost = [&](int i, int j) { return distance(weeds[i], weeds[j]) + pi[i] + pi[j]; };
+  for (int it = 0; it < iterations; ++it) {
+    // Minimum spanning tree on 1..n-1 (Prim), plus the two cheapest edges at 0.
+    std::fill(degree.begin(), degree.end(), 0);
+    std::vector<double> key(n, std::numeric_limits<double>::infinity());
+    std::vector<int> parent(n, -1);
+    std::vector<char> in_tree(n, 0);
+    key[1] = 0.0;
+    double tree = 0.0;
+    for (int added = 0; added < n - 1; ++added) {
+      int u = -1;
+      for (int v = 1; v < n; ++v)
+        if (!in_tree[v] && (u < 0 || key[v] < key[u])) u = v;
+      in_tree[u] = 1;
+      if (parent[u] >= 0) {
+        tree += cost(u, parent[u]);
+        ++degree[u];
+        ++degree[parent[u]];
+      }
+      for (int v = 1; v < n; ++v)
+        if (!in_tree[v] && cost(u, v) < key[v]) key[v] = cost(u, v), parent[v] = u;
+    }
+    int first = -1, second = -1;
+    for (int v = 1; v < n; ++v) {
+      if (first < 0 || cost(0, v) < cost(0, first)) second = first, first = v;
+      else if (second < 0 || cost(0, v) < cost(0, second)) second = v;
+    }
+    tree += cost(0, first) + cost(0, second);
+    degree[0] = 2;
+    ++degree[first];
+    ++degree[second];
+    const double bound = tree - 2.0 * std::accumulate(pi.begin(), pi.end(), 0.0);
+    if (bound > best + 1e-12) {
+      best = bound;
+      since_improvement = 0;
+    } else if (++since_improvement >= 20) {
+      step_scale /= 2.0;
+      since_improvement = 0;
+    }
+    double norm = 0.0;
+    for (int v = 0; v < n; ++v) norm += (degree[v] - 2.0) * (degree[v] - 2.0);
+    if (norm == 0.0) break;  // the 1-tree is a tour: the bound is exact
+    const double step = step_scale * (upper - bound) / norm;
+    for (int v = 0; v < n; ++v) pi[v] += step * (degree[v] - 2.0);
+  }
+  return best;
+}
+
+}  // namespace rumex::dtsp

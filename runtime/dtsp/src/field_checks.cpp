@@ -1,0 +1,38 @@
+#include "field_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rumex::dtsp::detail {
+
+double distance(const Weed& a, const Weed& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
+
+void check_field(const std::vector<Weed>& weeds) {
+  if (weeds.size() < 2) throw std::invalid_argument("planner: a tour needs at least 2 weeds, got " + std::to_string(weeds.size()));
+  for (std::size_t i = 0; i < weeds.size(); ++i)
+    if (!std::isfinite(weeds[i].x_m) || !std::isfinite(weeds[i].y_m))
+      throw std::invalid_argument("planner: weed " + std::to_string(i) + " has a non-finite coordinate");
+  std::vector<std::size_t> index(weeds.size());
+  for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+  std::sort(index.begin(), index.end(), [&](std::size_t a, std::size_t b) {
+    return weeds[a].x_m != weeds[b].x_m ? weeds[a].x_m < weeds[b].x_m : weeds[a].y_m < weeds[b].y_m;
+  });
+  for (std::size_t k = 1; k < index.size(); ++k) {
+    const Weed& a = weeds[index[k - 1]];
+    const Weed& b = weeds[index[k]];
+    if (a.x_m == b.x_m && a.y_m == b.y_m)
+      throw std::invalid_argument("planner: weeds " + std::to_string(std::min(index[k - 1], index[k])) + " and " +
+                                  std::to_string(std::max(index[k - 1], index[k])) + " are at the same place");
+  }
+}
+
+void check_options(const PlanOptions& o) {
+  if (!(o.turning_radius_m > 0.0) || !std::isfinite(o.turning_radius_m))
+    throw std::invalid_argument("planner: turning radius must be a positive number of metres");
+  if (o.headings < 1) throw std::invalid_argument("planner: headings (K) must be at least 1");
+  if (o.rounds < 0) throw std::invalid_argument("planner: rounds must be >= 0");
+}
+
+}  // namespace rumex::dtsp::detail

@@ -1,0 +1,127 @@
+// The global planners: exact optimum on small instances, the ordering of
+// bounds and baselines, recomputable lengths, determinism, bad input.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "rumex/dtsp/planner.hpp"
+
+using namespace rumex::dtsp;
+
+namespace {
+
+std::vector<Weed> uniform_field(int n, double width_m, double height_m, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(0.0, width_m), y(0.0, height_m);
+  std::vector<Weed> w(n);
+  for (auto& weed : w) weed = {x(rng), y(rng)};
+  return w;
+}
+
+// The generalized-TSP optimum by enumeration: every order (weed 0 first) and
+// every heading index at every weed.
+double brute_force_optimum(const std::vector<Weed>& w, int k, double rho) {
+  const int n = static_cast<int>(w.size());
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  auto heading = [&](int h) { return 2.0 * std::numbers::pi * h / k; };
+  double best = 1e300;
+  do {
+    std::vector<int> h(n, 0);
+    for (;;) {
+      std::vector<double> headings;
+      for (int i = 0; i < n; ++i) headings.push_back(heading(h[i]));
+      best = std::min(best, dubins_tour_length(w, order, headings, rho));
+      int i = 0;
+      while (i < n && ++h[i] == k) h[i++] = 0;
+      if (i == n) break;
+    }
+  } while (std::next_permutation(order.begin() + 1, order.end()));
+  return best;
+}
+
+void check_visits_each_once(const std::vector<Weed>& w, const Plan& p) {
+  std::vector<int> sorted = p.order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < w.size(); ++i) CHECK(sorted[i] == static_cast<int>(i));
+  CHECK(p.order.front() == 0);
+  CHECK(p.headings_rad.size() == w.size());
+}
+
+}  // namespace
+
+TEST_CASE("the coupled planner finds the exact optimum on small instances", "[dtsp][optimum]") {
+  int found = 0, instances = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const int n = 5 + static_cast<int>(seed % 2);  // 5 or 6 weeds
+    const auto w = uniform_field(n, 3.0, 3.0, seed);
+    const double optimum = brute_force_optimum(w, 4, 0.5);
+    PlanOptions o;
+    o.headings = 4;
+    o.seed = seed;
+    o.rounds = 100;
+    o.time_limit_s = 60;
+    const Plan p = plan_coupled(w, o);
+    INFO("seed " << seed << ": plan " << p.length_m << ", optimum " << optimum);
+    CHECK(p.length_m >= optimum - 1e-9);  // nothing beats the optimum
+    found += p.length_m <= optimum + 1e-9;
+    ++instances;
+  }
+  CHECK(found == instances);
+}
+
+TEST_CASE("bound <= Euclidean tour <= coupled <= decoupled on a dense field", "[dtsp][baselines]") {
+  const auto w = uniform_field(40, 6.0, 8.0, 7);  // the paper's density: 150 weeds on 20 m x 60 m is sparser
+  PlanOptions o;
+  o.rounds = 50;
+  o.time_limit_s = 60;
+  const Plan coupled = plan_coupled(w, o);
+  const Plan decoupled = plan_decoupled(w, o);
+  const EuclideanTour euclid = euclidean_tour(w);
+  const double bound = held_karp_bound(w);
+  check_visits_each_once(w, coupled);
+  check_visits_each_once(w, decoupled);
+  CHECK(bound <= euclid.length_m + 1e-9);
+  CHECK(bound >= 0.97 * euclid.length_m);  // Held-Karp is typically within 1-2 % of optimal
+  CHECK(euclid.length_m <= coupled.length_m);
+  CHECK(coupled.length_m < decoupled.length_m);
+  // Lengths are the closed Dubins tours through exactly the reported poses.
+  CHECK(coupled.length_m == Approx(dubins_tour_length(w, coupled.order, coupled.headings_rad, 0.5)).epsilon(1e-12));
+  CHECK(decoupled.length_m ==
+        Approx(dubins_tour_length(w, decoupled.order, decoupled.headings_rad, 0.5)).epsilon(1e-12));
+}
+
+TEST_CASE("same field, options and seed give the same plan", "[dtsp][determinism]") {
+  const auto w = uniform_field(25, 5.0, 5.0, 3);
+  PlanOptions o;
+  o.rounds = 30;
+  o.time_limit_s = 60;
+  const Plan a = plan_coupled(w, o), b = plan_coupled(w, o);
+  CHECK(a.order == b.order);
+  CHECK(a.headings_rad == b.headings_rad);
+  CHECK(a.length_m == b.length_m);
+}
+
+TEST_CASE("the Held-Karp bound is exact when the best 1-tree is a tour", "[dtsp][bound]") {
+  // Points on a circle: the optimal tour is the polygon, and the bound meets it.
+  std::vector<Weed> w;
+  for (int i = 0; i < 12; ++i) w.push_back({std::cos(i * std::numbers::pi / 6), std::sin(i * std::numbers::pi / 6)});
+  const double polygon = 12 * 2 * std::sin(std::numbers::pi / 12);
+  CHECK(euclidean_tour(w).length_m == Approx(polygon).epsilon(1e-12));
+  CHECK(held_karp_bound(w) == Approx(polygon).epsilon(1e-6));
+}
+
+TEST_CASE("the planners refuse bad fields and options", "[dtsp][errors]") {
+  PlanOptions o;
+  CHECK_THROWS_WITH(plan_coupled({{0, 0}}, o), Catch::Contains("at least 2 weeds"));
+  CHECK_THROWS_WITH(plan_coupled({{0, 0}, {std::nan(""), 1}}, o), Catch::Contains("weed 1") && Catch::Contains("non-finite"));
+  CHECK_THROWS_WITH(plan_coupled({{0, 0}, {1, 1}, {0, 0}}, o), Catch::Contains("weeds 0 and 2"));
+  o.turning_radius_m = 0.0;
+  CHECK_THROWS_WITH(plan_coupled({{0, 0}, {1, 1}}, o), Catch::Contains("turning radius"));
+  o.turning_radius_m = 0.5;
+  o.headings = 0;
+  CHECK_THROWS_WITH(plan_decoupled({{0, 0}, {1, 1}}, o), Catch::Contains("at least 1"));
+}
