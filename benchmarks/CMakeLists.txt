@@ -5,3 +5,6 @@ target_include_directories(generator_bench PRIVATE ${PROJECT_SOURCE_DIR}/generat
 
 add_executable(nmpc_bench nmpc_bench.cpp)
 target_link_libraries(nmpc_bench PRIVATE rumex::sim rumex_generated_unicycle fmt::fmt)
+
+add_executable(dtsp_bench dtsp_bench.cpp)
+target_link_libraries(dtsp_bench PRIVATE rumex::dtsp fmt::fmt)

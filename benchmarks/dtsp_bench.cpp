@@ -1,0 +1,101 @@
+// DTSP benchmark: lower bound, Euclidean tour, decoupled, coupled lengths and
+// wall time over synthetic fields (uniform, and clustered as real weeds grow
+// in patches), turning radii and heading counts.
+//
+//   dtsp_bench [--json FILE] [--sizes 50,150] [--headings 4,8,10,16] [--rounds R]
+#include <fmt/format.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rumex/dtsp/planner.hpp"
+
+using namespace rumex::dtsp;
+
+namespace {
+
+// Uniform on 20 m x 60 m scaled to keep the paper's density (150 weeds).
+std::vector<Weed> uniform_field(int n, std::uint64_t seed) {
+  const double scale = std::sqrt(n / 150.0);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(0.0, 20.0 * scale), y(0.0, 60.0 * scale);
+  std::vector<Weed> w(n);
+  for (auto& weed : w) weed = {x(rng), y(rng)};
+  return w;
+}
+
+// Patches of about 6 weeds within 0.6 m of a patch centre: closer than 2 rho.
+std::vector<Weed> clustered_field(int n, std::uint64_t seed) {
+  const double scale = std::sqrt(n / 150.0);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(0.0, 20.0 * scale), y(0.0, 60.0 * scale), u(-0.6, 0.6);
+  std::vector<Weed> w;
+  while (static_cast<int>(w.size()) < n) {
+    const double cx = x(rng), cy = y(rng);
+    for (int k = 0; k < 6 && static_cast<int>(w.size()) < n; ++k) w.push_back({cx + u(rng), cy + u(rng)});
+  }
+  return w;
+}
+
+std::vector<int> parse_list(const std::string& s) {
+  std::vector<int> v;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) v.push_back(std::stoi(item));
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string json_path;
+  std::vector<int> sizes{50, 150}, headings{4, 8, 10, 16};
+  int rounds = 200;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (i + 1 >= argc) { std::cerr << "dtsp_bench: " << arg << " needs a value\n"; return 2; }
+    if (arg == "--json") json_path = argv[++i];
+    else if (arg == "--sizes") sizes = parse_list(argv[++i]);
+    else if (arg == "--headings") headings = parse_list(argv[++i]);
+    else if (arg == "--rounds") rounds = std::stoi(argv[++i]);
+    else { std::cerr << "dtsp_bench: unknown option " << arg << "\n"; return 2; }
+  }
+  std::cout << "| field | n | rho m | K | bound m | Euclidean m | decoupled m | coupled m | coupled / Euclid | decoupled / Euclid | coupled / bound | coupled s |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string json = "[";
+  bool first = true;
+  for (const char* kind : {"uniform", "clustered"}) {
+    for (int n : sizes) {
+      const auto w = std::string(kind) == "uniform" ? uniform_field(n, 2025) : clustered_field(n, 2025);
+      const double bound = held_karp_bound(w);
+      const double euclid = euclidean_tour(w).length_m;
+      for (double rho : {0.5, 1.0}) {
+        for (int k : headings) {
+          PlanOptions o;
+          o.turning_radius_m = rho;
+          o.headings = k;
+          o.rounds = rounds;
+          o.time_limit_s = 1e9;
+          const auto t0 = std::chrono::steady_clock::now();
+          const Plan coupled = plan_coupled(w, o);
+          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const Plan decoupled = plan_decoupled(w, o);
+          std::cout << fmt::format("| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} |\n",
+                                   kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m,
+                                   coupled.length_m / euclid, decoupled.length_m / euclid, coupled.length_m / bound, seconds);
+          json += fmt::format("{}{{\"field\": \"{}\", \"n\": {}, \"rho_m\": {}, \"K\": {}, \"lower_bound_m\": {:.4f}, "
+                              "\"euclidean_tour_m\": {:.4f}, \"decoupled_m\": {:.4f}, \"coupled_m\": {:.4f}, \"coupled_s\": {:.3f}}}",
+                              first ? "" : ", ", kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m, seconds);
+          first = false;
+        }
+      }
+    }
+  }
+  json += "]\n";
+  if (!json_path.empty()) std::ofstream(json_path) << json;
+  return 0;
+}
