@@ -20,6 +20,33 @@ struct Tour {
   std::vector<int> heading;   // heading index at each position
 };
 
+// The m nearest weeds of each weed: moves only ever join a weed to one of
+// these, which makes a scan O(n m K) instead of O(n^2 K).
+constexpr int kNeighbours = 12;
+
+std::vector<std::vector<int>> nearest_weeds(const std::vector<Weed>& weeds) {
+  const int n = static_cast<int>(weeds.size());
+  std::vector<std::vector<int>> near(n);
+  for (int a = 0; a < n; ++a) {
+    std::vector<int> others;
+    for (int b = 0; b < n; ++b)
+      if (b != a) others.push_back(b);
+    const int m = std::min<int>(kNeighbours, n - 1);
+    std::partial_sort(others.begin(), others.begin() + m, others.end(), [&](int x, int y) {
+      const double dx = detail::distance(weeds[a], weeds[x]), dy = detail::distance(weeds[a], weeds[y]);
+      return dx != dy ? dx < dy : x < y;
+    });
+    near[a].assign(others.begin(), others.begin() + m);
+  }
+  return near;
+}
+
+std::vector<int> positions(const Tour& t) {
+  std::vector<int> pos(t.order.size());
+  for (std::size_t i = 0; i < t.order.size(); ++i) pos[t.order[i]] = static_cast<int>(i);
+  return pos;
+}
+
 double length(const DubinsCosts& c, const Tour& t) {
   double total = 0.0;
   const std::size_t n = t.order.size();
@@ -62,29 +89,34 @@ void best_headings(const DubinsCosts& c, Tour& t) {
   t.heading = best_heading;
 }
 
-// Moves one weed to its best place and heading, if that shortens the tour.
-bool relocate(const DubinsCosts& c, Tour& t) {
+// Moves one weed next to one of its near weeds, with its best heading there,
+// if that shortens the tour.
+bool relocate(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
   const int n = static_cast<int>(t.order.size()), k = c.headings();
   if (n < 4) return false;
+  const std::vector<int> pos = positions(t);
   for (int i = 0; i < n; ++i) {
     const int p = (i + n - 1) % n, q = (i + 1) % n;
     const double gain = c(t.order[p], t.heading[p], t.order[i], t.heading[i]) +
                         c(t.order[i], t.heading[i], t.order[q], t.heading[q]) -
                         c(t.order[p], t.heading[p], t.order[q], t.heading[q]);
-    for (int j = 0; j < n; ++j) {
-      const int jn = (j + 1) % n;
-      if (j == i || jn == i || j == p) continue;  // j == p: the same place
-      const double base = c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
-      for (int h = 0; h < k; ++h) {
-        const double added = c(t.order[j], t.heading[j], t.order[i], h) + c(t.order[i], h, t.order[jn], t.heading[jn]) - base;
-        if (added < gain - 1e-9) {
-          const int weed = t.order[i];
-          t.order.erase(t.order.begin() + i);
-          t.heading.erase(t.heading.begin() + i);
-          const int at = (j < i ? j : j - 1) + 1;
-          t.order.insert(t.order.begin() + at, weed);
-          t.heading.insert(t.heading.begin() + at, h);
-          return true;
+    for (int v : near[t.order[i]]) {
+      for (int j : {(pos[v] + n - 1) % n, pos[v]}) {  // the edges before and after v
+        const int jn = (j + 1) % n;
+        if (j == i || jn == i || j == p) continue;  // j == p: the same place
+        const double base = c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
+        for (int h = 0; h < k; ++h) {
+          const double added =
+              c(t.order[j], t.heading[j], t.order[i], h) + c(t.order[i], h, t.order[jn], t.heading[jn]) - base;
+          if (added < gain - 1e-9) {
+            const int weed = t.order[i];
+            t.order.erase(t.order.begin() + i);
+            t.heading.erase(t.heading.begin() + i);
+            const int at = (j < i ? j : j - 1) + 1;
+            t.order.insert(t.order.begin() + at, weed);
+            t.heading.insert(t.heading.begin() + at, h);
+            return true;
+          }
         }
       }
     }
@@ -95,12 +127,16 @@ bool relocate(const DubinsCosts& c, Tour& t) {
 // 2-opt with headings: reversing a stretch and turning its headings by pi
 // keeps every inner edge's length (D(a, b) = D(b + pi, a + pi)), so only the
 // two boundary edges change. Needs K even, so that pi is a candidate turn.
-bool reverse_stretch(const DubinsCosts& c, Tour& t) {
+// The new edge joins a weed to one of its near weeds.
+bool reverse_stretch(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
   const int n = static_cast<int>(t.order.size()), k = c.headings();
   if (k % 2 != 0 || n < 4) return false;
   auto flip = [&](int h) { return (h + k / 2) % k; };
+  const std::vector<int> pos = positions(t);
   for (int i = 0; i < n - 1; ++i)
-    for (int j = i + 2; j < n; ++j) {
+    for (int v : near[t.order[i]]) {
+      const int j = pos[v];
+      if (j < i + 2) continue;
       const int jn = (j + 1) % n;
       if (jn == i) continue;
       const double before = c(t.order[i], t.heading[i], t.order[i + 1], t.heading[i + 1]) +
@@ -117,9 +153,9 @@ bool reverse_stretch(const DubinsCosts& c, Tour& t) {
   return false;
 }
 
-void local_search(const DubinsCosts& c, Tour& t) {
+void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
   for (;;) {
-    while (relocate(c, t) || reverse_stretch(c, t)) {
+    while (relocate(c, near, t) || reverse_stretch(c, near, t)) {
     }
     const double before = length(c, t);
     best_headings(c, t);
@@ -179,10 +215,11 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   detail::check_options(options);
   const auto start = std::chrono::steady_clock::now();
   const DubinsCosts costs(weeds, options.headings, options.turning_radius_m);
+  const auto near = nearest_weeds(weeds);
 
   Tour best{euclidean_tour(weeds).order, std::vector<int>(weeds.size(), 0)};
   best_headings(costs, best);
-  local_search(costs, best);
+  local_search(costs, near, best);
   double best_length = length(costs, best);
 
   std::mt19937_64 rng(options.seed);
@@ -191,7 +228,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     Tour candidate = best;
     double_bridge(candidate, rng);
     best_headings(costs, candidate);
-    local_search(costs, candidate);
+    local_search(costs, near, candidate);
     const double l = length(costs, candidate);
     if (l < best_length - 1e-9) {
       best = std::move(candidate);
