@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
     else if (arg == "--rounds") rounds = std::stoi(argv[++i]);
     else { std::cerr << "dtsp_bench: unknown option " << arg << "\n"; return 2; }
   }
-  std::cout << "| field | n | rho m | K | bound m | Euclidean m | decoupled m | coupled m | coupled / Euclid | decoupled / Euclid | coupled / bound | coupled s |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| field | n | rho m | K | bound m | Euclidean m | decoupled m | coupled m | coupled / Euclid | decoupled / Euclid | coupled / bound | coupled s | refined m | refined / Euclid | refine s |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::string json = "[";
   bool first = true;
   for (const char* kind : {"uniform", "clustered"}) {
@@ -84,12 +84,20 @@ int main(int argc, char** argv) {
           const Plan coupled = plan_coupled(w, o);
           const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           const Plan decoupled = plan_decoupled(w, o);
-          std::cout << fmt::format("| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} |\n",
-                                   kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m,
-                                   coupled.length_m / euclid, decoupled.length_m / euclid, coupled.length_m / bound, seconds);
+          // Refinement on 80 headings: a multiple of every K above, so never longer.
+          const auto t1 = std::chrono::steady_clock::now();
+          const Plan refined = refine_headings(w, coupled, 80, rho);
+          const double refine_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+          std::cout << fmt::format(
+              "| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.3f} | {:.2f} |\n",
+              kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m, coupled.length_m / euclid,
+              decoupled.length_m / euclid, coupled.length_m / bound, seconds, refined.length_m, refined.length_m / euclid,
+              refine_s);
           json += fmt::format("{}{{\"field\": \"{}\", \"n\": {}, \"rho_m\": {}, \"K\": {}, \"lower_bound_m\": {:.4f}, "
-                              "\"euclidean_tour_m\": {:.4f}, \"decoupled_m\": {:.4f}, \"coupled_m\": {:.4f}, \"coupled_s\": {:.3f}}}",
-                              first ? "" : ", ", kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m, seconds);
+                              "\"euclidean_tour_m\": {:.4f}, \"decoupled_m\": {:.4f}, \"coupled_m\": {:.4f}, \"coupled_s\": {:.3f}, "
+                              "\"refined_m\": {:.4f}}}",
+                              first ? "" : ", ", kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m, seconds,
+                              refined.length_m);
           first = false;
         }
       }

@@ -32,7 +32,8 @@ add_library(rumex_dtsp STATIC
   dtsp/src/field_checks.cpp
   dtsp/src/euclidean.cpp
   dtsp/src/dubins_costs.cpp
-  dtsp/src/coupled.cpp)
+  dtsp/src/coupled.cpp
+  dtsp/src/refine.cpp)
 target_include_directories(rumex_dtsp PUBLIC dtsp/include)
 target_link_libraries(rumex_dtsp PUBLIC rumex::dubins PRIVATE Threads::Threads)
 add_library(rumex::dtsp ALIAS rumex_dtsp)

@@ -39,7 +39,7 @@ rumex_add_test_executable(runtime_nmpc_tests
     runtime/nmpc/dubins_reference_test.cpp
     runtime/nmpc/unicycle_ocp_test.cpp
     runtime/nmpc/generated_reentrancy_test.cpp
-  LIBRARIES rumex::nlp rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle Threads::Threads)
+  LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle Threads::Threads)
 
 rumex_add_test_executable(runtime_sim_tests
   SOURCES runtime/sim/closed_loop_test.cpp

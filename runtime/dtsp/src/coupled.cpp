@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include "cycle_dp.hpp"
 #include "dubins_costs.hpp"
 #include "field_checks.hpp"
 #include "rumex/dubins/dubins.hpp"
@@ -55,38 +56,12 @@ double length(const DubinsCosts& c, const Tour& t) {
   return total;
 }
 
-// Optimal headings for a fixed order: dynamic programming around the cycle,
-// once per heading of the first weed. O(n K^3).
+// Optimal headings for a fixed order.
 void best_headings(const DubinsCosts& c, Tour& t) {
-  const int n = static_cast<int>(t.order.size()), k = c.headings();
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<double> cost(k), next(k);
-  std::vector<std::vector<int>> from(n, std::vector<int>(k));
-  std::vector<int> best_heading(n);
-  for (int h0 = 0; h0 < k; ++h0) {
-    std::fill(cost.begin(), cost.end(), std::numeric_limits<double>::infinity());
-    cost[h0] = 0.0;
-    for (int i = 1; i < n; ++i) {
-      for (int b = 0; b < k; ++b) {
-        next[b] = std::numeric_limits<double>::infinity();
-        for (int a = 0; a < k; ++a) {
-          const double v = cost[a] + c(t.order[i - 1], a, t.order[i], b);
-          if (v < next[b]) next[b] = v, from[i][b] = a;
-        }
-      }
-      std::swap(cost, next);
-    }
-    for (int b = 0; b < k; ++b) {
-      const double v = cost[b] + c(t.order[n - 1], b, t.order[0], h0);
-      if (v < best - 1e-12) {
-        best = v;
-        best_heading[n - 1] = b;
-        for (int i = n - 1; i > 0; --i) best_heading[i - 1] = from[i][best_heading[i]];
-        best_heading[0] = h0;
-      }
-    }
-  }
-  t.heading = best_heading;
+  const int n = static_cast<int>(t.order.size());
+  t.heading = detail::best_cycle_headings(n, c.headings(), [&](int i, int a, int b) {
+    return c(t.order[i], a, t.order[(i + 1) % n], b);
+  });
 }
 
 // Moves one weed next to one of its near weeds, with its best heading there,

@@ -1,5 +1,6 @@
 // One NMPC step: parameters in, warm start shifted, Ipopt, fallback on failure.
 #include "rumex/nmpc/nmpc_controller.hpp"
+#include "rumex/nmpc/segment_parameters.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -69,16 +70,7 @@ void NmpcController::set_segment(const dubins::Path& segment, double robot_headi
   segment_ = segment;
   segment_.start.heading_rad +=
       kTwoPi * std::round((robot_heading_rad - segment.start.heading_rad) / kTwoPi);
-  const double values[9] = {segment_.start.x_m,
-                            segment_.start.y_m,
-                            segment_.start.heading_rad,
-                            segment_.pieces[0].curvature_per_m,
-                            segment_.pieces[0].length_m,
-                            segment_.pieces[1].curvature_per_m,
-                            segment_.pieces[1].length_m,
-                            segment_.pieces[2].curvature_per_m,
-                            segment_.pieces[2].length_m};
-  write_block(layout_.segment, values, "segment");
+  write_block(layout_.segment, segment_parameters(segment_), "segment");
   warm_valid_ = false;
 }
 

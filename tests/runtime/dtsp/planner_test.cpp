@@ -125,3 +125,16 @@ TEST_CASE("the planners refuse bad fields and options", "[dtsp][errors]") {
   o.headings = 0;
   CHECK_THROWS_WITH(plan_decoupled({{0, 0}, {1, 1}}, o), Catch::Contains("at least 1"));
 }
+
+TEST_CASE("refining the headings on a finer set never lengthens the plan and usually shortens it", "[dtsp][refine]") {
+  const auto w = uniform_field(30, 5.0, 7.0, 11);
+  PlanOptions o;
+  o.rounds = 30;
+  o.time_limit_s = 60;
+  const Plan coarse = plan_coupled(w, o);  // K = 10
+  const Plan fine = refine_headings(w, coarse, 60, o.turning_radius_m);
+  CHECK(fine.order == coarse.order);
+  CHECK(fine.length_m <= coarse.length_m + 1e-9);  // 60 is a multiple of 10: the coarse headings are candidates
+  CHECK(fine.length_m < coarse.length_m - 1e-3);
+  CHECK(fine.length_m == Approx(dubins_tour_length(w, fine.order, fine.headings_rad, 0.5)).epsilon(1e-12));
+}

@@ -8,18 +8,10 @@
 
 #include "dubins_segment.h"
 #include "rumex/dubins/dubins.hpp"
+#include "rumex/nmpc/segment_parameters.hpp"
 
 using namespace rumex::dubins;
 
-namespace {
-
-std::array<double, 9> segment_parameters(const Path& path) {
-  return {path.start.x_m,           path.start.y_m,           path.start.heading_rad,
-          path.pieces[0].curvature_per_m, path.pieces[0].length_m, path.pieces[1].curvature_per_m,
-          path.pieces[1].length_m,  path.pieces[2].curvature_per_m, path.pieces[2].length_m};
-}
-
-}  // namespace
 
 TEST_CASE("generated p(s) matches the Dubins segment to 1e-12 for all six words", "[nmpc][reference]") {
   std::mt19937 rng(11);
@@ -32,7 +24,7 @@ TEST_CASE("generated p(s) matches the Dubins segment to 1e-12 for all six words"
       const auto path = path_of_word(a, b, 0.5, word);
       if (!path) continue;
       ++checked;
-      const auto segment = segment_parameters(*path);
+      const auto segment = rumex::nmpc::segment_parameters(*path);
       const double length = path->length_m();
       for (int i = 0; i <= 200; ++i) {
         const double s = i / 200.0;

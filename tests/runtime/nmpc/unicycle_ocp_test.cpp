@@ -10,6 +10,7 @@
 
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/nlp/ipopt_solver.hpp"
+#include "rumex/nmpc/segment_parameters.hpp"
 #include "unicycle_nlp.h"
 
 using namespace rumex;
@@ -21,16 +22,8 @@ constexpr int kStage = UNICYCLE_NLP_STAGE_SIZE;
 
 std::vector<double> parameters_for(const dubins::Path& path, const dubins::Pose& x0) {
   std::vector<double> p(unicycle_nlp.p_default, unicycle_nlp.p_default + unicycle_nlp.np);
-  const double segment[9] = {path.start.x_m,
-                             path.start.y_m,
-                             path.start.heading_rad,
-                             path.pieces[0].curvature_per_m,
-                             path.pieces[0].length_m,
-                             path.pieces[1].curvature_per_m,
-                             path.pieces[1].length_m,
-                             path.pieces[2].curvature_per_m,
-                             path.pieces[2].length_m};
-  std::copy_n(segment, 9, p.begin() + UNICYCLE_NLP_P_SEGMENT);
+  const auto segment = nmpc::segment_parameters(path);
+  std::copy(segment.begin(), segment.end(), p.begin() + UNICYCLE_NLP_P_SEGMENT);
   p[UNICYCLE_NLP_P_X0 + 0] = x0.x_m;
   p[UNICYCLE_NLP_P_X0 + 1] = x0.y_m;
   p[UNICYCLE_NLP_P_X0 + 2] = x0.heading_rad;

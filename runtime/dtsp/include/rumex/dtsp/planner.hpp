@@ -34,6 +34,12 @@ struct Plan {
   double length_m = 0.0;  // closed Dubins tour through exactly these poses
 };
 
+// Beyond the paper: the best headings for the plan's fixed order from a much
+// finer set (fine_headings per weed, spaced 2 pi / fine_headings), by dynamic
+// programming around the cycle. With fine_headings a multiple of the plan's K
+// the result is never longer. Returns the refined plan.
+Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine_headings, double turning_radius_m);
+
 // Closed Dubins tour length through the given poses.
 double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
                           const std::vector<double>& headings_rad, double turning_radius_m);

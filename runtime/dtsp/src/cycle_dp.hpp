@@ -1,0 +1,45 @@
+// Optimal headings for a fixed closed order: dynamic programming around the
+// cycle, once per heading of the first position. O(n k^3) time, O(n k) memory.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+namespace rumex::dtsp::detail {
+
+// edge_cost(i, a, b): from position i with heading index a to position
+// (i + 1) mod n with heading index b. Returns a heading index per position.
+template <class EdgeCost>
+std::vector<int> best_cycle_headings(int n, int k, EdgeCost&& edge_cost) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double best = kInf;
+  std::vector<int> best_heading(n, 0);
+  std::vector<std::vector<int>> from(n, std::vector<int>(k));
+  std::vector<double> cost(k), next(k);
+  for (int h0 = 0; h0 < k; ++h0) {
+    std::fill(cost.begin(), cost.end(), kInf);
+    cost[h0] = 0.0;
+    for (int i = 1; i < n; ++i) {
+      for (int b = 0; b < k; ++b) {
+        next[b] = kInf;
+        for (int a = 0; a < k; ++a) {
+          const double v = cost[a] + edge_cost(i - 1, a, b);
+          if (v < next[b]) next[b] = v, from[i][b] = a;
+        }
+      }
+      std::swap(cost, next);
+    }
+    for (int b = 0; b < k; ++b) {
+      const double v = cost[b] + edge_cost(n - 1, b, h0);
+      if (v < best - 1e-12) {
+        best = v;
+        best_heading[n - 1] = b;
+        for (int i = n - 1; i > 0; --i) best_heading[i - 1] = from[i][best_heading[i]];
+        best_heading[0] = h0;
+      }
+    }
+  }
+  return best_heading;
+}
+
+}  // namespace rumex::dtsp::detail

@@ -1,0 +1,35 @@
+// Heading refinement for a fixed order: the cycle DP over a fine heading set.
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "cycle_dp.hpp"
+#include "field_checks.hpp"
+#include "rumex/dtsp/planner.hpp"
+#include "rumex/dubins/dubins.hpp"
+
+namespace rumex::dtsp {
+
+Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine, double rho) {
+  detail::check_field(weeds);
+  if (fine < 1) throw std::invalid_argument("refine_headings: fine_headings must be at least 1");
+  const int n = static_cast<int>(plan.order.size());
+  auto heading = [&](int h) { return 2.0 * std::numbers::pi * h / fine; };
+  // edge[i][a * fine + b]: from the i-th visited weed with heading a to the next with b.
+  std::vector<std::vector<double>> edge(n, std::vector<double>(static_cast<std::size_t>(fine) * fine));
+  for (int i = 0; i < n; ++i) {
+    const Weed& p = weeds.at(plan.order[i]);
+    const Weed& q = weeds.at(plan.order[(i + 1) % n]);
+    for (int a = 0; a < fine; ++a)
+      for (int b = 0; b < fine; ++b)
+        edge[i][a * fine + b] = dubins::shortest_path({p.x_m, p.y_m, heading(a)}, {q.x_m, q.y_m, heading(b)}, rho).length_m();
+  }
+  const std::vector<int> best_heading =
+      detail::best_cycle_headings(n, fine, [&](int i, int a, int b) { return edge[i][a * fine + b]; });
+  Plan refined{plan.order, {}, 0.0};
+  for (int h : best_heading) refined.headings_rad.push_back(heading(h));
+  refined.length_m = dubins_tour_length(weeds, refined.order, refined.headings_rad, rho);
+  return refined;
+}
+
+}  // namespace rumex::dtsp
