@@ -37,3 +37,18 @@ add_library(rumex_dtsp STATIC
 target_include_directories(rumex_dtsp PUBLIC dtsp/include)
 target_link_libraries(rumex_dtsp PUBLIC rumex::dubins PRIVATE Threads::Threads)
 add_library(rumex::dtsp ALIAS rumex_dtsp)
+
+# Files in and out.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(rumex_io STATIC io/src/field_csv.cpp io/src/atomic_file.cpp)
+target_include_directories(rumex_io PUBLIC io/include)
+target_link_libraries(rumex_io PUBLIC rumex::dtsp)
+add_library(rumex::io ALIAS rumex_io)
+
+# The rumex command line.
+find_package(CLI11 REQUIRED)
+add_library(rumex_cli STATIC cli/rumex_cli.cpp cli/plan_command.cpp)
+target_include_directories(rumex_cli PUBLIC cli)
+target_link_libraries(rumex_cli PUBLIC rumex::io rumex::dtsp CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+add_executable(rumex cli/rumex_main.cpp)
+target_link_libraries(rumex PRIVATE rumex_cli)

@@ -10,6 +10,8 @@ packages=(
   libsuitesparse-dev    # sparse LDL^T (linear-solver work)
   libfmt-dev            # formatting of generated C and reports
   catch2                # unit tests (single header catch2/catch.hpp)
+  libcli11-dev          # the rumex command line: subcommands, typed options, --help
+  nlohmann-json3-dev    # plan.json / metrics.json / GeoJSON
 )
 
 missing=()

@@ -48,3 +48,7 @@ rumex_add_test_executable(runtime_sim_tests
 rumex_add_test_executable(runtime_dtsp_tests
   SOURCES runtime/dtsp/planner_test.cpp
   LIBRARIES rumex::dtsp)
+
+rumex_add_test_executable(runtime_cli_tests
+  SOURCES runtime/cli/plan_command_test.cpp
+  LIBRARIES rumex_cli)

@@ -1,0 +1,117 @@
+// `rumex plan` end to end: the files it writes agree with each other, and bad
+// input gets one clear line, a non-zero exit and no output folder.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "rumex/dtsp/planner.hpp"
+#include "rumex_cli.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_folder() {
+  std::string pattern = (fs::temp_directory_path() / "rumex-cli-test-XXXXXX").string();
+  REQUIRE(mkdtemp(pattern.data()) != nullptr);
+  return pattern;
+}
+
+fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+Run run_rumex_command(std::vector<std::string> args) {
+  args.insert(args.begin(), "rumex");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = rumex::cli::run_rumex(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+}  // namespace
+
+TEST_CASE("rumex plan writes a tour and a plan that agree with each other", "[cli][plan]") {
+  const fs::path dir = fresh_folder();
+  const auto field = write(dir, "field.csv", "x,y\n0,0\n1,2\n3,1\n2,3\n0.5,1.5\n4,4\n");
+  const Run r = run_rumex_command({"plan", field.string(), "--radius", "0.5", "--headings", "8", "--out", (dir / "out").string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  std::ifstream tour(dir / "out" / "tour.csv");
+  std::string line;
+  std::getline(tour, line);
+  CHECK(line == "index,x,y,heading");
+  std::vector<rumex::dtsp::Weed> weeds{{0, 0}, {1, 2}, {3, 1}, {2, 3}, {0.5, 1.5}, {4, 4}};
+  std::vector<int> order;
+  std::vector<double> headings;
+  while (std::getline(tour, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream fields(line);
+    int index;
+    double x, y, h;
+    fields >> index >> x >> y >> h;
+    CHECK(x == weeds[index].x_m);
+    CHECK(y == weeds[index].y_m);
+    order.push_back(index);
+    headings.push_back(h);
+  }
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  CHECK(sorted == std::vector<int>{0, 1, 2, 3, 4, 5});  // every weed once
+  const auto plan = nlohmann::json::parse(std::ifstream(dir / "out" / "plan.json"));
+  CHECK(plan["method"] == "coupled");
+  CHECK(plan["closed"] == true);
+  // Anyone can recompute the length from the written poses.
+  CHECK(plan["length_m"].get<double>() ==
+        Approx(rumex::dtsp::dubins_tour_length(weeds, order, headings, 0.5)).epsilon(1e-12));
+  CHECK(plan["lower_bound_m"].get<double>() <= plan["euclidean_tour_m"].get<double>() + 1e-9);
+  CHECK(plan["euclidean_tour_m"].get<double>() <= plan["length_m"].get<double>());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("rumex plan refuses bad input with one clear line and writes nothing", "[cli][plan][errors]") {
+  const fs::path dir = fresh_folder();
+  const std::string out = (dir / "out").string();
+  struct Case {
+    std::string name, csv;
+    std::vector<std::string> extra;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"no header", "0,0\n1,1\n", {}, "field.csv:1: the first line must be a header"},
+      {"not a number", "x,y\n0,0\n1,abc\n", {}, "field.csv:3: y = 'abc' is not a number"},
+      {"nan", "x,y\n0,0\nnan,1\n", {}, "field.csv:3: x is not finite"},
+      {"wrong field count", "x,y\n0,0\n1\n", {}, "field.csv:3: expected 2 fields, found 1"},
+      {"duplicate", "x,y\n0,0\n1,1\n0,0\n", {}, "field.csv:4: duplicate weed, the same position as line 2"},
+      {"empty field", "x,y\n", {}, "at least 2 weeds, found 0"},
+      {"zero radius", "x,y\n0,0\n1,1\n", {"--radius", "0"}, "--radius"},
+      {"no headings", "x,y\n0,0\n1,1\n", {"--headings", "0"}, "--headings"},
+      {"unknown option", "x,y\n0,0\n1,1\n", {"--frobnicate"}, "frobnicate"},
+      {"unknown method", "x,y\n0,0\n1,1\n", {"--method", "magic"}, "--method"},
+  };
+  for (const auto& c : cases) {
+    SECTION(c.name) {
+      const auto field = write(dir, "field.csv", c.csv);
+      std::vector<std::string> args{"plan", field.string(), "--out", out};
+      args.insert(args.end(), c.extra.begin(), c.extra.end());
+      const Run r = run_rumex_command(args);
+      INFO("stderr: " << r.err);
+      CHECK(r.code != 0);
+      CHECK_THAT(r.err, Catch::Contains(c.message));
+      CHECK_FALSE(fs::exists(out));
+    }
+  }
+  fs::remove_all(dir);
+}
