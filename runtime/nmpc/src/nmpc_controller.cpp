@@ -18,7 +18,7 @@ void require_finite(std::span<const double> values, const char* what) {
 }
 
 // Moves blocks of `stride` one stage earlier: stage k takes stage k+1, the
-// last stage keeps its values. Elements past `count` strides stay.
+// last stage keeps its values; elements after the last stage stay.
 void shift_stages(std::vector<double>& v, int first, int stride, int stages) {
   for (int k = 0; k + 1 < stages; ++k)
     std::copy_n(v.begin() + first + (k + 1) * stride, stride, v.begin() + first + k * stride);
@@ -189,7 +189,6 @@ StepResult NmpcController::step(std::span<const double> state) {
   out.iterations = r.iterations;
   out.solve_time_s = r.wall_time_s;
   out.eval_time_s = r.eval_time_s;
-  out.input.resize(l.nu);
 
   if (r.success()) {
     last_good_ = r.solution;
