@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "rumex/gen/c_loader.hpp"
+#include "unicycle/unicycle.hpp"
 #include "rumex/gen/nlp.hpp"
 #include "rumex_nlp.h"
 
@@ -23,17 +24,6 @@ using namespace rumex::gen;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-std::vector<Expr> rk4_step(const std::vector<Expr>& s, Expr v, Expr w, double dt) {
-  auto f = [&](const std::vector<Expr>& z) { return std::vector<Expr>{v * cos(z[2]), v * sin(z[2]), w}; };
-  auto add = [](const std::vector<Expr>& z, const std::vector<Expr>& k, double h) {
-    return std::vector<Expr>{z[0] + h * k[0], z[1] + h * k[1], z[2] + h * k[2]};
-  };
-  const auto k1 = f(s), k2 = f(add(s, k1, dt / 2)), k3 = f(add(s, k2, dt / 2)), k4 = f(add(s, k3, dt));
-  std::vector<Expr> next;
-  for (int i = 0; i < 3; ++i) next.push_back(s[i] + dt / 6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
-  return next;
-}
 
 // Variables stage by stage, [u(0), x(1), u(1), x(2), ...], parameter x(0).
 // Stage order keeps each stage's intermediates close to their uses; with all
@@ -47,12 +37,13 @@ NlpProblem chained_unicycle(int horizon, bool blocked) {
     if (k == 0) return nlp.p()[i];
     return nlp.x()[blocked ? 2 * horizon + 3 * (k - 1) + i : 5 * (k - 1) + 2 + i];
   };
+  const auto dynamics = rumex::models::unicycle_model().dynamics;  // the paper's unicycle
   Expr cost = 0.0;
   for (int k = 0; k < horizon; ++k) {
     const Expr state_cost = 0.1 * square(x(k, 0)) + 0.1 * square(x(k, 1)) + 0.01 * square(x(k, 2));
     const Expr input_cost = 0.1 * square(u(k, 0)) + 1.0 * square(u(k, 1));
     cost += square(state_cost) + square(input_cost);
-    const auto next = rk4_step({x(k, 0), x(k, 1), x(k, 2)}, u(k, 0), u(k, 1), 0.1);
+    const auto next = rumex::models::rk4_step(dynamics, {x(k, 0), x(k, 1), x(k, 2)}, {u(k, 0), u(k, 1)}, 0.1);
     for (int i = 0; i < 3; ++i) nlp.add_constraint(x(k + 1, i) - next[i], 0.0, 0.0);
   }
   nlp.set_objective(cost);
