@@ -1,9 +1,30 @@
 # The runtime: Ipopt and robots, never symbols. One library per pipeline stage.
+
+# Sparse LDL^T on SuiteSparse (AMD + LDL), speaking MA27's contract; knows no Ipopt.
+find_path(SUITESPARSE_INCLUDE_DIR ldl.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(SUITESPARSE_LDL_LIBRARY ldl REQUIRED)
+find_library(SUITESPARSE_AMD_LIBRARY amd REQUIRED)
+find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(rumex_linsolve STATIC
+  linsolve/src/symbolic.cpp linsolve/src/ma27_contract.cpp linsolve/src/sparse_ldlt.cpp)
+target_include_directories(rumex_linsolve PUBLIC linsolve/include PRIVATE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(rumex_linsolve PRIVATE
+  ${SUITESPARSE_LDL_LIBRARY} ${SUITESPARSE_AMD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
+add_library(rumex::linsolve ALIAS rumex_linsolve)
+
+# Ipopt's clock functions, redefined (see ipopt_timers.hpp). Shared, and linked
+# ahead of Ipopt, so that its definitions are the ones the process uses.
+add_library(rumex_ipopt_timers SHARED ipopt_timers/src/ipopt_timers.cpp)
+target_include_directories(rumex_ipopt_timers PUBLIC ipopt_timers/include)
+target_link_libraries(rumex_ipopt_timers PRIVATE ${CMAKE_DL_LIBS})
+add_library(rumex::ipopt_timers ALIAS rumex_ipopt_timers)
+
 add_library(rumex_nlp STATIC
   nlp/src/ipopt_solver.cpp
-  nlp/src/generated_tnlp.cpp)
+  nlp/src/generated_tnlp.cpp
+  nlp/src/suitesparse_registration.cpp)
 target_include_directories(rumex_nlp PUBLIC nlp/include ${PROJECT_SOURCE_DIR}/generated)
-target_link_libraries(rumex_nlp PUBLIC PkgConfig::IPOPT)
+target_link_libraries(rumex_nlp PUBLIC rumex::ipopt_timers PkgConfig::IPOPT PRIVATE rumex::linsolve)
 add_library(rumex::nlp ALIAS rumex_nlp)
 
 # Dubins geometry: shared by the planner (tour lengths) and the controller (segments).

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "generated_tnlp.hpp"
+#include "suitesparse_registration.hpp"
 
 namespace rumex::nlp {
 
@@ -73,6 +74,7 @@ struct IpoptSolver::Impl {
   TnlpState state;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp;
+  bool structure_known = false;
 };
 
 IpoptSolver::IpoptSolver(const rumex_nlp& nlp, const IpoptOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -85,13 +87,23 @@ IpoptSolver::IpoptSolver(const rumex_nlp& nlp, const IpoptOptions& options) : im
   s.p.assign(nlp.p_default, nlp.p_default + nlp.np);
   s.x_start.assign(nlp.x_init, nlp.x_init + nlp.n);
 
+  set_ipopt_clock(options.clock);
   impl_->app = IpoptApplicationFactory();
   impl_->app->RethrowNonIpoptException(false);
   set_option("sb", std::string("yes"));  // no banner
   set_option("print_level", options.print_level);
   set_option("max_iter", options.max_iter);
   set_option("tol", options.tol);
-  set_option("linear_solver", options.linear_solver);
+  if (options.linear_solver == kSuiteSparseLinearSolver) {
+    // Ours answers to MA27's name. MC19 scaling would make Ipopt look for
+    // Harwell's library, which Debian does not ship; the KKT systems here are
+    // well scaled by construction.
+    register_suitesparse_with_ipopt();
+    set_option("linear_solver", std::string("ma27"));
+    set_option("linear_system_scaling", std::string("none"));
+  } else {
+    set_option("linear_solver", options.linear_solver);
+  }
   set_option("hessian_approximation", std::string("exact"));
   for (const auto& [name, value] : options.string_options) set_option(name, value);
   for (const auto& [name, value] : options.integer_options) set_option(name, value);
@@ -160,9 +172,18 @@ SolveResult IpoptSolver::solve() {
   s.budget_exceeded = false;
   s.solve_start = std::chrono::steady_clock::now();
 
-  const Ipopt::ApplicationReturnStatus status = impl_->app->OptimizeTNLP(impl_->tnlp);
+  // After the first solve, ReOptimizeTNLP keeps Ipopt's algorithm objects
+  // and, with warm_start_same_structure, the KKT structure and its analysis.
+  const Ipopt::ApplicationReturnStatus status = impl_->structure_known ? impl_->app->ReOptimizeTNLP(impl_->tnlp)
+                                                                       : impl_->app->OptimizeTNLP(impl_->tnlp);
 
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.solve_start).count();
+  if (!impl_->structure_known) {
+    // The NLP's sparsity never changes: later solves may skip Ipopt's
+    // structure set-up and the linear solver's ordering and analysis.
+    set_option("warm_start_same_structure", std::string("yes"));
+    impl_->structure_known = true;
+  }
   result.eval_time_s = s.eval_time_s;
   result.iterations = s.iterations;
   result.status = classify(status, s.budget_exceeded);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "rumex/nlp/ipopt_timers.hpp"
 #include "rumex_nlp.h"
 
 namespace rumex::nlp {
@@ -25,11 +26,19 @@ enum class SolveStatus {
 
 const char* to_string(SolveStatus status);
 
+// rumex's own sparse LDL^T (SuiteSparse AMD + LDL, runtime/linsolve): no
+// allocation per factorization and safe on two threads, unlike MUMPS.
+inline constexpr const char* kSuiteSparseLinearSolver = "suitesparse";
+
 struct IpoptOptions {
   int print_level = 0;   // Ipopt's verbosity, 0 (silent) .. 12
   int max_iter = 3000;
   double tol = 1e-8;
-  std::string linear_solver = "mumps";
+  // kSuiteSparseLinearSolver, or any linear solver Ipopt knows ("mumps").
+  std::string linear_solver = kSuiteSparseLinearSolver;
+  // The clock behind Ipopt's internal timers, process-wide (ipopt_timers.hpp):
+  // kStock spends a system call per timer, about half of a warm NMPC solve here.
+  IpoptClock clock = IpoptClock::kWallclock;
   // Any further Ipopt options, by Ipopt's own names; applied after the above.
   std::map<std::string, std::string> string_options;
   std::map<std::string, int> integer_options;
