@@ -1,10 +1,17 @@
 // NMPC benchmark: the closed loop over the ten-weed test tour with the
-// generated unicycle OCP and Ipopt, per-step solve times and iterations, the
-// share of time spent in generated code, and a 2-core run (two processes,
-// each its own tour: Ipopt 3.11 with MUMPS is not safe in two threads).
+// generated unicycle OCP and Ipopt: per-step solve times and iterations, the
+// share of time in generated code, per-iteration cost by linear solver, and
+// the 2-core runs.
 //
-//   nmpc_bench [--json FILE] [--cpu K] [--processes 1|2] [--warm-mu X]
-//              [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]
+//   nmpc_bench [--json FILE] [--cpu K] [--linear-solver suitesparse|mumps|both]
+//              [--processes 2 | --threads 2] [--ipopt-clock wallclock|stock]
+//              [--warm-mu X] [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]
+//
+// --linear-solver both runs MUMPS and ours one after the other in this
+// process, so that they are compared on the same machine state.
+// --processes 2: two processes, one per core, each its own tour (the only
+// safe way with MUMPS). --threads 2: two controllers on two threads of this
+// process (ours only), results compared bit for bit with a one-thread run.
 #include <fmt/format.h>
 #include <sched.h>
 #include <sys/wait.h>
@@ -16,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../tests/support/fixed_tour.hpp"
@@ -30,6 +38,8 @@ struct Options {
   std::string json_path;
   int cpu = -1;
   int processes = 1;
+  int threads = 1;
+  std::vector<std::string> linear_solvers{nlp::kSuiteSparseLinearSolver};
   nmpc::NmpcSettings settings;
 };
 
@@ -46,35 +56,102 @@ void pin_to(int cpu) {
   if (sched_setaffinity(0, sizeof set, &set) != 0) std::perror("nmpc_bench: sched_setaffinity");
 }
 
-// One closed-loop run; the summary as JSON.
-std::string run_tour(const Options& o) {
-  nmpc::NmpcController controller(unicycle_nlp, o.settings);
+struct Run {
+  std::string json;                  // the summary
+  std::vector<double> applied;       // every applied input, in order, to compare runs
+};
+
+Run run_tour(nmpc::NmpcSettings settings, const std::string& linear_solver) {
+  settings.ipopt.linear_solver = linear_solver;
+  nmpc::NmpcController controller(unicycle_nlp, settings);
   const auto start = std::chrono::steady_clock::now();
   const auto r = sim::simulate(controller, test::fixed_tour(), {0.0, 0.0, 0.0});
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  Run run;
   std::vector<double> ms, iterations;
-  double solve_s = 0.0, eval_s = 0.0;
+  double solve_s = 0.0, eval_s = 0.0, linear_s = 0.0, total_iterations = 0.0;
   int overruns = 0;
   for (const auto& row : r.log) {
+    run.applied.insert(run.applied.end(), row.input.begin(), row.input.end());
     if (row.iterations == 0 && row.solve_time_s == 0.0) continue;  // the final, idle sample
     ms.push_back(row.solve_time_s * 1e3);
     iterations.push_back(row.iterations);
+    total_iterations += row.iterations;
     solve_s += row.solve_time_s;
     eval_s += row.eval_time_s;
+    linear_s += row.linear_solver_time_s;
     overruns += row.status == "User_Requested_Stop";
   }
   double max_error = 0.0;
   for (const auto& v : r.visits) max_error = std::max(max_error, v.final_error_m);
-  const double total_iterations = [&] { double t = 0; for (double i : iterations) t += i; return t; }();
+  run.json = fmt::format(
+      "{{\"linear_solver\": \"{}\", \"ipopt_clock\": \"{}\", \"steps\": {}, \"min_ms\": {:.3f}, "
+      "\"median_ms\": {:.3f}, \"p95_ms\": {:.3f}, \"p99_ms\": {:.3f}, \"max_ms\": {:.3f}, "
+      "\"iterations_median\": {}, \"per_iteration_ms\": {:.4f}, \"eval_share\": {:.4f}, "
+      "\"linear_solver_share\": {:.4f}, \"failures\": {}, "
+      "\"budget_overruns\": {}, \"weeds_reached\": {}, \"weeds_total\": {}, \"max_final_error_m\": {:.4f}, "
+      "\"wall_s\": {:.3f}}}",
+      linear_solver, settings.ipopt.clock == nlp::IpoptClock::kStock ? "stock" : "wallclock", ms.size(),
+      percentile(ms, 0.0), percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 0.99), percentile(ms, 1.0),
+      percentile(iterations, 0.5), solve_s * 1e3 / total_iterations, eval_s / solve_s,
+      linear_solver == "mumps" ? -1.0 : linear_s / solve_s, r.solver_failures, overruns,
+      r.visits.size(), r.weeds_total, max_error, wall_s);
+  return run;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Two processes, one per core, each its own tour.
+std::string two_processes(const Options& o) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> files;
+  std::vector<pid_t> children;
+  for (int p = 0; p < 2; ++p) {
+    files.push_back(fmt::format("/tmp/nmpc_bench_{}_{}.json", getpid(), p));
+    const pid_t pid = fork();
+    if (pid == 0) {
+      pin_to(p);
+      std::ofstream(files.back()) << run_tour(o.settings, o.linear_solvers.front()).json;
+      _exit(0);
+    }
+    children.push_back(pid);
+  }
+  for (pid_t pid : children) waitpid(pid, nullptr, 0);
+  std::string json = fmt::format("{{\"processes\": 2, \"wall_s\": {:.3f}, \"runs\": [", seconds_since(start));
+  for (std::size_t p = 0; p < files.size(); ++p) {
+    std::ifstream in(files[p]);
+    json += (p ? ", " : "") + std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::remove(files[p].c_str());
+  }
+  return json + "]}";
+}
+
+// One thread alone, then two threads at once; the threads' applied inputs
+// must equal the lone run's bit for bit.
+std::string two_threads(const Options& o) {
+  const std::string& solver = o.linear_solvers.front();
+  auto start = std::chrono::steady_clock::now();
+  const Run alone = run_tour(o.settings, solver);
+  const double alone_s = seconds_since(start);
+
+  std::vector<Run> runs(2);
+  start = std::chrono::steady_clock::now();
+  std::vector<std::thread> workers;
+  for (int t = 0; t < 2; ++t)
+    workers.emplace_back([&, t] {
+      pin_to(t);
+      runs[t] = run_tour(o.settings, solver);
+    });
+  for (auto& w : workers) w.join();
+  const double both_s = seconds_since(start);
+  const bool identical = runs[0].applied == alone.applied && runs[1].applied == alone.applied;
   return fmt::format(
-      "{{\"steps\": {}, \"min_ms\": {:.3f}, \"median_ms\": {:.3f}, \"p95_ms\": {:.3f}, \"p99_ms\": {:.3f}, "
-      "\"max_ms\": {:.3f}, \"iterations_median\": {}, \"per_iteration_ms\": {:.4f}, \"eval_share\": {:.4f}, "
-      "\"failures\": {}, \"budget_overruns\": {}, \"weeds_reached\": {}, \"weeds_total\": {}, "
-      "\"max_final_error_m\": {:.4f}, \"wall_s\": {:.3f}, \"linear_solver\": \"{}\"}}",
-      ms.size(), percentile(ms, 0.0), percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 0.99),
-      percentile(ms, 1.0), percentile(iterations, 0.5), solve_s * 1e3 / total_iterations, eval_s / solve_s,
-      r.solver_failures, overruns, r.visits.size(), r.weeds_total, max_error, wall_s, o.settings.ipopt.linear_solver);
+      "{{\"threads\": 2, \"one_thread_wall_s\": {:.3f}, \"two_threads_wall_s\": {:.3f}, \"throughput_ratio\": {:.3f}, "
+      "\"identical_to_one_thread\": {}, \"one_thread\": {}, \"runs\": [{}, {}]}}",
+      alone_s, both_s, 2.0 * alone_s / both_s, identical ? "true" : "false", alone.json, runs[0].json, runs[1].json);
 }
 
 }  // namespace
@@ -92,7 +169,17 @@ int main(int argc, char** argv) {
       if (arg == "--json") o.json_path = value();
       else if (arg == "--cpu") o.cpu = std::stoi(value());
       else if (arg == "--processes") o.processes = std::stoi(value());
-      else if (arg == "--warm-mu") o.settings.warm_start_mu_init = std::stod(value());
+      else if (arg == "--threads") o.threads = std::stoi(value());
+      else if (arg == "--linear-solver") {
+        const std::string v = value();
+        if (v == "both") o.linear_solvers = {"mumps", nlp::kSuiteSparseLinearSolver};
+        else if (v == "mumps" || v == nlp::kSuiteSparseLinearSolver) o.linear_solvers = {v};
+        else throw std::invalid_argument("--linear-solver is suitesparse, mumps or both");
+      } else if (arg == "--ipopt-clock") {
+        const std::string v = value();
+        if (v != "stock" && v != "wallclock") throw std::invalid_argument("--ipopt-clock is wallclock or stock");
+        o.settings.ipopt.clock = v == "stock" ? nlp::IpoptClock::kStock : nlp::IpoptClock::kWallclock;
+      } else if (arg == "--warm-mu") o.settings.warm_start_mu_init = std::stod(value());
       else if (arg == "--primal-warm-start") o.settings.warm_start_duals = false;
       else if (arg == "--budget") o.settings.time_budget_s = std::stod(value());
       else if (arg == "--ipopt") {
@@ -106,40 +193,30 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (o.processes < 1 || o.processes > 2) {
-    std::cerr << "nmpc_bench: --processes is 1 or 2\n";
+  const bool parallel = o.processes == 2 || o.threads == 2;
+  if (o.processes < 1 || o.processes > 2 || o.threads < 1 || o.threads > 2 || (o.processes == 2 && o.threads == 2)) {
+    std::cerr << "nmpc_bench: --processes 2 or --threads 2, not both\n";
+    return 2;
+  }
+  if (parallel && o.linear_solvers.size() != 1) {
+    std::cerr << "nmpc_bench: the 2-core runs take one linear solver\n";
+    return 2;
+  }
+  if (o.threads == 2 && o.linear_solvers.front() == "mumps") {
+    std::cerr << "nmpc_bench: MUMPS in Ipopt 3.11 is not safe on two threads; use --processes 2\n";
     return 2;
   }
 
   std::string json;
-  if (o.processes == 1) {
-    pin_to(o.cpu < 0 ? 0 : o.cpu);
-    json = run_tour(o);
+  if (o.processes == 2) {
+    json = two_processes(o);
+  } else if (o.threads == 2) {
+    json = two_threads(o);
   } else {
-    // Two processes, one per core, each its own tour; throughput is the steps
-    // of both over the wall time until both are done.
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<std::string> files;
-    std::vector<pid_t> children;
-    for (int p = 0; p < 2; ++p) {
-      files.push_back(fmt::format("/tmp/nmpc_bench_{}_{}.json", getpid(), p));
-      const pid_t pid = fork();
-      if (pid == 0) {
-        pin_to(p);
-        std::ofstream(files.back()) << run_tour(o);
-        _exit(0);
-      }
-      children.push_back(pid);
-    }
-    for (pid_t pid : children) waitpid(pid, nullptr, 0);
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    json = fmt::format("{{\"processes\": 2, \"wall_s\": {:.3f}, \"runs\": [", wall_s);
-    for (std::size_t p = 0; p < files.size(); ++p) {
-      std::ifstream in(files[p]);
-      json += (p ? ", " : "") + std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      std::remove(files[p].c_str());
-    }
-    json += "]}";
+    pin_to(o.cpu < 0 ? 0 : o.cpu);
+    for (std::size_t k = 0; k < o.linear_solvers.size(); ++k)
+      json += (k ? ",\n " : "") + run_tour(o.settings, o.linear_solvers[k]).json;
+    if (o.linear_solvers.size() > 1) json = "[" + json + "]";
   }
   std::cout << json << "\n";
   if (!o.json_path.empty()) std::ofstream(o.json_path) << json << "\n";

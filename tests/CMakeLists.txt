@@ -31,8 +31,8 @@ rumex_add_test_executable(runtime_linsolve_tests
   LIBRARIES rumex::linsolve Eigen3::Eigen Threads::Threads)
 
 rumex_add_test_executable(runtime_nlp_tests
-  SOURCES runtime/nlp/ipopt_solver_test.cpp
-  LIBRARIES rumex::nlp rumex_generated_hs071)
+  SOURCES runtime/nlp/ipopt_solver_test.cpp runtime/nlp/linear_solver_test.cpp
+  LIBRARIES rumex::nlp rumex_generated_hs071 Threads::Threads)
 
 rumex_add_test_executable(runtime_dubins_tests
   SOURCES runtime/dubins/dubins_test.cpp

@@ -1,9 +1,9 @@
 // How the MA27 contract's arrays are used (see ma27_contract.h):
 //   IKEEP[3N]: [order P | elimination tree | column counts of L]
-//   A:  [values NZ | D N | L N_L | Ax NZ | Y N | row scale N]
+//   A:  [values NZ | D N | L N_L | Ax NZ | Y N | row scale N | norm 1]
 //   IW: [header 2 | P N | Lp N+1 | Li N_L | Pinv N | Pattern N | Flag N |
 //        Lnz N | Ap N+1 | Ai NZ | slot NZ]
-// The solve needs the header, P, Lp, Li, Ap, Ai of IW and D, L, Ax of A.
+// The solve needs the header, P, Lp, Li, Ap, Ai of IW and D, L, Ax, norm of A.
 #pragma once
 
 namespace rumex::linsolve::detail {
@@ -30,11 +30,11 @@ struct FactorLayout {
 };
 
 inline FactorLayout layout_for(long n, long nz, long lnz) {
-  return {nz + n + lnz + nz + 2 * n, kHeaderInts + n + (n + 1) + lnz + 4 * n + (n + 1) + 2 * nz};
+  return {nz + n + lnz + nz + 2 * n + 1, kHeaderInts + n + (n + 1) + lnz + 4 * n + (n + 1) + 2 * nz};
 }
 
 struct RealParts {
-  double *values, *d, *lx, *ax, *y, *row_scale;
+  double *values, *d, *lx, *ax, *y, *row_scale, *norm;  // norm: max row sum of |A|
 };
 
 struct IntParts {
@@ -49,6 +49,7 @@ inline RealParts real_parts(double* a, long n, long nz, long lnz) {
   r.ax = r.lx + lnz;
   r.y = r.ax + nz;
   r.row_scale = r.y + n;
+  r.norm = r.row_scale + n;
   return r;
 }
 

@@ -171,6 +171,7 @@ SolveResult IpoptSolver::solve() {
   s.eval_time_s = 0.0;
   s.budget_exceeded = false;
   s.solve_start = std::chrono::steady_clock::now();
+  const double linear_solver_before = suitesparse_seconds_on_this_thread();
 
   // After the first solve, ReOptimizeTNLP keeps Ipopt's algorithm objects
   // and, with warm_start_same_structure, the KKT structure and its analysis.
@@ -185,6 +186,7 @@ SolveResult IpoptSolver::solve() {
     impl_->structure_known = true;
   }
   result.eval_time_s = s.eval_time_s;
+  result.linear_solver_time_s = suitesparse_seconds_on_this_thread() - linear_solver_before;
   result.iterations = s.iterations;
   result.status = classify(status, s.budget_exceeded);
   result.ipopt_status = ipopt_status_name(status);

@@ -8,4 +8,8 @@ namespace rumex::nlp {
 // one MA27 function table), the solver state is not (it lives per solve).
 void register_suitesparse_with_ipopt();
 
+// Wall time this thread has spent inside the registered analysis,
+// factorization and solve calls so far; differences give a solve's share.
+double suitesparse_seconds_on_this_thread();
+
 }  // namespace rumex::nlp

@@ -189,6 +189,7 @@ StepResult NmpcController::step(std::span<const double> state) {
   out.iterations = r.iterations;
   out.solve_time_s = r.wall_time_s;
   out.eval_time_s = r.eval_time_s;
+  out.linear_solver_time_s = r.linear_solver_time_s;
 
   if (r.success()) {
     last_good_ = r.solution;

@@ -59,6 +59,7 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
     row.phase = out.phase;
     row.solve_time_s = out.step.solve_time_s;
     row.eval_time_s = out.step.eval_time_s;
+    row.linear_solver_time_s = out.step.linear_solver_time_s;
     row.iterations = out.step.iterations;
     row.status = out.step.ipopt_status;
     row.fallback = out.step.fallback;

@@ -107,3 +107,33 @@ TEST_CASE("from rest at the start of a straight segment the NMPC drives forward"
   CHECK(r.solution.x[UNICYCLE_NLP_X_S] > 0.0);      // the reference moved ahead
   CHECK(std::fabs(r.solution.x[UNICYCLE_NLP_X_U0 + 1]) <= 1e-6);  // no reason to turn
 }
+
+TEST_CASE("cold solves from random points: our LDL^T and MUMPS reach the same optimum", "[nmpc][linear-solver]") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> position(-3.0, 3.0), angle(-3.0, 3.0);
+  int iterations_mumps = 0, iterations_ours = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const dubins::Pose a{position(rng), position(rng), angle(rng)}, b{position(rng), position(rng), angle(rng)};
+    const auto path = dubins::shortest_path(a, b, 0.5);
+    const std::vector<double> start = rollout_point(a, rng);
+    auto solve_with = [&](const std::string& linear_solver) {
+      nlp::IpoptOptions options;
+      options.linear_solver = linear_solver;
+      nlp::IpoptSolver solver(unicycle_nlp, options);
+      solver.set_parameters(parameters_for(path, a));
+      solver.set_initial_point(start);
+      return solver.solve();
+    };
+    const auto mumps = solve_with("mumps");
+    const auto ours = solve_with(nlp::kSuiteSparseLinearSolver);
+    INFO("trial " << trial << ", word " << dubins::to_string(path.word) << ": MUMPS " << mumps.ipopt_status << " in "
+                  << mumps.iterations << ", ours " << ours.ipopt_status << " in " << ours.iterations);
+    REQUIRE(mumps.success());
+    CHECK(ours.success());
+    CHECK(ours.objective == Approx(mumps.objective).epsilon(1e-6));
+    iterations_mumps += mumps.iterations;
+    iterations_ours += ours.iterations;
+  }
+  INFO("iterations over all trials: MUMPS " << iterations_mumps << ", ours " << iterations_ours);
+  CHECK(iterations_ours <= iterations_mumps * 11 / 10);
+}

@@ -176,3 +176,23 @@ TEST_CASE("with seeded noise the robot still stops on every weed, and the same s
   REQUIRE(second.log.size() == first.log.size());
   CHECK(second.log.back().state == first.log.back().state);
 }
+
+TEST_CASE("the tour with MUMPS and with our LDL^T: same weeds, same final errors, no failures",
+          "[sim][closed-loop][linear-solver]") {
+  auto run_with = [](const std::string& linear_solver) {
+    nmpc::NmpcSettings settings = untimed();
+    settings.ipopt.linear_solver = linear_solver;
+    nmpc::NmpcController controller(unicycle_nlp, settings);
+    return sim::simulate(controller, fixed_tour(), {0.0, 0.0, 0.0});
+  };
+  const auto mumps = run_with("mumps");
+  const auto ours = run_with(nlp::kSuiteSparseLinearSolver);
+  REQUIRE(mumps.visits.size() == 10);
+  REQUIRE(ours.visits.size() == 10);
+  CHECK(ours.solver_failures == 0);
+  CHECK(mumps.solver_failures == 0);
+  for (std::size_t k = 0; k < 10; ++k) {
+    INFO("weed " << k << ": MUMPS " << mumps.visits[k].final_error_m << " m, ours " << ours.visits[k].final_error_m);
+    CHECK(std::fabs(ours.visits[k].final_error_m - mumps.visits[k].final_error_m) <= 1e-4);
+  }
+}

@@ -62,6 +62,7 @@ struct SolveResult {
   std::vector<double> g;       // [m] constraint values at solution.x
   double wall_time_s = 0.0;    // whole solve, including Ipopt's set-up
   double eval_time_s = 0.0;    // of that, time in the generated functions
+  double linear_solver_time_s = 0.0;  // and in the linear solver (ours only; 0 with MUMPS)
   bool success() const {
     return status == SolveStatus::kSolved || status == SolveStatus::kSolvedToAcceptableLevel;
   }

@@ -59,6 +59,7 @@ struct StepResult {
   int iterations = 0;
   double solve_time_s = 0.0;
   double eval_time_s = 0.0;  // of which in generated code
+  double linear_solver_time_s = 0.0;  // and in the linear solver (ours only)
   bool fallback = false;     // true: the solve failed, `input` is from an earlier prediction
 };
 

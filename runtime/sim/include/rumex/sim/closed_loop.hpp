@@ -34,6 +34,7 @@ struct LogRow {
   nmpc::Phase phase = nmpc::Phase::kDriving;
   double solve_time_s = 0.0;
   double eval_time_s = 0.0;
+  double linear_solver_time_s = 0.0;
   int iterations = 0;
   std::string status;
   bool fallback = false;
