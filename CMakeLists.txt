@@ -24,6 +24,9 @@ add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Wall;-Wextra;-Wpedantic>")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(fmt 9 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 # The compile flags generated C must pass: the contract that it is clean C99.
 set(RUMEX_GENERATED_C_FLAGS -std=c99 -Wall -Wextra -pedantic -Werror -O2)
@@ -48,6 +51,7 @@ rumex_add_generated_module(rumex_generated_dubins_segment dubins_segment)
 rumex_add_generated_module(rumex_generated_unicycle unicycle_nlp)
 rumex_add_generated_module(rumex_generated_unicycle_accel unicycle_accel_nlp)
 add_subdirectory(runtime)
+add_subdirectory(scripts)
 
 # Rewrites generated/ from models/. Commit the result; a test checks it is current.
 add_custom_target(regenerate

@@ -14,32 +14,21 @@
 #include <vector>
 
 #include "rumex/dtsp/planner.hpp"
+#include "rumex/dtsp/synthetic_fields.hpp"
 
 using namespace rumex::dtsp;
 
 namespace {
 
-// Uniform on 20 m x 60 m scaled to keep the paper's density (150 weeds).
+// 20 m x 60 m scaled to keep the paper's density (150 weeds on it).
 std::vector<Weed> uniform_field(int n, std::uint64_t seed) {
   const double scale = std::sqrt(n / 150.0);
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> x(0.0, 20.0 * scale), y(0.0, 60.0 * scale);
-  std::vector<Weed> w(n);
-  for (auto& weed : w) weed = {x(rng), y(rng)};
-  return w;
+  return rumex::dtsp::uniform_field(n, 20.0 * scale, 60.0 * scale, seed);
 }
 
-// Patches of about 6 weeds within 0.6 m of a patch centre: closer than 2 rho.
 std::vector<Weed> clustered_field(int n, std::uint64_t seed) {
   const double scale = std::sqrt(n / 150.0);
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> x(0.0, 20.0 * scale), y(0.0, 60.0 * scale), u(-0.6, 0.6);
-  std::vector<Weed> w;
-  while (static_cast<int>(w.size()) < n) {
-    const double cx = x(rng), cy = y(rng);
-    for (int k = 0; k < 6 && static_cast<int>(w.size()) < n; ++k) w.push_back({cx + u(rng), cy + u(rng)});
-  }
-  return w;
+  return rumex::dtsp::clustered_field(n, 20.0 * scale, 60.0 * scale, seed);
 }
 
 std::vector<int> parse_list(const std::string& s) {

@@ -48,28 +48,64 @@ target_link_libraries(rumex_sim PUBLIC rumex::nmpc)
 add_library(rumex::sim ALIAS rumex_sim)
 
 # The global planner: Dubins TSP (coupled, decoupled), Euclidean tour, bound.
-find_package(Threads REQUIRED)
 add_library(rumex_dtsp STATIC
   dtsp/src/field_checks.cpp
   dtsp/src/euclidean.cpp
   dtsp/src/dubins_costs.cpp
   dtsp/src/coupled.cpp
-  dtsp/src/refine.cpp)
+  dtsp/src/refine.cpp
+  dtsp/src/synthetic_fields.cpp)
 target_include_directories(rumex_dtsp PUBLIC dtsp/include)
 target_link_libraries(rumex_dtsp PUBLIC rumex::dubins PRIVATE Threads::Threads)
 add_library(rumex::dtsp ALIAS rumex_dtsp)
 
+# The whole mission for a field: plan, drive, check, measure.
+add_library(rumex_mission STATIC
+  mission/src/geometry.cpp
+  mission/src/plan.cpp
+  mission/src/drive.cpp
+  mission/src/metrics.cpp)
+target_include_directories(rumex_mission PUBLIC mission/include)
+target_link_libraries(rumex_mission PUBLIC rumex::dtsp rumex::sim PRIVATE fmt::fmt)
+add_library(rumex::mission ALIAS rumex_mission)
+
+# WGS84 <-> local metres (UTM via PROJ): the only place that knows PROJ.
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
+add_library(rumex_geo STATIC geo/src/local_frame.cpp)
+target_include_directories(rumex_geo PUBLIC geo/include)
+target_link_libraries(rumex_geo PRIVATE PkgConfig::PROJ fmt::fmt)
+add_library(rumex::geo ALIAS rumex_geo)
+
+# Pictures of a plan and a run, as SVG.
+add_library(rumex_report STATIC report/src/svg.cpp report/src/figures.cpp)
+target_include_directories(rumex_report PUBLIC report/include)
+target_link_libraries(rumex_report PUBLIC rumex::mission PRIVATE fmt::fmt)
+add_library(rumex::report ALIAS rumex_report)
+
 # Files in and out.
-find_package(nlohmann_json 3 REQUIRED)
-add_library(rumex_io STATIC io/src/field_csv.cpp io/src/atomic_file.cpp)
+add_library(rumex_io STATIC
+  io/src/csv_table.cpp
+  io/src/field_csv.cpp
+  io/src/field_geojson.cpp
+  io/src/outputs.cpp
+  io/src/atomic_file.cpp)
 target_include_directories(rumex_io PUBLIC io/include)
-target_link_libraries(rumex_io PUBLIC rumex::dtsp)
+target_link_libraries(rumex_io PUBLIC rumex::dtsp rumex::mission rumex::geo PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 add_library(rumex::io ALIAS rumex_io)
 
 # The rumex command line.
-find_package(CLI11 REQUIRED)
-add_library(rumex_cli STATIC cli/rumex_cli.cpp cli/plan_command.cpp)
+add_library(rumex_cli STATIC
+  cli/rumex_cli.cpp
+  cli/options.cpp
+  cli/progress.cpp
+  cli/output_folder.cpp
+  cli/stages.cpp
+  cli/plan_command.cpp
+  cli/simulate_command.cpp
+  cli/run_command.cpp)
 target_include_directories(rumex_cli PUBLIC cli)
-target_link_libraries(rumex_cli PUBLIC rumex::io rumex::dtsp CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(rumex_cli
+  PUBLIC rumex::io rumex::mission rumex::report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE rumex_generated_unicycle rumex_generated_unicycle_accel)
 add_executable(rumex cli/rumex_main.cpp)
 target_link_libraries(rumex PRIVATE rumex_cli)

@@ -7,12 +7,15 @@ packages=(
   build-essential cmake pkg-config
   coinor-libipopt-dev   # Ipopt 3.11.9 with MUMPS: the NLP solver
   libeigen3-dev         # dense linear algebra in tests and the runtime
-  libsuitesparse-dev    # sparse LDL^T (linear-solver work)
+  libsuitesparse-dev    # AMD + LDL: rumex's sparse LDL^T under Ipopt (runtime/linsolve)
   libfmt-dev            # formatting of generated C and reports
   catch2                # unit tests (single header catch2/catch.hpp)
   libcli11-dev          # the rumex command line: subcommands, typed options, --help
   nlohmann-json3-dev    # plan.json / metrics.json / GeoJSON
+  libproj-dev           # GeoJSON lon/lat <-> local metres (UTM zone of the field)
 )
+# Optional tools, after the packages: scripts that want them add them here.
+packages+=("$@")
 
 missing=()
 for p in "${packages[@]}"; do

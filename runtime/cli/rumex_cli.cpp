@@ -2,7 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "plan_command.hpp"
+#include "commands.hpp"
 #include "rumex/io/field_csv.hpp"
 
 namespace rumex::cli {
@@ -10,14 +10,19 @@ namespace rumex::cli {
 int run_rumex(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"rumex: plans and drives a weeding robot through a meadow"};
   app.require_subcommand(1);
-  const auto plan = add_plan_command(app, out);
+  const Action actions[] = {add_plan_command(app, out, err), add_simulate_command(app, out, err),
+                            add_run_command(app, out, err)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e, out, err);
   }
   try {
-    return plan();
+    for (const Action& action : actions) {
+      const int code = action();
+      if (code >= 0) return code;
+    }
+    return 2;
   } catch (const io::InputError& e) {
     err << "rumex: " << e.what() << "\n";
     return 1;

@@ -199,7 +199,9 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
 
   std::mt19937_64 rng(options.seed);
   for (int round = 0; round < options.rounds; ++round) {
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.time_limit_s) break;
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options.progress) options.progress(elapsed_s, best_length);
+    if (elapsed_s > options.time_limit_s) break;
     Tour candidate = best;
     double_bridge(candidate, rng);
     best_headings(costs, candidate);

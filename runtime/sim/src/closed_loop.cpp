@@ -48,6 +48,7 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
     std::vector<double> measured = state;
     if (settings.plant.measurement_noise_std > 0.0)
       for (double& v : measured) v += measurement(rng);
+    if (settings.before_step) settings.before_step(measured);
     const auto out = follower.update(measured, t);
 
     LogRow row;
@@ -64,6 +65,7 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
     row.status = out.step.ipopt_status;
     row.fallback = out.step.fallback;
     result.log.push_back(row);
+    if (settings.after_step) settings.after_step(result.log.back(), static_cast<int>(follower.visits().size()));
     if (follower.done()) {
       result.finished = true;
       break;

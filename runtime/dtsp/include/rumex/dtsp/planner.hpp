@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace rumex::dtsp {
@@ -24,6 +25,8 @@ struct PlanOptions {
   std::uint64_t seed = 1;   // the perturbations of the coupled search
   int rounds = 200;         // perturbation rounds of the coupled search
   double time_limit_s = 5;  // stops the rounds early (then results depend on speed)
+  // Called once per round of the coupled search: seconds so far, best length so far.
+  std::function<void(double elapsed_s, double best_length_m)> progress;
 };
 
 // A closed tour: visit weeds[order[0]], weeds[order[1]], ... and back, with

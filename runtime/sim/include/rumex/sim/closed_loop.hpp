@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,10 +20,17 @@ struct PlantSettings {
   std::uint64_t seed = 1;
 };
 
+struct LogRow;
+
 struct SimulationSettings {
   PlantSettings plant;
   nmpc::FollowerSettings follower;
   double max_time_s = 600.0;  // stop even if the tour is not done
+  // Called with the measured state before each sample's control step (e.g. to
+  // give the controller the obstacles nearest to the robot).
+  std::function<void(std::span<const double> measured_state)> before_step;
+  // Called after each sample with its log row and the weeds treated so far.
+  std::function<void(const LogRow& row, int weeds_treated)> after_step;
 };
 
 // One sample of the log.

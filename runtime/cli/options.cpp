@@ -1,0 +1,125 @@
+#include "options.hpp"
+
+#include <fmt/format.h>
+
+#include "unicycle_accel_nlp.h"
+#include "unicycle_nlp.h"
+
+namespace rumex::cli {
+
+void add_planner_options(CLI::App& c, PlannerArgs& a) {
+  c.add_option("--method", a.method,
+               "Planner: coupled (the paper's), decoupled (Euclidean order + Alternating Algorithm), both "
+               "(plan both, drive the coupled), or euclidean (plan only)")
+      ->check(CLI::IsMember({"coupled", "decoupled", "both", "euclidean"}))
+      ->capture_default_str();
+  c.add_option("--radius", a.radius_m,
+               "Turning radius of the plan, metres; at least --r-min, and best 10 % above it so the controller "
+               "can recover from shortcuts")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c.add_option("--headings", a.headings, "Candidate headings per weed (K) of the coupled search")
+      ->check(CLI::Range(1, 360))
+      ->capture_default_str();
+  c.add_option("--seed", a.seed, "Seed of the coupled search (same seed, same tour)")->capture_default_str();
+  c.add_option("--rounds", a.rounds, "Perturbation rounds of the coupled search")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.add_option("--time-limit", a.time_limit_s, "Stop the coupled search's rounds after this, seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c.add_option("--refine", a.refine, "Re-choose the coupled plan's headings from this many per weed (0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
+void add_drive_options(CLI::App& c, DriveArgs& a) {
+  c.add_option("--model", a.model, "Generated model to drive: unicycle (the paper's) or unicycle_accel")
+      ->check(CLI::IsMember({"unicycle", "unicycle_accel"}))
+      ->capture_default_str();
+  c.add_option("--start", a.start, "Start pose X,Y,HEADING (metres, metres, radians); default: on the first weed")
+      ->delimiter(',')
+      ->expected(3);
+  c.add_flag("--closed", a.closed, "Drive the closing segment back to the first weed too");
+  c.add_option("--r-min", a.r_min_m, "Minimum turning radius of the robot, metres")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c.add_option("--Q", a.Q, "State weights Q (x, y, heading), e.g. 0.1,0.1,0.01 (default: the paper's)")
+      ->delimiter(',');
+  c.add_option("--R", a.R, "Input weights R (v, omega), e.g. 0.1,1.0 (default: the paper's)")->delimiter(',');
+  c.add_option("--q-s", a.q_s, "Weight of the offset cost q_s (1 - s)^2 (default: the paper's 1e4)");
+  c.add_option("--du-max", a.du_max, "Largest input change per sample, e.g. 0.05,0.19 (m/s, rad/s)")->delimiter(',');
+  c.add_option("--robot-radius", a.robot_radius_m, "Robot radius for obstacle clearance, metres")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.add_option("--dwell", a.dwell_s, "Time standing on each weed, seconds")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.add_option("--tolerance", a.tolerance_m, "A weed is reached within this distance, metres")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c.add_option("--process-noise", a.process_noise, "Standard deviation of process noise per sample (0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.add_option("--measurement-noise", a.measurement_noise, "Standard deviation of measurement noise (0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.add_option("--noise-seed", a.noise_seed, "Seed of the noise")->capture_default_str();
+  c.add_option("--max-time", a.max_time_s, "Stop the simulation after this, seconds (0: enough for the tour)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.add_option("--time-budget", a.time_budget_s, "Wall-time budget per NMPC solve, seconds (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.add_option("--linear-solver", a.linear_solver, "Linear solver inside Ipopt: suitesparse (rumex's) or mumps")
+      ->check(CLI::IsMember({"suitesparse", "mumps"}))
+      ->capture_default_str();
+}
+
+void add_common_options(CLI::App& c, CommonArgs& a) {
+  c.add_option("--out", a.out_dir, "Output folder (created; files in it are replaced)")->required();
+  c.add_flag("--quiet", a.quiet, "No progress on stderr (it is off anyway when stderr is not a terminal)");
+}
+
+mission::PlanSettings plan_settings(const PlannerArgs& a) {
+  mission::PlanSettings s;
+  s.planner.turning_radius_m = a.radius_m;
+  s.planner.headings = a.headings;
+  s.planner.seed = a.seed;
+  s.planner.rounds = a.rounds;
+  s.planner.time_limit_s = a.time_limit_s;
+  s.refine_headings = a.refine;
+  return s;
+}
+
+mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) {
+  if (p.radius_m < d.r_min_m)
+    throw std::invalid_argument(fmt::format("--radius {} m is tighter than the robot's --r-min {} m: the controller "
+                                            "could not follow the plan",
+                                            p.radius_m, d.r_min_m));
+  mission::DriveSettings s;
+  if (!d.start.empty()) s.start = dubins::Pose{d.start[0], d.start[1], d.start[2]};
+  s.closed = d.closed;
+  s.turning_radius_m = p.radius_m;
+  s.nmpc.robot_radius_m = d.robot_radius_m;
+  s.nmpc.time_budget_s = d.time_budget_s;
+  s.nmpc.ipopt.linear_solver = d.linear_solver;
+  s.tuning.r_min_m = d.r_min_m;
+  s.tuning.Q = d.Q;
+  s.tuning.R = d.R;
+  s.tuning.q_s = d.q_s;
+  s.tuning.du_max = d.du_max;
+  s.simulation.follower.dwell_s = d.dwell_s;
+  s.simulation.follower.position_tolerance_m = d.tolerance_m;
+  s.simulation.plant.process_noise_std = d.process_noise;
+  s.simulation.plant.measurement_noise_std = d.measurement_noise;
+  s.simulation.plant.seed = d.noise_seed;
+  s.simulation.max_time_s = d.max_time_s;
+  return s;
+}
+
+const rumex_nlp& model_named(const std::string& name) {
+  return name == "unicycle_accel" ? unicycle_accel_nlp : unicycle_nlp;
+}
+
+}  // namespace rumex::cli

@@ -1,0 +1,57 @@
+// The options `plan`, `simulate` and `run` share, registered on a subcommand
+// with their units and defaults, and turned into the library's settings.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rumex/mission/drive.hpp"
+#include "rumex/mission/plan.hpp"
+
+namespace rumex::cli {
+
+struct PlannerArgs {
+  std::string method = "coupled";  // coupled | decoupled | both | euclidean
+  double radius_m = 0.55;
+  int headings = 10;
+  std::uint64_t seed = 1;
+  int rounds = 200;
+  double time_limit_s = 5.0;
+  int refine = 80;
+};
+
+struct DriveArgs {
+  std::string model = "unicycle";
+  std::vector<double> start;  // x, y, heading; empty: on the first weed
+  bool closed = false;
+  double r_min_m = 0.5;
+  std::vector<double> Q, R, du_max;
+  std::optional<double> q_s;
+  double robot_radius_m = 0.3;
+  double dwell_s = 1.0;
+  double tolerance_m = 0.05;
+  double process_noise = 0.0, measurement_noise = 0.0;
+  std::uint64_t noise_seed = 1;
+  double max_time_s = 0.0;
+  double time_budget_s = 0.1;
+  std::string linear_solver = "suitesparse";
+};
+
+struct CommonArgs {
+  std::string out_dir;
+  bool quiet = false;
+};
+
+void add_planner_options(CLI::App& command, PlannerArgs& args);
+void add_drive_options(CLI::App& command, DriveArgs& args);
+void add_common_options(CLI::App& command, CommonArgs& args);
+
+mission::PlanSettings plan_settings(const PlannerArgs& args);
+// Throws std::invalid_argument for a plan radius below r_min.
+mission::DriveSettings drive_settings(const DriveArgs& drive, const PlannerArgs& planner);
+const rumex_nlp& model_named(const std::string& name);
+
+}  // namespace rumex::cli

@@ -1,0 +1,43 @@
+// `rumex run FIELD --out DIR`: plan, drive, and every file of both.
+#include <memory>
+
+#include "commands.hpp"
+#include "stages.hpp"
+
+namespace rumex::cli {
+
+Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
+  struct Args {
+    std::string field;
+    PlannerArgs planner;
+    DriveArgs drive;
+    CommonArgs common;
+  };
+  auto args = std::make_shared<Args>();
+  args->planner.method = "both";
+  CLI::App* c = app.add_subcommand("run", "Plan the tour through a field and drive it with the NMPC, closed loop");
+  c->add_option("field", args->field, "Field: CSV of x,y in metres, or GeoJSON in lon/lat (see README)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  add_planner_options(*c, args->planner);
+  add_drive_options(*c, args->drive);
+  add_common_options(*c, args->common);
+  return [c, args, &out, &err]() {
+    if (!c->parsed()) return -1;
+    if (args->planner.method == "euclidean")
+      throw std::invalid_argument("--method euclidean plans only; run drives coupled or decoupled tours");
+    // Settings problems (radius below r_min) before any planning.
+    (void)drive_settings(args->drive, args->planner);
+    Progress progress(err, args->common.quiet);
+    const PlanStage plan = plan_stage(args->field, args->planner, args->drive.robot_radius_m, progress);
+    const DriveStage drive = drive_stage(plan, args->drive, args->planner, progress);
+    OutputFolder folder(args->common.out_dir);
+    add_plan_files(plan, args->planner, folder);
+    add_drive_files(plan, drive, args->drive, folder);
+    out << summary(plan, &drive);
+    out << "wrote\n" << folder.write_all(err);
+    return drive.metrics.weeds_reached == drive.metrics.weeds_total && drive.metrics.constraint_violations == 0 ? 0 : 3;
+  };
+}
+
+}  // namespace rumex::cli

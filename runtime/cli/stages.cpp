@@ -1,0 +1,218 @@
+#include "stages.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "rumex/io/outputs.hpp"
+#include "rumex/report/figures.hpp"
+
+namespace rumex::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+std::vector<mission::Method> methods_of(const std::string& name) {
+  if (name == "both") return {mission::Method::kCoupled, mission::Method::kDecoupled};
+  if (name == "decoupled") return {mission::Method::kDecoupled};
+  if (name == "euclidean") return {mission::Method::kEuclidean};
+  return {mission::Method::kCoupled};
+}
+
+ordered_json stretches_json(const std::vector<mission::Stretch>& stretches) {
+  ordered_json out = ordered_json::array();
+  for (const auto& s : stretches)
+    out.push_back({{"segment", s.segment}, {"from_m", s.from_m}, {"to_m", s.to_m}, {"x", s.first.x_m}, {"y", s.first.y_m}});
+  return out;
+}
+
+ordered_json crossings_json(const mission::Field& field, const std::vector<mission::ObstacleCrossing>& crossings) {
+  ordered_json out = ordered_json::array();
+  for (const auto& c : crossings)
+    out.push_back({{"obstacle", field.obstacles[c.obstacle].name},
+                   {"segment", c.stretch.segment},
+                   {"from_m", c.stretch.from_m},
+                   {"to_m", c.stretch.to_m}});
+  return out;
+}
+
+std::string describe_field(const PlanStage& s) {
+  const mission::Field& f = s.loaded.field;
+  std::string text = fmt::format("{}: {} weeds", s.field_path, f.weeds.size());
+  if (!f.boundary.empty()) text += ", a boundary";
+  if (!f.obstacles.empty()) text += fmt::format(", {} obstacle{}", f.obstacles.size(), f.obstacles.size() == 1 ? "" : "s");
+  if (s.loaded.frame) text += fmt::format(" (projected to {})", s.loaded.frame->crs());
+  return text;
+}
+
+}  // namespace
+
+PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, double robot_radius_m,
+                     Progress& progress) {
+  PlanStage stage;
+  stage.field_path = field_path;
+  stage.loaded = io::read_field(field_path);
+  mission::PlanSettings settings = plan_settings(args);
+  for (const mission::Method method : methods_of(args.method)) {
+    settings.planner.progress = [&progress, method](double elapsed_s, double best_m) {
+      progress.show(fmt::format("planning ({}): {:.1f} s, best {:.2f} m", mission::to_string(method), elapsed_s, best_m));
+    };
+    progress.show(fmt::format("planning ({})", mission::to_string(method)), true);
+    stage.tours.push_back(mission::plan_field(stage.loaded.field, method, settings, robot_radius_m));
+  }
+  progress.show("planning: lower bound", true);
+  stage.reference = mission::reference_lengths(stage.loaded.field);
+  progress.done();
+  return stage;
+}
+
+PlanStage read_tour_stage(const std::string& tour_path, const std::string& field_path, const PlannerArgs& args,
+                          double robot_radius_m) {
+  PlanStage stage;
+  stage.field_path = field_path;
+  stage.loaded = io::read_field(field_path);
+  const io::TourStops stops = io::read_tour_csv(tour_path, stage.loaded.field);
+  if (stops.order.size() != stage.loaded.field.weeds.size())
+    throw io::InputError(fmt::format("{}: the tour visits {} weeds, the field {} has {}", tour_path, stops.order.size(),
+                                     field_path, stage.loaded.field.weeds.size()));
+  mission::PlannedTour planned;
+  planned.method = mission::Method::kCoupled;  // unknown: as written by `rumex plan`
+  planned.tour = mission::tour_through(stops.order, stops.stops, args.radius_m);
+  mission::check_against_field(stage.loaded.field, robot_radius_m, planned);
+  stage.tours.push_back(std::move(planned));
+  stage.reference = mission::reference_lengths(stage.loaded.field);
+  return stage;
+}
+
+void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolder& out) {
+  const mission::Field& field = stage.loaded.field;
+  const mission::PlannedTour& main = stage.tours.front();
+  ordered_json json{{"method", mission::to_string(main.method)},
+                    {"length_m", main.tour.length_m},
+                    {"euclidean_tour_m", stage.reference.euclidean_tour_m},
+                    {"lower_bound_m", stage.reference.lower_bound_m},
+                    {"ratio_to_lower_bound", main.tour.length_m / stage.reference.lower_bound_m},
+                    {"seconds", main.seconds},
+                    {"closed", true},
+                    {"weeds", field.weeds.size()},
+                    {"turning_radius_m", args.radius_m},
+                    {"headings", args.headings},
+                    {"refine_headings", main.method == mission::Method::kCoupled ? args.refine : 0},
+                    {"seed", args.seed},
+                    {"geofence_breaches", stretches_json(main.outside_fence)},
+                    {"obstacle_crossings", crossings_json(field, main.through_obstacles)}};
+  for (std::size_t k = 1; k < stage.tours.size(); ++k) {
+    const mission::PlannedTour& other = stage.tours[k];
+    json[mission::to_string(other.method)] = {{"length_m", other.tour.length_m},
+                                             {"seconds", other.seconds},
+                                             {"geofence_breaches", stretches_json(other.outside_fence)}};
+    out.add(fmt::format("tour_{}.csv", mission::to_string(other.method)), io::tour_csv(other.tour, field));
+  }
+  if (stage.loaded.frame) json["crs"] = stage.loaded.frame->crs();
+  out.add("plan.json", json.dump(2) + "\n");
+  out.add("tour.csv", io::tour_csv(main.tour, field));
+  out.add("path.csv", io::path_csv(main.tour.segments));
+  if (stage.loaded.frame) out.add("plan.geojson", io::plan_geojson(main.tour, *stage.loaded.frame));
+  out.add("map.svg", report::map_figure(field, main, nullptr,
+                                        fmt::format("{} tour: {:.2f} m ({:.3f} x lower bound)",
+                                                    mission::to_string(main.method), main.tour.length_m,
+                                                    main.tour.length_m / stage.reference.lower_bound_m)));
+  if (stage.tours.size() == 2) out.add("planners.svg", report::planners_figure(field, stage.tours[0], stage.tours[1]));
+}
+
+DriveStage drive_stage(const PlanStage& plan, const DriveArgs& args, const PlannerArgs& planner, Progress& progress) {
+  mission::DriveSettings settings = drive_settings(args, planner);
+  settings.progress = [&progress](const mission::DriveProgress& p) {
+    progress.show(fmt::format("driving: {}/{} weeds, t = {:.1f} s simulated, mean solve {:.2f} ms", p.weeds_treated,
+                              p.weeds_total, p.sim_time_s, p.mean_solve_ms));
+  };
+  const rumex_nlp& model = model_named(args.model);
+  DriveStage stage;
+  stage.drive = mission::drive_tour(model, plan.loaded.field, plan.tours.front().tour, settings);
+  progress.done();
+  stage.limits = mission::input_limits(model, settings.tuning);
+  stage.metrics = mission::measure(plan.loaded.field, plan.tours.front(), plan.reference, stage.drive, stage.limits,
+                                   args.tolerance_m);
+  return stage;
+}
+
+void add_drive_files(const PlanStage& plan, const DriveStage& stage, const DriveArgs& args, OutputFolder& out) {
+  const mission::Metrics& m = stage.metrics;
+  ordered_json json{{"tour_length_m", m.tour_length_m},
+                    {"drive_length_m", m.drive_length_m},
+                    {"euclidean_tour_m", m.euclidean_tour_m},
+                    {"lower_bound_m", m.lower_bound_m},
+                    {"weeds_total", m.weeds_total},
+                    {"weeds_reached", m.weeds_reached},
+                    {"max_final_error_m", m.max_final_error_m},
+                    {"solve_median_ms", m.solve_median_ms},
+                    {"solve_p99_ms", m.solve_p99_ms},
+                    {"constraint_violations", m.constraint_violations},
+                    {"solver_failures", m.solver_failures},
+                    {"driven_length_m", m.driven_length_m},
+                    {"simulated_time_s", m.sim_time_s},
+                    {"finished", m.finished},
+                    {"geofence_breaches", m.fence_breaches},
+                    {"obstacle_crossings", m.obstacle_crossings},
+                    {"model", args.model},
+                    {"linear_solver", args.linear_solver},
+                    {"position_tolerance_m", args.tolerance_m}};
+  ordered_json visits = ordered_json::array();
+  for (const auto& v : stage.drive.result.visits)
+    visits.push_back({{"segment", v.segment},
+                      {"weed", stage.drive.weed_of_segment[v.segment]},
+                      {"reached_at_s", v.reached_at_s},
+                      {"treated_at_s", v.treated_at_s},
+                      {"final_error_m", v.final_error_m}});
+  json["visits"] = visits;
+  out.add("metrics.json", json.dump(2) + "\n");
+  out.add("log.csv", io::log_csv(stage.drive.result));
+  out.add("drive_path.csv", io::path_csv(stage.drive.segments));
+  if (plan.loaded.frame) out.add("trajectory.geojson", io::trajectory_geojson(stage.drive.result, *plan.loaded.frame));
+  const mission::PlannedTour& main = plan.tours.front();
+  out.add("map.svg", report::map_figure(plan.loaded.field, main, &stage.drive,
+                                        fmt::format("{} tour {:.2f} m and the NMPC closed loop: {}/{} weeds, max error "
+                                                    "{:.3f} m",
+                                                    mission::to_string(main.method), main.tour.length_m,
+                                                    m.weeds_reached, m.weeds_total, m.max_final_error_m)));
+  out.add("timeseries.svg", report::timeseries_figure(stage.drive.result, stage.limits));
+}
+
+std::string summary(const PlanStage& plan, const DriveStage* drive) {
+  const double bound = plan.reference.lower_bound_m;
+  std::string t = fmt::format("field           {}\n", describe_field(plan));
+  t += fmt::format("{:<16}{:>10}  {:>13}  {:>8}\n", "", "length m", "x lower bound", "seconds");
+  t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}\n", "lower bound", bound, 1.0);
+  t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}\n", "Euclidean tour", plan.reference.euclidean_tour_m,
+                   plan.reference.euclidean_tour_m / bound);
+  for (const auto& tour : plan.tours)
+    t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}  {:>8.2f}\n", mission::to_string(tour.method), tour.tour.length_m,
+                     tour.tour.length_m / bound, tour.seconds);
+  const mission::PlannedTour& main = plan.tours.front();
+  t += fmt::format("geofence        {}\n", plan.loaded.field.boundary.empty() ? std::string("no boundary given")
+                                           : main.outside_fence.empty()
+                                               ? std::string("the planned path stays inside the boundary")
+                                               : fmt::format("the planned path leaves the boundary in {} stretch(es)",
+                                                             main.outside_fence.size()));
+  if (!plan.loaded.field.obstacles.empty())
+    t += fmt::format("obstacles       {}\n", main.through_obstacles.empty()
+                                               ? std::string("the planned path keeps the robot's radius from every obstacle")
+                                               : fmt::format("the planned path comes within the robot's radius of an "
+                                                             "obstacle in {} stretch(es)",
+                                                             main.through_obstacles.size()));
+  if (drive) {
+    const mission::Metrics& m = drive->metrics;
+    t += fmt::format("closed loop     {}/{} weeds reached, max final error {:.3f} m, driven {:.1f} m in {:.1f} s{}\n",
+                     m.weeds_reached, m.weeds_total, m.max_final_error_m, m.driven_length_m, m.sim_time_s,
+                     m.finished ? "" : " (stopped at the time limit)");
+    t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed\n", m.solve_median_ms, m.solve_p99_ms,
+                     m.solver_failures);
+    t += fmt::format("constraints     {}\n", m.constraint_violations == 0
+                                                 ? std::string("violations: none")
+                                                 : fmt::format("violated at {} samples", m.constraint_violations));
+  }
+  return t;
+}
+
+}  // namespace rumex::cli

@@ -1,0 +1,50 @@
+// What a run achieved, in the terms a user checks: lengths, weeds, errors,
+// solve times, and whether any applied input broke a limit of the model.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rumex/mission/drive.hpp"
+#include "rumex/mission/plan.hpp"
+#include "rumex_nlp.h"
+
+namespace rumex::mission {
+
+// The limits the applied inputs are checked against, read from the module
+// (input bounds, r_min, du_max defaults) and the tuning in effect.
+struct InputLimits {
+  std::vector<double> lower, upper;  // [nu] box
+  std::vector<double> du_max;        // [nu] per sample, empty: no rate limit
+  double r_min_m = 0.0;              // v >= r_min |omega| on (v, omega); 0: none
+  bool turning_on_states = false;    // (v, omega) are states 3, 4 (acceleration model), not inputs
+};
+
+InputLimits input_limits(const rumex_nlp& model, const nmpc::Tuning& tuning);
+
+// Samples at which an applied input broke a limit by more than tol.
+int constraint_violations(const sim::SimulationResult& run, const InputLimits& limits, double tol = 1e-6);
+
+struct Metrics {
+  double tour_length_m = 0.0;  // the planned closed tour
+  double drive_length_m = 0.0;  // the segments driven (lead-in and tour as driven)
+  double euclidean_tour_m = 0.0;
+  double lower_bound_m = 0.0;
+  int weeds_total = 0;
+  int weeds_reached = 0;        // distinct weeds treated within tolerance
+  double max_final_error_m = 0.0;
+  double solve_median_ms = 0.0;
+  double solve_p99_ms = 0.0;
+  int constraint_violations = 0;
+  int solver_failures = 0;
+  double driven_length_m = 0.0;  // the robot's actual trajectory
+  double sim_time_s = 0.0;
+  bool finished = false;
+  int fence_breaches = 0;        // stretches of the plan outside the boundary
+  int obstacle_crossings = 0;    // stretches of the plan within an obstacle's clearance
+};
+
+Metrics measure(const Field& field, const PlannedTour& planned, const FieldReference& reference, const Drive& drive,
+                const InputLimits& limits, double position_tolerance_m);
+
+}  // namespace rumex::mission

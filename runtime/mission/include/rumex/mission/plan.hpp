@@ -1,0 +1,65 @@
+// The global layer for a field: a tour by one of the planners, as the poses
+// and Dubins segments the controller drives, with the Euclidean tour and the
+// lower bound beside it, and where the path leaves the geofence or crosses an
+// obstacle's clearance (the planner knows neither).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rumex/dtsp/planner.hpp"
+#include "rumex/dubins/dubins.hpp"
+#include "rumex/mission/field.hpp"
+#include "rumex/mission/geometry.hpp"
+
+namespace rumex::mission {
+
+// kEuclidean: the Euclidean tour's order, each heading toward the next weed,
+// Dubins connections: what ignoring the turning radius in planning costs.
+enum class Method { kCoupled, kDecoupled, kEuclidean };
+const char* to_string(Method method);
+
+struct PlanSettings {
+  dtsp::PlanOptions planner;
+  int refine_headings = 80;  // coupled only: re-choose headings from this many (0: off)
+};
+
+// A closed tour: stops[i] is field.weeds[order[i]] with its heading;
+// segments[i] runs from stops[i] to stops[i + 1], the last one back to stops[0].
+struct Tour {
+  std::vector<int> order;
+  std::vector<dubins::Pose> stops;
+  std::vector<dubins::Path> segments;
+  double length_m = 0.0;
+};
+
+// The tour through these stops, in this order, for turning radius rho.
+Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>& stops, double turning_radius_m);
+
+struct ObstacleCrossing {
+  int obstacle = 0;  // index into field.obstacles
+  Stretch stretch;
+};
+
+struct PlannedTour {
+  Method method = Method::kCoupled;
+  Tour tour;
+  double seconds = 0.0;
+  std::vector<Stretch> outside_fence;           // empty without a boundary
+  std::vector<ObstacleCrossing> through_obstacles;  // clearance: the robot radius
+};
+
+struct FieldReference {
+  double euclidean_tour_m = 0.0;
+  double lower_bound_m = 0.0;  // Held-Karp: no closed tour is shorter
+};
+
+FieldReference reference_lengths(const Field& field);
+
+// Throws std::invalid_argument for an unusable field or settings.
+PlannedTour plan_field(const Field& field, Method method, const PlanSettings& settings, double robot_radius_m);
+
+// The fence and obstacle checks alone, for a tour read from a file.
+void check_against_field(const Field& field, double robot_radius_m, PlannedTour& planned);
+
+}  // namespace rumex::mission

@@ -1,0 +1,97 @@
+#include "rumex/mission/drive.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace rumex::mission {
+namespace {
+
+// Index of the stop the lead-in from `start` reaches soonest.
+int entry_stop(const Tour& tour, const dubins::Pose& start, double radius_m) {
+  int best = 0;
+  double best_length = INFINITY;
+  for (std::size_t i = 0; i < tour.stops.size(); ++i) {
+    const double l = dubins::shortest_path(start, tour.stops[i], radius_m).length_m();
+    if (l < best_length) best_length = l, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+// The controller's slots hold the obstacles nearest to the robot: those
+// within its horizon are the ones that matter.
+void nearest_obstacles(const Field& field, std::span<const double> state, std::size_t slots,
+                       std::vector<nmpc::Circle>& out) {
+  out.clear();
+  for (const Obstacle& o : field.obstacles) out.push_back({o.center.x_m, o.center.y_m, o.radius_m});
+  auto clearance = [&](const nmpc::Circle& c) { return std::hypot(c.x_m - state[0], c.y_m - state[1]) - c.radius_m; };
+  if (out.size() > slots) {
+    std::partial_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(slots), out.end(),
+                      [&](const nmpc::Circle& a, const nmpc::Circle& b) { return clearance(a) < clearance(b); });
+    out.resize(slots);
+  }
+}
+
+double time_allowance_s(const std::vector<dubins::Path>& segments, double dwell_s) {
+  double length = 0.0;
+  for (const auto& s : segments) length += s.length_m();
+  // The whole path at a crawl of 0.1 m/s (a fifth of full speed), plus dwell
+  // and 10 s of settling per weed: a run that needs longer is stuck.
+  return length / 0.1 + static_cast<double>(segments.size()) * (dwell_s + 10.0) + 60.0;
+}
+
+}  // namespace
+
+Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, const DriveSettings& settings) {
+  const std::size_t n = tour.stops.size();
+  const int first = settings.start ? entry_stop(tour, *settings.start, settings.turning_radius_m) : 0;
+  const dubins::Pose start = settings.start.value_or(tour.stops[first]);
+  for (const Obstacle& o : field.obstacles) {
+    const double gap = std::hypot(start.x_m - o.center.x_m, start.y_m - o.center.y_m) - o.radius_m;
+    if (gap < settings.nmpc.robot_radius_m)
+      throw std::invalid_argument(fmt::format("start pose ({:.3f}, {:.3f}) is inside obstacle {} (clearance {:.3f} m "
+                                              "< robot radius {:.3f} m)",
+                                              start.x_m, start.y_m, o.name, gap, settings.nmpc.robot_radius_m));
+  }
+
+  Drive drive;
+  drive.segments.push_back(dubins::shortest_path(start, tour.stops[first], settings.turning_radius_m));
+  drive.weed_of_segment.push_back(tour.order[first]);
+  const std::size_t legs = settings.closed ? n : n - 1;
+  for (std::size_t k = 0; k < legs; ++k) {
+    const std::size_t i = (first + k) % n;
+    drive.segments.push_back(tour.segments[i]);
+    drive.weed_of_segment.push_back(tour.order[(i + 1) % n]);
+  }
+
+  nmpc::NmpcController controller(model, settings.nmpc);
+  controller.set_tuning(settings.tuning);
+  std::vector<double> initial(controller.layout().nx, 0.0);
+  initial[0] = start.x_m, initial[1] = start.y_m, initial[2] = start.heading_rad;
+
+  sim::SimulationSettings sim_settings = settings.simulation;
+  if (sim_settings.max_time_s <= 0.0)
+    sim_settings.max_time_s = time_allowance_s(drive.segments, sim_settings.follower.dwell_s);
+  std::vector<nmpc::Circle> circles;
+  const auto slots = static_cast<std::size_t>(controller.layout().obstacle_slots);
+  if (!field.obstacles.empty()) {
+    sim_settings.before_step = [&](std::span<const double> state) {
+      nearest_obstacles(field, state, slots, circles);
+      controller.set_obstacles(circles);
+    };
+  }
+  double solve_s = 0.0;
+  long solves = 0;
+  if (settings.progress) {
+    const int total = static_cast<int>(drive.segments.size());
+    sim_settings.after_step = [&, total](const sim::LogRow& row, int treated) {
+      if (row.iterations > 0) solve_s += row.solve_time_s, ++solves;
+      settings.progress({treated, total, row.t_s, solves ? 1e3 * solve_s / static_cast<double>(solves) : 0.0});
+    };
+  }
+  drive.result = sim::simulate(controller, drive.segments, initial, sim_settings);
+  return drive;
+}
+
+}  // namespace rumex::mission

@@ -1,0 +1,77 @@
+#include "rumex/mission/plan.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace rumex::mission {
+
+const char* to_string(Method method) {
+  switch (method) {
+    case Method::kCoupled: return "coupled";
+    case Method::kDecoupled: return "decoupled";
+    case Method::kEuclidean: return "euclidean";
+  }
+  return "unknown";
+}
+
+namespace {
+
+dtsp::Plan euclidean_plan(const std::vector<dtsp::Weed>& weeds) {
+  const auto tour = dtsp::euclidean_tour(weeds);
+  dtsp::Plan plan{tour.order, {}, 0.0};
+  const std::size_t n = tour.order.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = weeds[tour.order[i]];
+    const auto& b = weeds[tour.order[(i + 1) % n]];
+    plan.headings_rad.push_back(std::atan2(b.y_m - a.y_m, b.x_m - a.x_m));
+  }
+  return plan;
+}
+
+}  // namespace
+
+Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>& stops, double turning_radius_m) {
+  if (stops.size() < 2) throw std::invalid_argument("a tour needs at least 2 stops");
+  if (order.size() != stops.size()) throw std::invalid_argument("a tour needs one weed index per stop");
+  Tour t{order, stops, {}, 0.0};
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    t.segments.push_back(dubins::shortest_path(stops[i], stops[(i + 1) % stops.size()], turning_radius_m));
+    t.length_m += t.segments.back().length_m();
+  }
+  return t;
+}
+
+FieldReference reference_lengths(const Field& field) {
+  return {dtsp::euclidean_tour(field.weeds).length_m, dtsp::held_karp_bound(field.weeds)};
+}
+
+void check_against_field(const Field& field, double robot_radius_m, PlannedTour& planned) {
+  planned.outside_fence = stretches_outside(planned.tour.segments, field.boundary);
+  planned.through_obstacles.clear();
+  for (std::size_t k = 0; k < field.obstacles.size(); ++k)
+    for (const Stretch& s : stretches_within(planned.tour.segments, field.obstacles[k], robot_radius_m))
+      planned.through_obstacles.push_back({static_cast<int>(k), s});
+}
+
+PlannedTour plan_field(const Field& field, Method method, const PlanSettings& settings, double robot_radius_m) {
+  const auto start = std::chrono::steady_clock::now();
+  dtsp::Plan plan = method == Method::kCoupled     ? dtsp::plan_coupled(field.weeds, settings.planner)
+                    : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, settings.planner)
+                                                   : euclidean_plan(field.weeds);
+  if (method == Method::kCoupled && settings.refine_headings > 0)
+    plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m);
+  std::vector<dubins::Pose> stops;
+  for (std::size_t i = 0; i < plan.order.size(); ++i) {
+    const dtsp::Weed& w = field.weeds[plan.order[i]];
+    stops.push_back({w.x_m, w.y_m, plan.headings_rad[i]});
+  }
+  PlannedTour planned;
+  planned.method = method;
+  planned.tour = tour_through(plan.order, stops, settings.planner.turning_radius_m);
+  planned.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  check_against_field(field, robot_radius_m, planned);
+  return planned;
+}
+
+}  // namespace rumex::mission

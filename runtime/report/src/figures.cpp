@@ -1,0 +1,184 @@
+#include "rumex/report/figures.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "rumex/report/svg.hpp"
+
+namespace rumex::report {
+namespace {
+
+const Style kWeed = Style("#1b7a1b", 0.8).filled("#3cb043");
+const Style kPlan("#d62728", 1.4);
+const Style kDriven("#1f5fbf", 1.2);
+const Style kObstacle = Style("#555", 1.0).filled("#bbbbbb").faded(0.9);
+const Style kFence = Style("#7a5c00", 1.4).dashed("6 4");
+
+Style line(const char* color, double width) { return Style(color, width); }
+
+std::vector<XY> sampled(const std::vector<dubins::Path>& segments, double step_m) {
+  std::vector<XY> out;
+  for (const auto& s : segments) {
+    const int n = std::max(1, static_cast<int>(std::ceil(s.length_m() / step_m)));
+    for (int i = 0; i <= n; ++i) {
+      const dubins::Pose p = s.pose_at(s.length_m() * i / n);
+      out.push_back({p.x_m, p.y_m});
+    }
+  }
+  return out;
+}
+
+// Everything a map shows, for its bounds.
+std::vector<XY> extent(const mission::Field& field, const std::vector<XY>& path) {
+  std::vector<XY> all = path;
+  for (const auto& w : field.weeds) all.push_back({w.x_m, w.y_m});
+  for (const auto& p : field.boundary) all.push_back({p.x_m, p.y_m});
+  for (const auto& o : field.obstacles) {
+    all.push_back({o.center.x_m - o.radius_m, o.center.y_m - o.radius_m});
+    all.push_back({o.center.x_m + o.radius_m, o.center.y_m + o.radius_m});
+  }
+  return all;
+}
+
+void draw_field(Axes& axes, const mission::Field& field, double star_px) {
+  if (!field.boundary.empty()) {
+    std::vector<XY> ring;
+    for (const auto& p : field.boundary) ring.push_back({p.x_m, p.y_m});
+    axes.polygon(ring, kFence);
+  }
+  for (const auto& o : field.obstacles) {
+    if (o.outline.empty()) {
+      axes.circle({o.center.x_m, o.center.y_m}, o.radius_m, kObstacle);
+    } else {
+      std::vector<XY> ring;
+      for (const auto& p : o.outline) ring.push_back({p.x_m, p.y_m});
+      axes.polygon(ring, kObstacle);
+    }
+  }
+  for (const auto& w : field.weeds) axes.star({w.x_m, w.y_m}, star_px, kWeed);
+}
+
+// The planned tour as red arrows: the path, with an arrowhead every `spacing_m`.
+void draw_tour(Axes& axes, const mission::Tour& tour, double spacing_m) {
+  const std::vector<XY> path = sampled(tour.segments, 0.05);
+  axes.polyline(path, kPlan);
+  for (const auto& segment : tour.segments) {
+    const double length = segment.length_m();
+    const int heads = std::max(1, static_cast<int>(length / spacing_m));
+    for (int i = 1; i <= heads; ++i) {
+      const double s = length * (i - 0.5) / heads;
+      const dubins::Pose a = segment.pose_at(std::max(0.0, s - 0.05)), b = segment.pose_at(std::min(length, s + 0.05));
+      axes.arrow({a.x_m, a.y_m}, {b.x_m, b.y_m}, 9.0, kPlan);
+    }
+  }
+}
+
+Box map_box(const mission::Field& field, const std::vector<XY>& path) { return bounds(extent(field, path), 1.0); }
+
+}  // namespace
+
+std::string map_figure(const mission::Field& field, const mission::PlannedTour& planned, const mission::Drive* drive,
+                       const std::string& title) {
+  const std::vector<XY> path = sampled(planned.tour.segments, 0.05);
+  const Box world = map_box(field, path);
+  // Pixel size follows the field's shape, at most 1100 x 1100.
+  const double aspect = (world.y1 - world.y0) / (world.x1 - world.x0);
+  const double plot_w = aspect > 1.0 ? std::max(360.0, 1000.0 / aspect) : 1000.0;
+  const double plot_h = aspect > 1.0 ? 1000.0 : std::max(300.0, 1000.0 * aspect);
+  SvgDocument doc(plot_w + 90, plot_h + 80);
+  Axes axes(doc, {60, 60 + plot_w, 35, 35 + plot_h}, world, true);
+  axes.frame(title, "x (m)", "y (m)");
+  draw_field(axes, field, 6.0);
+  draw_tour(axes, planned.tour, 2.0);
+  if (drive) {
+    std::vector<XY> trajectory;
+    for (const auto& row : drive->result.log) trajectory.push_back({row.state[0], row.state[1]});
+    axes.polyline(trajectory, kDriven);
+  }
+  std::vector<Axes::LegendEntry> legend{{"weed", kWeed, true}, {"planned Dubins tour", kPlan}};
+  if (drive) legend.push_back({"NMPC closed loop", kDriven});
+  if (!field.obstacles.empty()) legend.push_back({"obstacle", kObstacle});
+  if (!field.boundary.empty()) legend.push_back({"geofence", kFence});
+  axes.legend(legend);
+  return doc.str();
+}
+
+std::string planners_figure(const mission::Field& field, const mission::PlannedTour& coupled,
+                            const mission::PlannedTour& decoupled) {
+  std::vector<XY> both = sampled(coupled.tour.segments, 0.05);
+  const std::vector<XY> other = sampled(decoupled.tour.segments, 0.05);
+  both.insert(both.end(), other.begin(), other.end());
+  const Box world = map_box(field, both);
+  const double aspect = (world.y1 - world.y0) / (world.x1 - world.x0);
+  const double plot_w = aspect > 1.0 ? std::clamp(900.0 / aspect, 300.0, 560.0) : 560.0;
+  const double plot_h = aspect > 1.0 ? 900.0 : std::max(280.0, 560.0 * aspect);
+  SvgDocument doc(2 * plot_w + 170, plot_h + 80);
+  int panel = 0;
+  for (const mission::PlannedTour* planned : {&coupled, &decoupled}) {
+    const double x0 = 60 + panel * (plot_w + 85);
+    Axes axes(doc, {x0, x0 + plot_w, 35, 35 + plot_h}, world, true);
+    axes.frame(fmt::format("{}: {:.2f} m", mission::to_string(planned->method), planned->tour.length_m), "x (m)",
+               "y (m)");
+    draw_field(axes, field, 4.5);
+    draw_tour(axes, planned->tour, 1.5);
+    ++panel;
+  }
+  return doc.str();
+}
+
+std::string timeseries_figure(const sim::SimulationResult& run, const mission::InputLimits& limits) {
+  const double plot_w = 1000, plot_h = 150, gap = 70;
+  SvgDocument doc(plot_w + 110, 4 * (plot_h + gap) + 20);
+  std::vector<XY> v, w, turning, s, solve;
+  double t_end = 1.0, solve_max = 1.0;
+  for (const auto& row : run.log) {
+    const double speed = limits.turning_on_states ? row.state[3] : row.input[0];
+    const double rate = limits.turning_on_states ? row.state[4] : row.input[1];
+    v.push_back({row.t_s, speed});
+    w.push_back({row.t_s, rate});
+    turning.push_back({row.t_s, limits.r_min_m * std::fabs(rate)});
+    s.push_back({row.t_s, row.s});
+    solve.push_back({row.t_s, row.solve_time_s * 1e3});
+    t_end = std::max(t_end, row.t_s);
+    solve_max = std::max(solve_max, row.solve_time_s * 1e3);
+  }
+  const double v_max = limits.upper.empty() ? 0.5 : (limits.turning_on_states ? 0.5 : limits.upper[0]);
+  const double w_max = limits.upper.size() < 2 ? 1.9 : (limits.turning_on_states ? 1.9 : limits.upper[1]);
+  const Style limit = Style("#888", 1.0).dashed("5 4");
+  auto panel = [&](int k, Box world) {
+    const double y0 = 35 + k * (plot_h + gap);
+    return Axes(doc, {70, 70 + plot_w, y0, y0 + plot_h}, world, false);
+  };
+  {
+    Axes a = panel(0, {0, t_end, -0.05 * v_max, 1.1 * v_max});
+    a.frame("speed v", "t (s)", "v (m/s)");
+    a.horizontal(v_max, limit);
+    a.horizontal(0.0, limit);
+    a.polyline(turning, line("#ff7f0e", 1.0));
+    a.polyline(v, line("#1f5fbf", 1.2));
+    a.legend({{"v", line("#1f5fbf", 1.2)}, {"limits", limit}, {"r_min |omega| (v must stay above)", line("#ff7f0e", 1.0)}});
+  }
+  {
+    Axes a = panel(1, {0, t_end, -1.1 * w_max, 1.1 * w_max});
+    a.frame("turn rate omega", "t (s)", "omega (rad/s)");
+    a.horizontal(w_max, limit);
+    a.horizontal(-w_max, limit);
+    a.polyline(w, line("#1f5fbf", 1.2));
+    a.legend({{"omega", line("#1f5fbf", 1.2)}, {"limits", limit}});
+  }
+  {
+    Axes a = panel(2, {0, t_end, -0.05, 1.05});
+    a.frame("artificial reference s-bar on the current segment", "t (s)", "s-bar");
+    a.polyline(s, line("#2ca02c", 1.2));
+  }
+  {
+    Axes a = panel(3, {0, t_end, 0.0, 1.1 * solve_max});
+    a.frame("solve time per NMPC step", "t (s)", "ms");
+    a.polyline(solve, line("#9467bd", 0.8));
+  }
+  return doc.str();
+}
+
+}  // namespace rumex::report
