@@ -150,6 +150,16 @@ void NmpcController::replay_last_prediction(std::span<const double> state, StepR
     out.predicted_states.emplace_back(last_good_->x.begin() + l.x(j), last_good_->x.begin() + l.x(j) + l.nx);
 }
 
+bool NmpcController::prediction_ends_at_rest() const {
+  if (!last_good_ || !model_.ode) return false;
+  const OcpLayout& l = layout_;
+  std::vector<double> final_state(last_good_->x.begin() + l.x(l.horizon), last_good_->x.begin() + l.x(l.horizon) + l.nx);
+  std::vector<double> zero(static_cast<std::size_t>(l.nu), 0.0), rate(static_cast<std::size_t>(l.nx));
+  std::vector<double> work(static_cast<std::size_t>(std::max(model_.work_size, 1)));
+  model_.ode(final_state.data(), zero.data(), rate.data(), work.data());
+  return std::hypot(rate[0], rate[1]) < 1e-9;
+}
+
 StepResult NmpcController::hold(std::span<const double> state) {
   StepResult out;
   out.status = nlp::SolveStatus::kSolved;

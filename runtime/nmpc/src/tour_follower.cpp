@@ -51,7 +51,16 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     phase_ = Phase::kDriving;
   }
 
-  out.step = phase_ == Phase::kDwelling ? controller_.hold(state) : controller_.step(state);
+  // Once the weed is reached, the prediction that reached it ends on p(s)
+  // within every limit, nearly at rest: replay it. Solving on would chase the
+  // exact terminal heading at walking pace on the turning limit, which is
+  // where the solves of 60 to 200 iterations (and all failures measured on
+  // the bundled fields) were. A model that zero input does not stop (the
+  // acceleration model keeps its speed) is brought to rest by solving on.
+  // (Past its end the replay gives zero input, which is rest for the others.)
+  const bool replay =
+      phase_ == Phase::kDwelling || (phase_ == Phase::kStopping && controller_.prediction_ends_at_rest());
+  out.step = replay ? controller_.hold(state) : controller_.step(state);
   out.segment = segment_;
   if (phase_ == Phase::kDriving && error <= settings_.position_tolerance_m && out.step.s >= 1.0 - settings_.s_epsilon) {
     phase_ = Phase::kStopping;

@@ -11,8 +11,8 @@ namespace rumex::report {
 namespace {
 
 const Style kWeed = Style("#1b7a1b", 0.8).filled("#3cb043");
-const Style kPlan("#d62728", 1.4);
-const Style kDriven("#1f5fbf", 1.2);
+const Style kPlan("#d62728", 2.2);
+const Style kDriven("#1f5fbf", 1.0);
 const Style kObstacle = Style("#555", 1.0).filled("#bbbbbb").faded(0.9);
 const Style kFence = Style("#7a5c00", 1.4).dashed("6 4");
 
@@ -83,13 +83,20 @@ std::string map_figure(const mission::Field& field, const mission::PlannedTour& 
                        const std::string& title) {
   const std::vector<XY> path = sampled(planned.tour.segments, 0.05);
   const Box world = map_box(field, path);
-  // Pixel size follows the field's shape, at most 1100 x 1100.
+  // Pixel size follows the field's shape; at least 640 px wide so titles fit.
   const double aspect = (world.y1 - world.y0) / (world.x1 - world.x0);
-  const double plot_w = aspect > 1.0 ? std::max(360.0, 1000.0 / aspect) : 1000.0;
+  const double plot_w = aspect > 1.0 ? std::max(640.0, 1000.0 / aspect) : 1000.0;
   const double plot_h = aspect > 1.0 ? 1000.0 : std::max(300.0, 1000.0 * aspect);
-  SvgDocument doc(plot_w + 90, plot_h + 80);
-  Axes axes(doc, {60, 60 + plot_w, 35, 35 + plot_h}, world, true);
-  axes.frame(title, "x (m)", "y (m)");
+  std::vector<Axes::LegendEntry> legend{{"weed", kWeed, true}, {"planned Dubins tour (arrows: direction)", kPlan}};
+  if (drive) legend.push_back({"NMPC closed loop", kDriven});
+  if (!field.obstacles.empty()) legend.push_back({"obstacle", kObstacle});
+  if (!field.boundary.empty()) legend.push_back({"geofence", kFence});
+  const double legend_h = 17.0 * static_cast<double>((legend.size() + 1) / 2);
+  SvgDocument doc(plot_w + 90, plot_h + 110 + legend_h);
+  Axes axes(doc, {60, 60 + plot_w, 50, 50 + plot_h}, world, true);
+  const auto split = title.find(": ");
+  axes.frame(split == std::string::npos ? title : title.substr(0, split), "x (m)", "y (m)",
+             split == std::string::npos ? "" : title.substr(split + 2));
   draw_field(axes, field, 6.0);
   draw_tour(axes, planned.tour, 2.0);
   if (drive) {
@@ -97,11 +104,7 @@ std::string map_figure(const mission::Field& field, const mission::PlannedTour& 
     for (const auto& row : drive->result.log) trajectory.push_back({row.state[0], row.state[1]});
     axes.polyline(trajectory, kDriven);
   }
-  std::vector<Axes::LegendEntry> legend{{"weed", kWeed, true}, {"planned Dubins tour", kPlan}};
-  if (drive) legend.push_back({"NMPC closed loop", kDriven});
-  if (!field.obstacles.empty()) legend.push_back({"obstacle", kObstacle});
-  if (!field.boundary.empty()) legend.push_back({"geofence", kFence});
-  axes.legend(legend);
+  axes.legend_below(legend);
   return doc.str();
 }
 

@@ -77,7 +77,8 @@ XY Axes::to_px(XY w) const {
           pixels_.y1 - (w.y - world_.y0) / (world_.y1 - world_.y0) * (pixels_.y1 - pixels_.y0)};
 }
 
-void Axes::frame(const std::string& title, const std::string& x_label, const std::string& y_label) {
+void Axes::frame(const std::string& title, const std::string& x_label, const std::string& y_label,
+                 const std::string& subtitle) {
   doc_.add(fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" stroke=\"#444\" fill=\"none\"/>",
                        pixels_.x0, pixels_.y0, pixels_.x1 - pixels_.x0, pixels_.y1 - pixels_.y0));
   const double width_px = pixels_.x1 - pixels_.x0, height_px = pixels_.y1 - pixels_.y0;
@@ -95,7 +96,12 @@ void Axes::frame(const std::string& title, const std::string& x_label, const std
                          pixels_.x0, p.y, pixels_.x1));
     doc_.text({pixels_.x0 - 5, p.y + 4}, tick_label(y, ystep), 11, "end");
   }
-  doc_.text({(pixels_.x0 + pixels_.x1) / 2, pixels_.y0 - 8}, title, 14, "middle", "bold");
+  if (subtitle.empty()) {
+    doc_.text({(pixels_.x0 + pixels_.x1) / 2, pixels_.y0 - 8}, title, 14, "middle", "bold");
+  } else {
+    doc_.text({(pixels_.x0 + pixels_.x1) / 2, pixels_.y0 - 24}, title, 14, "middle", "bold");
+    doc_.text({(pixels_.x0 + pixels_.x1) / 2, pixels_.y0 - 7}, subtitle, 12, "middle");
+  }
   doc_.text({(pixels_.x0 + pixels_.x1) / 2, pixels_.y1 + 32}, x_label, 12, "middle");
   const XY yl{pixels_.x0 - 42, (pixels_.y0 + pixels_.y1) / 2};
   doc_.add(fmt::format("<text x=\"{0:.1f}\" y=\"{1:.1f}\" font-size=\"12\" text-anchor=\"middle\" "
@@ -154,28 +160,40 @@ void Axes::horizontal(double y, const Style& style) {
   polyline({{world_.x0, y}, {world_.x1, y}}, style);
 }
 
+void Axes::legend_entry(double x, double cy, const LegendEntry& entry) {
+  const Style& s = entry.style;
+  if (entry.star) {
+    std::string d;
+    for (int k = 0; k < 10; ++k) {
+      const double r = k % 2 == 0 ? 6.0 : 2.7, a = -std::numbers::pi / 2 + k * std::numbers::pi / 5;
+      d += fmt::format("{:.1f},{:.1f} ", x + 18 + r * std::cos(a), cy + r * std::sin(a));
+    }
+    doc_.add(fmt::format("<polygon points=\"{}\" {}/>", d, attributes(s)));
+  } else if (s.fill != "none") {
+    doc_.add(fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"16\" height=\"10\" {}/>", x + 10, cy - 5,
+                         attributes(s)));
+  } else {
+    doc_.add(fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" {}/>", x + 6, cy, x + 30, cy,
+                         attributes(s)));
+  }
+  doc_.text({x + 38, cy + 4}, entry.label, 11);
+}
+
 void Axes::legend(const std::vector<LegendEntry>& entries) {
   const double row = 17, width = 190;
   const double x = pixels_.x1 - width - 8, y = pixels_.y0 + 8;
   doc_.add(fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"white\" "
                        "fill-opacity=\"0.85\" stroke=\"#999\"/>",
                        x, y, width, row * static_cast<double>(entries.size()) + 8));
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    const double cy = y + 4 + row * (static_cast<double>(i) + 0.5);
-    const Style& s = entries[i].style;
-    if (entries[i].star) {
-      std::string d;
-      for (int k = 0; k < 10; ++k) {
-        const double r = k % 2 == 0 ? 6.0 : 2.7, a = -std::numbers::pi / 2 + k * std::numbers::pi / 5;
-        d += fmt::format("{:.1f},{:.1f} ", x + 18 + r * std::cos(a), cy + r * std::sin(a));
-      }
-      doc_.add(fmt::format("<polygon points=\"{}\" {}/>", d, attributes(s)));
-    } else {
-      doc_.add(fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" {}/>", x + 6, cy, x + 30, cy,
-                           attributes(s)));
-    }
-    doc_.text({x + 38, cy + 4}, entries[i].label, 11);
-  }
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    legend_entry(x, y + 4 + row * (static_cast<double>(i) + 0.5), entries[i]);
+}
+
+void Axes::legend_below(const std::vector<LegendEntry>& entries) {
+  // Two entries per row: readable on narrow (tall) maps too.
+  const double column = (pixels_.x1 - pixels_.x0) / 2, row = 17, y = pixels_.y1 + 50;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    legend_entry(pixels_.x0 + column * static_cast<double>(i % 2), y + row * static_cast<double>(i / 2), entries[i]);
 }
 
 Box bounds(const std::vector<XY>& points, double margin) {

@@ -91,6 +91,10 @@ class NmpcController {
   // solve would only chase measurement noise: a unicycle cannot correct a
   // millimetre of lateral offset at rest without a manoeuvre.
   StepResult hold(std::span<const double> state);
+  // True if the last prediction, followed by zero input, stands still: its
+  // final state has no speed of its own (the unicycle's does not; the
+  // acceleration model's keeps its velocity states). Uses the model's ODE.
+  bool prediction_ends_at_rest() const;
 
   int failed_solves() const { return failed_solves_; }
 

@@ -51,7 +51,9 @@ class Axes {
   // `world` grows to fit `pixels` at equal scales when equal_aspect is set.
   Axes(SvgDocument& doc, Box pixels, Box world, bool equal_aspect);
 
-  void frame(const std::string& title, const std::string& x_label, const std::string& y_label);
+  // Title above (a second line if subtitle is set), ticks and axis labels.
+  void frame(const std::string& title, const std::string& x_label, const std::string& y_label,
+             const std::string& subtitle = "");
   void polyline(const std::vector<XY>& points, const Style& style);
   void polygon(const std::vector<XY>& points, const Style& style);
   void circle(XY center, double radius_world, const Style& style);
@@ -65,11 +67,15 @@ class Axes {
     bool star = false;
   };
   void legend(const std::vector<LegendEntry>& entries);
+  // The same entries in one row under the x label, clear of the data.
+  void legend_below(const std::vector<LegendEntry>& entries);
 
   XY to_px(XY world) const;
   const Box& world() const { return world_; }
 
  private:
+  void legend_entry(double x, double cy, const LegendEntry& entry);
+
   SvgDocument& doc_;
   Box pixels_, world_;
 };
