@@ -19,6 +19,8 @@ set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Installed programs find librumex_ipopt_timers.so next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Wall;-Wextra;-Wpedantic>")
 
 find_package(PkgConfig REQUIRED)
@@ -39,7 +41,8 @@ function(rumex_add_generated_module target stem)
     return()
   endif()
   add_library(${target} STATIC ${PROJECT_SOURCE_DIR}/generated/${stem}.c)
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/generated)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
+                                              $<INSTALL_INTERFACE:include/rumex/generated>)
   target_compile_options(${target} PRIVATE ${RUMEX_GENERATED_C_FLAGS})
   target_link_libraries(${target} PUBLIC m)
 endfunction()
@@ -59,6 +62,23 @@ add_custom_target(regenerate
   DEPENDS rumex-gen
   COMMENT "Regenerating generated/ from models/"
   VERBATIM)
+
+# The generated modules a robot program links (the paper's model and the
+# acceleration variant), and the package other CMake projects find.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+foreach(module unicycle unicycle_accel)
+  set_target_properties(rumex_generated_${module} PROPERTIES EXPORT_NAME generated_${module})
+  install(TARGETS rumex_generated_${module} EXPORT rumexTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(FILES generated/${module}_nlp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rumex/generated)
+endforeach()
+install(FILES generated/rumex_nlp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rumex/generated)
+install(EXPORT rumexTargets NAMESPACE rumex:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rumex)
+configure_package_config_file(runtime/cmake/rumexConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rumexConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rumex)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rumexConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rumexConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rumexConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rumex)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -7,7 +7,7 @@ find_library(SUITESPARSE_AMD_LIBRARY amd REQUIRED)
 find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
 add_library(rumex_linsolve STATIC
   linsolve/src/symbolic.cpp linsolve/src/ma27_contract.cpp linsolve/src/sparse_ldlt.cpp)
-target_include_directories(rumex_linsolve PUBLIC linsolve/include PRIVATE ${SUITESPARSE_INCLUDE_DIR})
+target_include_directories(rumex_linsolve PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/linsolve/include> $<INSTALL_INTERFACE:include> PRIVATE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(rumex_linsolve PRIVATE
   ${SUITESPARSE_LDL_LIBRARY} ${SUITESPARSE_AMD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
 add_library(rumex::linsolve ALIAS rumex_linsolve)
@@ -15,7 +15,7 @@ add_library(rumex::linsolve ALIAS rumex_linsolve)
 # Ipopt's clock functions, redefined (see ipopt_timers.hpp). Shared, and linked
 # ahead of Ipopt, so that its definitions are the ones the process uses.
 add_library(rumex_ipopt_timers SHARED ipopt_timers/src/ipopt_timers.cpp)
-target_include_directories(rumex_ipopt_timers PUBLIC ipopt_timers/include)
+target_include_directories(rumex_ipopt_timers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/ipopt_timers/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(rumex_ipopt_timers PRIVATE ${CMAKE_DL_LIBS})
 add_library(rumex::ipopt_timers ALIAS rumex_ipopt_timers)
 
@@ -23,13 +23,15 @@ add_library(rumex_nlp STATIC
   nlp/src/ipopt_solver.cpp
   nlp/src/generated_tnlp.cpp
   nlp/src/suitesparse_registration.cpp)
-target_include_directories(rumex_nlp PUBLIC nlp/include ${PROJECT_SOURCE_DIR}/generated)
+target_include_directories(rumex_nlp PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nlp/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
+  $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/rumex/generated>)
 target_link_libraries(rumex_nlp PUBLIC rumex::ipopt_timers PkgConfig::IPOPT PRIVATE rumex::linsolve)
 add_library(rumex::nlp ALIAS rumex_nlp)
 
 # Dubins geometry: shared by the planner (tour lengths) and the controller (segments).
 add_library(rumex_dubins STATIC dubins/src/dubins.cpp)
-target_include_directories(rumex_dubins PUBLIC dubins/include)
+target_include_directories(rumex_dubins PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dubins/include> $<INSTALL_INTERFACE:include>)
 add_library(rumex::dubins ALIAS rumex_dubins)
 
 # The controller: NMPC on generated OCPs, and the segment-by-segment tour logic.
@@ -37,13 +39,13 @@ add_library(rumex_nmpc STATIC
   nmpc/src/ocp_layout.cpp
   nmpc/src/nmpc_controller.cpp
   nmpc/src/tour_follower.cpp)
-target_include_directories(rumex_nmpc PUBLIC nmpc/include)
+target_include_directories(rumex_nmpc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nmpc/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(rumex_nmpc PUBLIC rumex::nlp rumex::dubins)
 add_library(rumex::nmpc ALIAS rumex_nmpc)
 
 # Closed-loop simulation of a tour.
 add_library(rumex_sim STATIC sim/src/closed_loop.cpp)
-target_include_directories(rumex_sim PUBLIC sim/include)
+target_include_directories(rumex_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(rumex_sim PUBLIC rumex::nmpc)
 add_library(rumex::sim ALIAS rumex_sim)
 
@@ -55,7 +57,7 @@ add_library(rumex_dtsp STATIC
   dtsp/src/coupled.cpp
   dtsp/src/refine.cpp
   dtsp/src/synthetic_fields.cpp)
-target_include_directories(rumex_dtsp PUBLIC dtsp/include)
+target_include_directories(rumex_dtsp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dtsp/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(rumex_dtsp PUBLIC rumex::dubins PRIVATE Threads::Threads)
 add_library(rumex::dtsp ALIAS rumex_dtsp)
 
@@ -109,3 +111,17 @@ target_link_libraries(rumex_cli
   PRIVATE rumex_generated_unicycle rumex_generated_unicycle_accel)
 add_executable(rumex cli/rumex_main.cpp)
 target_link_libraries(rumex PRIVATE rumex_cli)
+
+# What `cmake --install` puts in place for robot software: the controller and
+# the planner with what they need, the generated paper model, and the tools.
+include(GNUInstallDirs)
+foreach(lib linsolve ipopt_timers nlp dubins nmpc sim dtsp)
+  set_target_properties(rumex_${lib} PROPERTIES EXPORT_NAME ${lib})
+  install(DIRECTORY ${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_nmpc rumex_sim rumex_dtsp
+  EXPORT rumexTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS rumex RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

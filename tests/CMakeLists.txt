@@ -54,6 +54,21 @@ rumex_add_test_executable(runtime_dtsp_tests
   SOURCES runtime/dtsp/planner_test.cpp
   LIBRARIES rumex::dtsp)
 
+rumex_add_test_executable(runtime_geo_tests
+  SOURCES runtime/geo/local_frame_test.cpp
+  LIBRARIES rumex::geo)
+
 rumex_add_test_executable(runtime_cli_tests
-  SOURCES runtime/cli/plan_command_test.cpp
-  LIBRARIES rumex_cli)
+  SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp
+  LIBRARIES rumex_cli rumex::geo)
+target_compile_definitions(runtime_cli_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+
+# data/ must be what scripts/make_bundled_fields writes, byte for byte.
+add_test(NAME "bundled data: data/ equals what scripts/make_bundled_fields writes"
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:make_bundled_fields> -DDATA=${PROJECT_SOURCE_DIR}/data
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bundled_data -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bundled_data.cmake)
+
+# Embedding: install, find_package(rumex) from a separate project, run its robot loop.
+add_test(NAME "embedding: a separate CMake project finds the installed rumex and drives a robot loop"
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedding/robot_loop
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/embedding -P ${CMAKE_CURRENT_SOURCE_DIR}/embedding/check_embedding.cmake)

@@ -2,10 +2,38 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
 
 namespace rumex::cli {
+
+namespace {
+
+CLI::Validator number_check(bool allow_zero) {
+  return CLI::Validator(
+      [allow_zero](std::string& text) -> std::string {
+        double value = 0.0;
+        try {
+          std::size_t used = 0;
+          value = std::stod(text, &used);
+          if (used != text.size()) return "'" + text + "' is not a number";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        if (!std::isfinite(value)) return "must be finite, got " + text;
+        if (allow_zero ? value < 0.0 : value <= 0.0)
+          return std::string(allow_zero ? "must not be negative" : "must be positive") + ", got " + text;
+        return {};
+      },
+      allow_zero ? "NONNEGATIVE" : "POSITIVE");
+}
+
+}  // namespace
+
+const CLI::Validator kPositive = number_check(false);
+const CLI::Validator kNonNegative = number_check(true);
 
 void add_planner_options(CLI::App& c, PlannerArgs& a) {
   c.add_option("--method", a.method,
@@ -16,20 +44,20 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
   c.add_option("--radius", a.radius_m,
                "Turning radius of the plan, metres; at least --r-min, and best 10 % above it so the controller "
                "can recover from shortcuts")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   c.add_option("--headings", a.headings, "Candidate headings per weed (K) of the coupled search")
       ->check(CLI::Range(1, 360))
       ->capture_default_str();
   c.add_option("--seed", a.seed, "Seed of the coupled search (same seed, same tour)")->capture_default_str();
   c.add_option("--rounds", a.rounds, "Perturbation rounds of the coupled search")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   c.add_option("--time-limit", a.time_limit_s, "Stop the coupled search's rounds after this, seconds")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   c.add_option("--refine", a.refine, "Re-choose the coupled plan's headings from this many per weed (0: off)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
 }
 
@@ -42,7 +70,7 @@ void add_drive_options(CLI::App& c, DriveArgs& a) {
       ->expected(3);
   c.add_flag("--closed", a.closed, "Drive the closing segment back to the first weed too");
   c.add_option("--r-min", a.r_min_m, "Minimum turning radius of the robot, metres")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   c.add_option("--Q", a.Q, "State weights Q (x, y, heading), e.g. 0.1,0.1,0.01 (default: the paper's)")
       ->delimiter(',');
@@ -50,26 +78,26 @@ void add_drive_options(CLI::App& c, DriveArgs& a) {
   c.add_option("--q-s", a.q_s, "Weight of the offset cost q_s (1 - s)^2 (default: the paper's 1e4)");
   c.add_option("--du-max", a.du_max, "Largest input change per sample, e.g. 0.05,0.19 (m/s, rad/s)")->delimiter(',');
   c.add_option("--robot-radius", a.robot_radius_m, "Robot radius for obstacle clearance, metres")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   c.add_option("--dwell", a.dwell_s, "Time standing on each weed, seconds")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   c.add_option("--tolerance", a.tolerance_m, "A weed is reached within this distance, metres")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
-  c.add_option("--process-noise", a.process_noise, "Standard deviation of process noise per sample (0: off)")
-      ->check(CLI::NonNegativeNumber)
+  c.add_option("--process-noise", a.process_noise, "Process noise: standard deviation added to each state component per sample, m and rad (0: off)")
+      ->check(kNonNegative)
       ->capture_default_str();
-  c.add_option("--measurement-noise", a.measurement_noise, "Standard deviation of measurement noise (0: off)")
-      ->check(CLI::NonNegativeNumber)
+  c.add_option("--measurement-noise", a.measurement_noise, "Measurement noise: standard deviation added to the state the controller sees, m and rad (0: off)")
+      ->check(kNonNegative)
       ->capture_default_str();
   c.add_option("--noise-seed", a.noise_seed, "Seed of the noise")->capture_default_str();
   c.add_option("--max-time", a.max_time_s, "Stop the simulation after this, seconds (0: enough for the tour)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   c.add_option("--time-budget", a.time_budget_s, "Wall-time budget per NMPC solve, seconds (0: none)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   c.add_option("--linear-solver", a.linear_solver, "Linear solver inside Ipopt: suitesparse (rumex's) or mumps")
       ->check(CLI::IsMember({"suitesparse", "mumps"}))

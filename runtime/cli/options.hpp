@@ -45,6 +45,11 @@ struct CommonArgs {
   bool quiet = false;
 };
 
+// Validators with messages a user can read (CLI11's PositiveNumber prints
+// the largest double as the upper end of the range).
+extern const CLI::Validator kPositive;
+extern const CLI::Validator kNonNegative;
+
 void add_planner_options(CLI::App& command, PlannerArgs& args);
 void add_drive_options(CLI::App& command, DriveArgs& args);
 void add_common_options(CLI::App& command, CommonArgs& args);

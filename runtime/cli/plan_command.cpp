@@ -20,7 +20,7 @@ Action add_plan_command(CLI::App& app, std::ostream& out, std::ostream& err) {
       ->check(CLI::ExistingFile);
   add_planner_options(*c, args->planner);
   c->add_option("--robot-radius", args->robot_radius_m, "Robot radius for the obstacle check, metres")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   add_common_options(*c, args->common);
   return [c, args, &out, &err]() {

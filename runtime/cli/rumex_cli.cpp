@@ -14,8 +14,14 @@ int run_rumex(int argc, const char* const* argv, std::ostream& out, std::ostream
                             add_run_command(app, out, err)};
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e, out, err);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::ParseError& e) {
+    // One line, like every other error of rumex.
+    err << "rumex: " << e.what() << " (rumex --help, or rumex COMMAND --help)\n";
+    return e.get_exit_code() != 0 ? e.get_exit_code() : 2;
   }
   try {
     for (const Action& action : actions) {

@@ -22,7 +22,7 @@ Action add_simulate_command(CLI::App& app, std::ostream& out, std::ostream& err)
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("--radius", args->planner.radius_m, "Turning radius the tour was planned with, metres")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   add_drive_options(*c, args->drive);
   add_common_options(*c, args->common);

@@ -10,38 +10,13 @@
 #include <sstream>
 
 #include "rumex/dtsp/planner.hpp"
-#include "rumex_cli.hpp"
+#include "../../support/cli_runner.hpp"
 
 namespace fs = std::filesystem;
-
-namespace {
-
-fs::path fresh_folder() {
-  std::string pattern = (fs::temp_directory_path() / "rumex-cli-test-XXXXXX").string();
-  REQUIRE(mkdtemp(pattern.data()) != nullptr);
-  return pattern;
-}
-
-fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
-  std::ofstream(dir / name) << text;
-  return dir / name;
-}
-
-struct Run {
-  int code;
-  std::string out, err;
-};
-
-Run run_rumex_command(std::vector<std::string> args) {
-  args.insert(args.begin(), "rumex");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = rumex::cli::run_rumex(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
-
-}  // namespace
+using rumex::test::fresh_folder;
+using rumex::test::write;
+using Run = rumex::test::CommandRun;
+using rumex::test::run_rumex_command;
 
 TEST_CASE("rumex plan writes a tour and a plan that agree with each other", "[cli][plan]") {
   const fs::path dir = fresh_folder();

@@ -1,0 +1,11 @@
+# A robot program outside the rumex tree: it finds the installed package and
+# links the NMPC controller with the generated paper model.
+cmake_minimum_required(VERSION 3.25)
+project(robot_loop LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(rumex 0.1 REQUIRED)
+
+add_executable(robot_loop robot_loop.cpp)
+target_link_libraries(robot_loop PRIVATE rumex::nmpc rumex::generated_unicycle)
