@@ -36,7 +36,8 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
                                      {"u_prev", std::vector<double>(nu, 0.0)},
                                      {"segment", std::vector<double>(kSegmentParameters, 0.0)},
                                      {"obstacles", {}},
-                                     {"robot_radius", {0.3}}};
+                                     {"robot_radius", {0.3}},
+                                     {"terminal_tolerance", {1e-3, 1e-3}}};
   // Each slot is [centre x, centre y, radius, enabled]; unused slots are
   // disabled, with a centre far away so that no prediction sits on it.
   for (std::size_t j = 0; j < slots; ++j) blocks[3].defaults.insert(blocks[3].defaults.end(), {1e6, 1e6, 0.0, 0.0});
@@ -117,11 +118,18 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
     stage_rows = nlp.constraints().size() - rows_before;
   }
   const std::size_t terminal_start = nlp.constraints().size();
-  // Terminal equality: the predicted pose ends on the artificial reference.
+  // The predicted pose ends on the artificial reference, to within a
+  // tolerance (default 1 mm and 1 mrad): the paper's equality, in effect,
+  // but with an interior. With the exact equality the last metres of a short
+  // curved segment can leave a single feasible curve (the turning limit active
+  // at every stage), where LICQ fails and Ipopt ran out of iterations
+  // (measured: 19 of 11 000 solves on the bundled meadow). Rows are scaled
+  // by the tolerance, so their bounds are constants: [-1, 1].
   const Vec x_end = x(N);
-  nlp.add_constraint(x_end[0] - reference.x, 0.0, 0.0);
-  nlp.add_constraint(x_end[1] - reference.y, 0.0, 0.0);
-  nlp.add_constraint(x_end[2] - reference.heading, 0.0, 0.0);
+  const Vec& tolerance = p("terminal_tolerance");
+  nlp.add_constraint((x_end[0] - reference.x) / tolerance[0], -1.0, 1.0);
+  nlp.add_constraint((x_end[1] - reference.y) / tolerance[0], -1.0, 1.0);
+  nlp.add_constraint((x_end[2] - reference.heading) / tolerance[1], -1.0, 1.0);
   for (const Row& r : model.terminal_constraints(x_end, u(N - 1), p)) nlp.add_constraint(r.value, r.lower, r.upper);
   nlp.set_objective(cost);
 

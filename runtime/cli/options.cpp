@@ -77,6 +77,10 @@ void add_drive_options(CLI::App& c, DriveArgs& a) {
   c.add_option("--R", a.R, "Input weights R (v, omega), e.g. 0.1,1.0 (default: the paper's)")->delimiter(',');
   c.add_option("--q-s", a.q_s, "Weight of the offset cost q_s (1 - s)^2 (default: the paper's 1e4)");
   c.add_option("--du-max", a.du_max, "Largest input change per sample, e.g. 0.05,0.19 (m/s, rad/s)")->delimiter(',');
+  c.add_option("--terminal-tolerance", a.terminal_tolerance,
+               "How closely the prediction must end on the reference: METRES,RADIANS (default 0.001,0.001)")
+      ->delimiter(',')
+      ->expected(2);
   c.add_option("--robot-radius", a.robot_radius_m, "Robot radius for obstacle clearance, metres")
       ->check(kNonNegative)
       ->capture_default_str();
@@ -137,6 +141,7 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
   s.tuning.R = d.R;
   s.tuning.q_s = d.q_s;
   s.tuning.du_max = d.du_max;
+  s.tuning.terminal_tolerance = d.terminal_tolerance;
   s.simulation.follower.dwell_s = d.dwell_s;
   s.simulation.follower.position_tolerance_m = d.tolerance_m;
   s.simulation.plant.process_noise_std = d.process_noise;

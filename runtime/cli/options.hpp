@@ -28,7 +28,7 @@ struct DriveArgs {
   std::vector<double> start;  // x, y, heading; empty: on the first weed
   bool closed = false;
   double r_min_m = 0.5;
-  std::vector<double> Q, R, du_max;
+  std::vector<double> Q, R, du_max, terminal_tolerance;
   std::optional<double> q_s;
   double robot_radius_m = 0.3;
   double dwell_s = 1.0;

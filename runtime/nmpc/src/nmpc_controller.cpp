@@ -106,6 +106,11 @@ void NmpcController::set_tuning(const Tuning& t) {
       if (!(d > 0.0)) throw std::invalid_argument("NMPC: du_max must be positive");
     write_block(layout_.du_max, t.du_max, "du_max");
   }
+  if (!t.terminal_tolerance.empty()) {
+    for (double d : t.terminal_tolerance)
+      if (!(d > 0.0)) throw std::invalid_argument("NMPC: terminal tolerance must be positive");
+    write_block(layout_.terminal_tolerance, t.terminal_tolerance, "terminal_tolerance");
+  }
 }
 
 void NmpcController::set_last_input(std::span<const double> input) {

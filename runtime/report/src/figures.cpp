@@ -15,6 +15,7 @@ const Style kPlan("#d62728", 2.2);
 const Style kDriven("#1f5fbf", 1.0);
 const Style kObstacle = Style("#555", 1.0).filled("#bbbbbb").faded(0.9);
 const Style kFence = Style("#7a5c00", 1.4).dashed("6 4");
+constexpr double kTimeSeriesWindow_s = 120.0;
 
 Style line(const char* color, double width) { return Style(color, width); }
 
@@ -136,14 +137,18 @@ std::string timeseries_figure(const sim::SimulationResult& run, const mission::I
   SvgDocument doc(plot_w + 110, 4 * (plot_h + gap) + 20);
   std::vector<XY> v, w, turning, s, solve;
   double t_end = 1.0, solve_max = 1.0;
+  // A long run is unreadable at this width: show its first two minutes.
+  const double run_end = run.log.empty() ? 0.0 : run.log.back().t_s;
+  const double window = std::min(run_end, kTimeSeriesWindow_s);
   for (const auto& row : run.log) {
+    if (row.t_s > window) break;
     const double speed = limits.turning_on_states ? row.state[3] : row.input[0];
     const double rate = limits.turning_on_states ? row.state[4] : row.input[1];
     v.push_back({row.t_s, speed});
     w.push_back({row.t_s, rate});
     turning.push_back({row.t_s, limits.r_min_m * std::fabs(rate)});
     s.push_back({row.t_s, row.s});
-    solve.push_back({row.t_s, row.solve_time_s * 1e3});
+    if (row.iterations > 0) solve.push_back({row.t_s, row.solve_time_s * 1e3});  // not the held samples
     t_end = std::max(t_end, row.t_s);
     solve_max = std::max(solve_max, row.solve_time_s * 1e3);
   }
@@ -155,8 +160,9 @@ std::string timeseries_figure(const sim::SimulationResult& run, const mission::I
     return Axes(doc, {70, 70 + plot_w, y0, y0 + plot_h}, world, false);
   };
   {
-    Axes a = panel(0, {0, t_end, -0.05 * v_max, 1.1 * v_max});
-    a.frame("speed v", "t (s)", "v (m/s)");
+    Axes a = panel(0, {0, t_end, -0.05 * v_max, 1.45 * v_max});  // room for the legend
+    a.frame(window < run_end ? fmt::format("speed v (the first {:.0f} s of {:.0f} s)", window, run_end) : "speed v",
+            "t (s)", "v (m/s)");
     a.horizontal(v_max, limit);
     a.horizontal(0.0, limit);
     a.polyline(turning, line("#ff7f0e", 1.0));
@@ -164,7 +170,7 @@ std::string timeseries_figure(const sim::SimulationResult& run, const mission::I
     a.legend({{"v", line("#1f5fbf", 1.2)}, {"limits", limit}, {"r_min |omega| (v must stay above)", line("#ff7f0e", 1.0)}});
   }
   {
-    Axes a = panel(1, {0, t_end, -1.1 * w_max, 1.1 * w_max});
+    Axes a = panel(1, {0, t_end, -1.1 * w_max, 1.6 * w_max});
     a.frame("turn rate omega", "t (s)", "omega (rad/s)");
     a.horizontal(w_max, limit);
     a.horizontal(-w_max, limit);
@@ -178,8 +184,17 @@ std::string timeseries_figure(const sim::SimulationResult& run, const mission::I
   }
   {
     Axes a = panel(3, {0, t_end, 0.0, 1.1 * solve_max});
-    a.frame("solve time per NMPC step", "t (s)", "ms");
-    a.polyline(solve, line("#9467bd", 0.8));
+    a.frame("solve time per NMPC step (held samples, on a weed, need none)", "t (s)", "ms");
+    // One line per stretch of consecutive solves: no lines across the holds.
+    std::vector<XY> stretch;
+    for (std::size_t i = 0; i < solve.size(); ++i) {
+      if (i > 0 && solve[i].x - solve[i - 1].x > 0.15) {
+        a.polyline(stretch, line("#9467bd", 0.8));
+        stretch.clear();
+      }
+      stretch.push_back(solve[i]);
+    }
+    a.polyline(stretch, line("#9467bd", 0.8));
   }
   return doc.str();
 }

@@ -120,13 +120,16 @@ TEST_CASE("on a straight segment the robot converges to the end and stops", "[si
   CHECK(std::fabs(last.state[0] - 3.0) <= 0.01);
   CHECK(std::fabs(last.state[1]) <= 1e-6);
   // During the dwell the robot stands (below the stop speed) and keeps closing
-  // in on the weed without overshoot: x rises monotonically toward 3.
+  // in on the weed, x rising monotonically, without passing it by more than
+  // the terminal tolerance the model allows x(N) (1 mm by default).
+  const double terminal_tolerance_m = unicycle_nlp.p_default[controller.layout().terminal_tolerance.offset];
+  REQUIRE(terminal_tolerance_m == 1e-3);
   double previous_x = 0.0;
   for (const auto& row : result.log) {
     if (row.phase != nmpc::Phase::kDwelling) continue;
     CHECK(row.input[0] < settings.follower.stop_speed_mps);
     CHECK(row.state[0] >= previous_x);
-    CHECK(row.state[0] <= 3.0 + 1e-9);
+    CHECK(row.state[0] <= 3.0 + terminal_tolerance_m);
     previous_x = row.state[0];
   }
 }

@@ -34,6 +34,9 @@ struct Tuning {
   std::optional<double> q_s;   // offset-cost weight
   std::optional<double> r_min_m;
   std::vector<double> du_max;  // input change per sample, one per input
+  // How closely x(N) must meet p(s): [position m, heading rad], both > 0
+  // (default 1e-3, 1e-3; the paper's exact equality is the limit 0).
+  std::vector<double> terminal_tolerance;
 };
 
 struct NmpcSettings {

@@ -30,6 +30,7 @@ struct OcpLayout {
   BlockRef u0, x1, s;
   // In p: common to every model of models/ocp.
   BlockRef x0, u_prev, segment, obstacles, robot_radius;
+  BlockRef terminal_tolerance;  // [position m, heading rad] of x(N) = p(s)
   // In p: tuning blocks; absent ones have size 0.
   BlockRef Q, R, q_s, r_min, du_max;
 
