@@ -24,7 +24,13 @@ constexpr int kFactorMagic = 0x4c444c31;     // "LDL1": IW holds a factor
 constexpr int kScratchVectors = 3;           // W holds z, r and dz of the refinement
 constexpr int kMaxRefinementSteps = 10;      // each must halve the residual
 constexpr double kBackwardErrorGoal = 1e-15;  // a few units of rounding
-void clear_info(int* info) { std::fill(info, info + RUMEX_MA27_INFO_LENGTH, 0); }
+// Clears INFO and checks the orders every entry point gets.
+bool start_call(int n, int nz, int* info) {
+  std::fill(info, info + RUMEX_MA27_INFO_LENGTH, 0);
+  if (n >= 1 && nz >= 0) return true;
+  info[RUMEX_MA27_INFO_FLAG] = n < 1 ? RUMEX_MA27_BAD_N : RUMEX_MA27_BAD_NZ;
+  return false;
+}
 
 bool lengths_suffice(long lnz, int n, int nz, int la, int liw, int* info) {
   const FactorLayout layout = layout_for(n, nz, lnz);
@@ -55,12 +61,8 @@ void rumex_ma27id(int* ICNTL, double* CNTL) {
 void rumex_ma27ad(int* N, int* NZ, const int* IRN, const int* ICN, int* /*IW*/, int* /*LIW*/, int* IKEEP,
                   int* /*IW1*/, int* NSTEPS, int* /*IFLAG*/, int* /*ICNTL*/, double* /*CNTL*/, int* INFO,
                   double* OPS) {
-  clear_info(INFO);
   const int n = *N, nz = *NZ;
-  if (n < 1 || nz < 0) {
-    INFO[RUMEX_MA27_INFO_FLAG] = n < 1 ? RUMEX_MA27_BAD_N : RUMEX_MA27_BAD_NZ;
-    return;
-  }
+  if (!start_call(n, nz, INFO)) return;
   int ignored = 0;
   for (int t = 0; t < nz; ++t) ignored += in_range(IRN[t], ICN[t], n) ? 0 : 1;
 
@@ -88,12 +90,8 @@ void rumex_ma27ad(int* N, int* NZ, const int* IRN, const int* ICN, int* /*IW*/, 
 void rumex_ma27bd(int* N, int* NZ, const int* IRN, const int* ICN, double* A, int* LA, int* IW, int* LIW,
                   int* IKEEP, int* /*NSTEPS*/, int* MAXFRT, int* /*IW1*/, int* /*ICNTL*/, double* CNTL,
                   int* INFO) {
-  clear_info(INFO);
   const int n = *N, nz = *NZ;
-  if (n < 1 || nz < 0) {
-    INFO[RUMEX_MA27_INFO_FLAG] = n < 1 ? RUMEX_MA27_BAD_N : RUMEX_MA27_BAD_NZ;
-    return;
-  }
+  if (!start_call(n, nz, INFO)) return;
   const Analysis analysis = analysis_in(IKEEP, n);
   for (int k = 0; k < n; ++k) {
     if (analysis.order[k] < 0 || analysis.order[k] >= n || analysis.counts[k] < 0) {

@@ -8,18 +8,11 @@
 #include <random>
 
 #include "rumex/dtsp/planner.hpp"
+#include "rumex/dtsp/synthetic_fields.hpp"
 
 using namespace rumex::dtsp;
 
 namespace {
-
-std::vector<Weed> uniform_field(int n, double width_m, double height_m, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> x(0.0, width_m), y(0.0, height_m);
-  std::vector<Weed> w(n);
-  for (auto& weed : w) weed = {x(rng), y(rng)};
-  return w;
-}
 
 // The generalized-TSP optimum by enumeration: every order (weed 0 first) and
 // every heading index at every weed.
