@@ -2,8 +2,9 @@
 // wall time over synthetic fields (uniform, and clustered as real weeds grow
 // in patches), turning radii and heading counts.
 //
-//   dtsp_bench [--json FILE] [--sizes 50,150] [--headings 4,8,10,16] [--rounds R]
+//   dtsp_bench [--json FILE] [--sizes 50,150] [--headings 4,8,10,16] [--rounds R] [--time-limit S]
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <fstream>
@@ -19,6 +20,13 @@
 using namespace rumex::dtsp;
 
 namespace {
+
+// Peak resident memory of the process so far (the planner's matrices dominate).
+double peak_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
 
 // 20 m x 60 m scaled to keep the paper's density (150 weeds on it).
 std::vector<Weed> uniform_field(int n, std::uint64_t seed) {
@@ -44,6 +52,7 @@ int main(int argc, char** argv) {
   std::string json_path;
   std::vector<int> sizes{50, 150}, headings{4, 8, 10, 16};
   int rounds = 200;
+  double time_limit_s = 1e9;  // rounds decide, unless a limit is given
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (i + 1 >= argc) { std::cerr << "dtsp_bench: " << arg << " needs a value\n"; return 2; }
@@ -51,9 +60,10 @@ int main(int argc, char** argv) {
     else if (arg == "--sizes") sizes = parse_list(argv[++i]);
     else if (arg == "--headings") headings = parse_list(argv[++i]);
     else if (arg == "--rounds") rounds = std::stoi(argv[++i]);
+    else if (arg == "--time-limit") time_limit_s = std::stod(argv[++i]);
     else { std::cerr << "dtsp_bench: unknown option " << arg << "\n"; return 2; }
   }
-  std::cout << "| field | n | rho m | K | bound m | Euclidean m | decoupled m | coupled m | coupled / Euclid | decoupled / Euclid | coupled / bound | coupled s | refined m | refined / Euclid | refine s |\n"
+  std::cout << "| field | n | rho m | K | bound m | Euclidean m | decoupled m | coupled m | coupled / Euclid | decoupled / Euclid | coupled / bound | coupled s | refined m | refined / Euclid | refine s | peak MiB |\n"
                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::string json = "[";
   bool first = true;
@@ -68,7 +78,7 @@ int main(int argc, char** argv) {
           o.turning_radius_m = rho;
           o.headings = k;
           o.rounds = rounds;
-          o.time_limit_s = 1e9;
+          o.time_limit_s = time_limit_s;
           const auto t0 = std::chrono::steady_clock::now();
           const Plan coupled = plan_coupled(w, o);
           const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -78,15 +88,15 @@ int main(int argc, char** argv) {
           const Plan refined = refine_headings(w, coupled, 80, rho);
           const double refine_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
           std::cout << fmt::format(
-              "| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.3f} | {:.2f} |\n",
+              "| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.3f} | {:.2f} | {:.0f} |\n",
               kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m, coupled.length_m / euclid,
               decoupled.length_m / euclid, coupled.length_m / bound, seconds, refined.length_m, refined.length_m / euclid,
-              refine_s);
+              refine_s, peak_mib());
           json += fmt::format("{}{{\"field\": \"{}\", \"n\": {}, \"rho_m\": {}, \"K\": {}, \"lower_bound_m\": {:.4f}, "
                               "\"euclidean_tour_m\": {:.4f}, \"decoupled_m\": {:.4f}, \"coupled_m\": {:.4f}, \"coupled_s\": {:.3f}, "
-                              "\"refined_m\": {:.4f}}}",
+                              "\"refined_m\": {:.4f}, \"peak_mib\": {:.0f}}}",
                               first ? "" : ", ", kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m, seconds,
-                              refined.length_m);
+                              refined.length_m, peak_mib());
           first = false;
         }
       }

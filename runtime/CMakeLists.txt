@@ -56,7 +56,8 @@ add_library(rumex_dtsp STATIC
   dtsp/src/dubins_costs.cpp
   dtsp/src/coupled.cpp
   dtsp/src/refine.cpp
-  dtsp/src/synthetic_fields.cpp)
+  dtsp/src/synthetic_fields.cpp
+  dtsp/src/neighbours.cpp)
 target_include_directories(rumex_dtsp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dtsp/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(rumex_dtsp PUBLIC rumex::dubins PRIVATE Threads::Threads)
 add_library(rumex::dtsp ALIAS rumex_dtsp)

@@ -8,6 +8,7 @@
 #include "cycle_dp.hpp"
 #include "dubins_costs.hpp"
 #include "field_checks.hpp"
+#include "neighbours.hpp"
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/dtsp/planner.hpp"
 
@@ -24,23 +25,6 @@ struct Tour {
 // The m nearest weeds of each weed: moves only ever join a weed to one of
 // these, which makes a scan O(n m K) instead of O(n^2 K).
 constexpr int kNeighbours = 12;
-
-std::vector<std::vector<int>> nearest_weeds(const std::vector<Weed>& weeds) {
-  const int n = static_cast<int>(weeds.size());
-  std::vector<std::vector<int>> near(n);
-  for (int a = 0; a < n; ++a) {
-    std::vector<int> others;
-    for (int b = 0; b < n; ++b)
-      if (b != a) others.push_back(b);
-    const int m = std::min<int>(kNeighbours, n - 1);
-    std::partial_sort(others.begin(), others.begin() + m, others.end(), [&](int x, int y) {
-      const double dx = detail::distance(weeds[a], weeds[x]), dy = detail::distance(weeds[a], weeds[y]);
-      return dx != dy ? dx < dy : x < y;
-    });
-    near[a].assign(others.begin(), others.begin() + m);
-  }
-  return near;
-}
 
 std::vector<int> positions(const Tour& t) {
   std::vector<int> pos(t.order.size());
@@ -64,23 +48,27 @@ void best_headings(const DubinsCosts& c, Tour& t) {
   });
 }
 
-// Moves one weed next to one of its near weeds, with its best heading there,
-// if that shortens the tour.
+// Moves weeds next to one of their near weeds, with their best heading there,
+// wherever that shortens the tour: one sweep over the tour, applying every
+// improving move as it is found (a scan that restarts after each move costs
+// O(n) scans, which is what kept thousands of weeds out of reach).
 bool relocate(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
   const int n = static_cast<int>(t.order.size()), k = c.headings();
   if (n < 4) return false;
-  const std::vector<int> pos = positions(t);
+  std::vector<int> pos = positions(t);
+  bool improved = false;
   for (int i = 0; i < n; ++i) {
     const int p = (i + n - 1) % n, q = (i + 1) % n;
     const double gain = c(t.order[p], t.heading[p], t.order[i], t.heading[i]) +
                         c(t.order[i], t.heading[i], t.order[q], t.heading[q]) -
                         c(t.order[p], t.heading[p], t.order[q], t.heading[q]);
+    bool moved = false;
     for (int v : near[t.order[i]]) {
       for (int j : {(pos[v] + n - 1) % n, pos[v]}) {  // the edges before and after v
         const int jn = (j + 1) % n;
         if (j == i || jn == i || j == p) continue;  // j == p: the same place
         const double base = c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
-        for (int h = 0; h < k; ++h) {
+        for (int h = 0; h < k && !moved; ++h) {
           const double added =
               c(t.order[j], t.heading[j], t.order[i], h) + c(t.order[i], h, t.order[jn], t.heading[jn]) - base;
           if (added < gain - 1e-9) {
@@ -90,24 +78,31 @@ bool relocate(const DubinsCosts& c, const std::vector<std::vector<int>>& near, T
             const int at = (j < i ? j : j - 1) + 1;
             t.order.insert(t.order.begin() + at, weed);
             t.heading.insert(t.heading.begin() + at, h);
-            return true;
+            moved = true;
           }
         }
+        if (moved) break;
       }
+      if (moved) break;
+    }
+    if (moved) {
+      improved = true;
+      pos = positions(t);
     }
   }
-  return false;
+  return improved;
 }
 
 // 2-opt with headings: reversing a stretch and turning its headings by pi
 // keeps every inner edge's length (D(a, b) = D(b + pi, a + pi)), so only the
 // two boundary edges change. Needs K even, so that pi is a candidate turn.
-// The new edge joins a weed to one of its near weeds.
+// The new edge joins a weed to one of its near weeds. One sweep, as relocate.
 bool reverse_stretch(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
   const int n = static_cast<int>(t.order.size()), k = c.headings();
   if (k % 2 != 0 || n < 4) return false;
   auto flip = [&](int h) { return (h + k / 2) % k; };
-  const std::vector<int> pos = positions(t);
+  std::vector<int> pos = positions(t);
+  bool improved = false;
   for (int i = 0; i < n - 1; ++i)
     for (int v : near[t.order[i]]) {
       const int j = pos[v];
@@ -122,10 +117,12 @@ bool reverse_stretch(const DubinsCosts& c, const std::vector<std::vector<int>>& 
         std::reverse(t.order.begin() + i + 1, t.order.begin() + j + 1);
         std::reverse(t.heading.begin() + i + 1, t.heading.begin() + j + 1);
         for (int m = i + 1; m <= j; ++m) t.heading[m] = flip(t.heading[m]);
-        return true;
+        for (int m = i + 1; m <= j; ++m) pos[t.order[m]] = m;
+        improved = true;
+        break;  // order[i + 1] changed: its near weeds are another list
       }
     }
-  return false;
+  return improved;
 }
 
 void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
@@ -189,8 +186,8 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   detail::check_field(weeds);
   detail::check_options(options);
   const auto start = std::chrono::steady_clock::now();
-  const DubinsCosts costs(weeds, options.headings, options.turning_radius_m);
-  const auto near = nearest_weeds(weeds);
+  const auto near = detail::nearest_weeds(weeds, kNeighbours);
+  const DubinsCosts costs(weeds, options.headings, options.turning_radius_m, near);
 
   Tour best{euclidean_tour(weeds).order, std::vector<int>(weeds.size(), 0)};
   best_headings(costs, best);

@@ -7,24 +7,50 @@
 
 namespace rumex::dtsp::detail {
 
-DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rho)
-    : k_(headings), nodes_(static_cast<int>(weeds.size()) * headings) {
-  cost_.assign(static_cast<std::size_t>(nodes_) * nodes_, 0.0);
-  auto fill_rows = [&](int first, int stride) {
-    for (int from = first; from < nodes_; from += stride) {
-      const dubins::Pose a{weeds[from / k_].x_m, weeds[from / k_].y_m, heading_rad(from % k_)};
-      for (int to = 0; to < nodes_; ++to) {
-        if (to / k_ == from / k_) continue;  // never within one weed
-        const dubins::Pose b{weeds[to / k_].x_m, weeds[to / k_].y_m, heading_rad(to % k_)};
-        cost_[static_cast<std::size_t>(from) * nodes_ + to] = dubins::shortest_path(a, b, rho).length_m();
-      }
-    }
+DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rho,
+                         const std::vector<std::vector<int>>& near)
+    : weeds_(weeds), near_(near), rho_(rho), k_(headings), nodes_(static_cast<int>(weeds.size()) * headings) {
+  const int n = static_cast<int>(weeds.size());
+  if (nodes_ <= kFullMatrixNodes) {
+    full_.assign(static_cast<std::size_t>(nodes_) * nodes_, 0.0);
+    auto fill_rows = [&](int first, int stride) {
+      for (int from = first; from < nodes_; from += stride)
+        for (int to = 0; to < nodes_; ++to)
+          if (to / k_ != from / k_)  // never within one weed
+            full_[static_cast<std::size_t>(from) * nodes_ + to] = compute(from / k_, from % k_, to / k_, to % k_);
+    };
+    std::thread other(fill_rows, 1, 2);  // both cores: rows interleaved
+    fill_rows(0, 2);
+    other.join();
+    return;
+  }
+  m_ = near.empty() ? 0 : static_cast<int>(near[0].size());
+  candidates_.assign(static_cast<std::size_t>(n) * m_ * k_ * k_, 0.0);
+  auto fill_weeds = [&](int first, int stride) {
+    for (int a = first; a < n; a += stride)
+      for (int c = 0; c < m_; ++c)
+        for (int ha = 0; ha < k_; ++ha)
+          for (int hb = 0; hb < k_; ++hb)
+            candidates_[((static_cast<std::size_t>(a) * m_ + c) * k_ + ha) * k_ + hb] = compute(a, ha, near[a][c], hb);
   };
-  std::thread other(fill_rows, 1, 2);  // both cores: rows interleaved
-  fill_rows(0, 2);
+  std::thread other(fill_weeds, 1, 2);
+  fill_weeds(0, 2);
   other.join();
 }
 
 double DubinsCosts::heading_rad(int h) const { return 2.0 * std::numbers::pi * h / k_; }
+
+double DubinsCosts::compute(int a, int ha, int b, int hb) const {
+  const dubins::Pose from{weeds_[a].x_m, weeds_[a].y_m, heading_rad(ha)};
+  const dubins::Pose to{weeds_[b].x_m, weeds_[b].y_m, heading_rad(hb)};
+  return dubins::shortest_path(from, to, rho_).length_m();
+}
+
+double DubinsCosts::sparse(int a, int ha, int b, int hb) const {
+  const std::vector<int>& candidates = near_[a];
+  for (int c = 0; c < m_; ++c)
+    if (candidates[c] == b) return candidates_[((static_cast<std::size_t>(a) * m_ + c) * k_ + ha) * k_ + hb];
+  return compute(a, ha, b, hb);
+}
 
 }  // namespace rumex::dtsp::detail

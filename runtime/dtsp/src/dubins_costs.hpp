@@ -1,5 +1,11 @@
-// Dubins lengths between every (weed, heading) pair of different weeds: the
-// generalized-TSP cost matrix of the coupled planner, computed on two threads.
+// Dubins lengths between (weed, heading) nodes of different weeds: the
+// generalized-TSP costs of the coupled planner, computed on two threads.
+//
+// Up to kFullMatrixNodes nodes every length is stored ((n K)^2 doubles, 200 MB
+// at the limit). Beyond, only the lengths from each weed to its candidate
+// weeds are stored (n m K^2 doubles: 2000 weeds, m = 12, K = 10 is 19 MB) and
+// any other length is computed when asked for, which the local search rarely
+// does: its moves join weeds to candidates.
 #pragma once
 
 #include <vector>
@@ -10,17 +16,33 @@ namespace rumex::dtsp::detail {
 
 class DubinsCosts {
  public:
-  DubinsCosts(const std::vector<Weed>& weeds, int headings, double turning_radius_m);
+  static constexpr long kFullMatrixNodes = 5000;
+
+  // `weeds` and `near` must outlive the costs.
+  DubinsCosts(const std::vector<Weed>& weeds, int headings, double turning_radius_m,
+              const std::vector<std::vector<int>>& near);
 
   int headings() const { return k_; }
   double heading_rad(int h) const;
+  bool stores_all() const { return !full_.empty(); }
   // From weed a with heading index ha to weed b with heading index hb.
-  double operator()(int a, int ha, int b, int hb) const { return cost_[(a * k_ + ha) * nodes_ + b * k_ + hb]; }
+  double operator()(int a, int ha, int b, int hb) const {
+    if (!full_.empty()) return full_[(static_cast<std::size_t>(a) * k_ + ha) * nodes_ + b * k_ + hb];
+    return sparse(a, ha, b, hb);
+  }
 
  private:
+  double sparse(int a, int ha, int b, int hb) const;
+  double compute(int a, int ha, int b, int hb) const;
+
+  const std::vector<Weed>& weeds_;
+  const std::vector<std::vector<int>>& near_;
+  double rho_;
   int k_;
   int nodes_;
-  std::vector<double> cost_;  // [(n K)^2]
+  std::vector<double> full_;        // [(n K)^2], or empty
+  std::vector<double> candidates_;  // [n][m][K][K] when full_ is empty
+  int m_ = 0;
 };
 
 }  // namespace rumex::dtsp::detail

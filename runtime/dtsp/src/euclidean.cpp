@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "field_checks.hpp"
+#include "neighbours.hpp"
 #include "rumex/dtsp/planner.hpp"
 
 namespace rumex::dtsp {
@@ -35,8 +36,11 @@ std::vector<int> nearest_neighbour(const std::vector<Weed>& w) {
   return order;
 }
 
+// Small fields: the whole neighbourhood, first improvement. Up to a few
+// hundred weeds this is affordable and finds slightly better tours than
+// candidate lists (measured on the benchmark fields).
 // One improving 2-opt move, if any: reverse order[i+1..j].
-bool two_opt(const std::vector<Weed>& w, std::vector<int>& o) {
+bool two_opt_exhaustive(const std::vector<Weed>& w, std::vector<int>& o) {
   const int n = static_cast<int>(o.size());
   for (int i = 0; i < n - 1; ++i)
     for (int j = i + 2; j < n; ++j) {
@@ -51,7 +55,7 @@ bool two_opt(const std::vector<Weed>& w, std::vector<int>& o) {
 }
 
 // One improving Or-opt move: a run of 1 to 3 weeds moved elsewhere, either way round.
-bool or_opt(const std::vector<Weed>& w, std::vector<int>& o) {
+bool or_opt_exhaustive(const std::vector<Weed>& w, std::vector<int>& o) {
   const int n = static_cast<int>(o.size());
   for (int len = 1; len <= 3 && len < n - 1; ++len)
     for (int i = 0; i < n; ++i) {
@@ -77,14 +81,120 @@ bool or_opt(const std::vector<Weed>& w, std::vector<int>& o) {
   return false;
 }
 
+// Large fields: candidate lists.
+// Candidate lists: a move only ever joins a weed to one of its 10 nearest.
+constexpr int kCandidates = 10;
+constexpr int kExhaustiveUpTo = 250;
+
+// An order with its inverse, kept in step.
+struct Cycle {
+  std::vector<int> order, pos;
+  explicit Cycle(std::vector<int> o) : order(std::move(o)), pos(order.size()) { reindex(); }
+  int n() const { return static_cast<int>(order.size()); }
+  int at(int i) const { return order[((i % n()) + n()) % n()]; }
+  void reindex() {
+    for (int i = 0; i < n(); ++i) pos[order[i]] = i;
+  }
+  // Reverses positions from..to going forward around the cycle (the shorter
+  // side: reversing the complement gives the same cycle).
+  void reverse(int from, int to) {
+    int length = ((to - from) % n() + n()) % n() + 1;
+    if (2 * length > n()) {
+      const int f = to + 1;
+      to = from - 1, from = f, length = n() - length;
+    }
+    for (int k = 0; k < length / 2; ++k) {
+      const int a = ((from + k) % n() + n()) % n(), b = ((to - k) % n() + n()) % n();
+      std::swap(order[a], order[b]);
+      pos[order[a]] = a, pos[order[b]] = b;
+    }
+  }
+};
+
+// One sweep of 2-opt moves: replace edges (a, b) and (c, d) by (a, c) and
+// (b, d) for c near a and closer to it than b.
+bool two_opt(const std::vector<Weed>& w, const std::vector<std::vector<int>>& near, Cycle& t) {
+  bool improved = false;
+  const int n = t.n();
+  for (int i = 0; i < n; ++i) {
+    for (bool moved = true; moved;) {
+      moved = false;
+      const int a = t.at(i), b = t.at(i + 1);
+      const double ab = distance(w[a], w[b]);
+      for (int c : near[a]) {
+        const double ac = distance(w[a], w[c]);
+        if (ac >= ab) break;
+        const int j = t.pos[c], d = t.at(j + 1);
+        if (c == b || d == a) continue;
+        if (ac + distance(w[b], w[d]) < ab + distance(w[c], w[d]) - 1e-12) {
+          t.reverse(i + 1, j);
+          moved = improved = true;
+          break;
+        }
+      }
+    }
+  }
+  return improved;
+}
+
+// One sweep of Or-opt moves: a run of 1 to 3 weeds moved next to a weed near
+// one of its ends, either way round.
+bool or_opt(const std::vector<Weed>& w, const std::vector<std::vector<int>>& near, Cycle& t) {
+  bool improved = false;
+  const int n = t.n();
+  for (int len = 1; len <= 3 && len + 3 <= n; ++len) {
+    for (int i = 0; i < n; ++i) {
+      const int first = t.at(i), last = t.at(i + len - 1), p = t.at(i - 1), q = t.at(i + len);
+      const double removed = distance(w[p], w[first]) + distance(w[last], w[q]) - distance(w[p], w[q]);
+      auto inside = [&](int weed) { return ((t.pos[weed] - i) % n + n) % n < len; };
+      bool moved = false;
+      for (int end : {first, last}) {
+        for (int c : near[end]) {
+          if (inside(c)) continue;
+          for (int side : {0, -1}) {  // the edge after c, then the edge before it
+            const int x = t.at(t.pos[c] + side), y = t.at(t.pos[c] + side + 1);
+            if (inside(x) || inside(y)) continue;
+            const double base = distance(w[x], w[y]);
+            const double forward = distance(w[x], w[first]) + distance(w[last], w[y]) - base;
+            const double backward = distance(w[x], w[last]) + distance(w[first], w[y]) - base;
+            if (std::min(forward, backward) < removed - 1e-12) {
+              std::vector<int> run, rest;
+              for (int k = 0; k < len; ++k) run.push_back(t.at(i + k));
+              for (int k = len; k < n; ++k) rest.push_back(t.at(i + k));
+              if (backward < forward) std::reverse(run.begin(), run.end());
+              const auto after = std::find(rest.begin(), rest.end(), x) - rest.begin();
+              rest.insert(rest.begin() + after + 1, run.begin(), run.end());
+              t.order = std::move(rest);
+              t.reindex();
+              moved = improved = true;
+              break;
+            }
+          }
+          if (moved) break;
+        }
+        if (moved) break;
+      }
+    }
+  }
+  return improved;
+}
+
 }  // namespace
 
 EuclideanTour euclidean_tour(const std::vector<Weed>& weeds) {
   detail::check_field(weeds);
   std::vector<int> order = nearest_neighbour(weeds);
+  const auto near = detail::nearest_weeds(weeds, kCandidates);
   auto improve = [&](std::vector<int>& o) {
-    while (two_opt(weeds, o) || or_opt(weeds, o)) {
+    if (static_cast<int>(weeds.size()) <= kExhaustiveUpTo) {
+      while (two_opt_exhaustive(weeds, o) || or_opt_exhaustive(weeds, o)) {
+      }
+      return;
     }
+    Cycle t(std::move(o));
+    while (two_opt(weeds, near, t) || or_opt(weeds, near, t)) {
+    }
+    o = std::move(t.order);
   };
   improve(order);
   // Iterated local search: a double-bridge kick (which 2-opt cannot undo),

@@ -7,8 +7,6 @@
 
 namespace rumex::dtsp::detail {
 
-double distance(const Weed& a, const Weed& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
-
 void check_field(const std::vector<Weed>& weeds) {
   if (weeds.size() < 2) throw std::invalid_argument("planner: a tour needs at least 2 weeds, got " + std::to_string(weeds.size()));
   for (std::size_t i = 0; i < weeds.size(); ++i)

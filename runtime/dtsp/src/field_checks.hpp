@@ -1,6 +1,7 @@
 // Input checks shared by the planners.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "rumex/dtsp/planner.hpp"
@@ -11,6 +12,12 @@ namespace rumex::dtsp::detail {
 void check_field(const std::vector<Weed>& weeds);
 void check_options(const PlanOptions& options);
 
-double distance(const Weed& a, const Weed& b);
+// sqrt, not std::hypot: field coordinates are far from overflow, and hypot's
+// care made it 75 % of a 2000-weed Euclidean tour and bound. Inline: the
+// bound calls it n^2 times per iteration.
+inline double distance(const Weed& a, const Weed& b) {
+  const double dx = a.x_m - b.x_m, dy = a.y_m - b.y_m;
+  return std::sqrt(dx * dx + dy * dy);
+}
 
 }  // namespace rumex::dtsp::detail
