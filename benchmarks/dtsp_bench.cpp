@@ -63,15 +63,16 @@ int main(int argc, char** argv) {
     else if (arg == "--time-limit") time_limit_s = std::stod(argv[++i]);
     else { std::cerr << "dtsp_bench: unknown option " << arg << "\n"; return 2; }
   }
-  std::cout << "| field | n | rho m | K | bound m | Euclidean m | decoupled m | coupled m | coupled / Euclid | decoupled / Euclid | coupled / bound | coupled s | refined m | refined / Euclid | refine s | peak MiB |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| field | n | rho m | K | bound m | Euclidean m | decoupled m | coupled m | coupled / Euclid | decoupled / Euclid | coupled / bound | coupled s | refined m | refined / Euclid | refine s | Euclid order + DP m | coupled / (order + DP) | peak MiB |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::string json = "[";
   bool first = true;
   for (const char* kind : {"uniform", "clustered"}) {
     for (int n : sizes) {
       const auto w = std::string(kind) == "uniform" ? uniform_field(n, 2025) : clustered_field(n, 2025);
       const double bound = held_karp_bound(w);
-      const double euclid = euclidean_tour(w).length_m;
+      const EuclideanTour euclid_tour = euclidean_tour(w);
+      const double euclid = euclid_tour.length_m;
       for (double rho : {0.5, 1.0}) {
         for (int k : headings) {
           PlanOptions o;
@@ -83,20 +84,23 @@ int main(int argc, char** argv) {
           const Plan coupled = plan_coupled(w, o);
           const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           const Plan decoupled = plan_decoupled(w, o);
+          // The simple baseline: the Euclidean order, best K headings for it by DP.
+          const Plan order_dp = refine_headings(
+              w, Plan{euclid_tour.order, std::vector<double>(euclid_tour.order.size(), 0.0), 0.0}, k, rho);
           // Refinement on 80 headings: a multiple of every K above, so never longer.
           const auto t1 = std::chrono::steady_clock::now();
           const Plan refined = refine_headings(w, coupled, 80, rho);
           const double refine_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
           std::cout << fmt::format(
-              "| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.3f} | {:.2f} | {:.0f} |\n",
+              "| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.3f} | {:.2f} | {:.2f} | {:.3f} | {:.0f} |\n",
               kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m, coupled.length_m / euclid,
               decoupled.length_m / euclid, coupled.length_m / bound, seconds, refined.length_m, refined.length_m / euclid,
-              refine_s, peak_mib());
+              refine_s, order_dp.length_m, coupled.length_m / order_dp.length_m, peak_mib());
           json += fmt::format("{}{{\"field\": \"{}\", \"n\": {}, \"rho_m\": {}, \"K\": {}, \"lower_bound_m\": {:.4f}, "
                               "\"euclidean_tour_m\": {:.4f}, \"decoupled_m\": {:.4f}, \"coupled_m\": {:.4f}, \"coupled_s\": {:.3f}, "
-                              "\"refined_m\": {:.4f}, \"peak_mib\": {:.0f}}}",
+                              "\"refined_m\": {:.4f}, \"euclid_order_dp_m\": {:.4f}, \"peak_mib\": {:.0f}}}",
                               first ? "" : ", ", kind, n, rho, k, bound, euclid, decoupled.length_m, coupled.length_m, seconds,
-                              refined.length_m, peak_mib());
+                              refined.length_m, order_dp.length_m, peak_mib());
           first = false;
         }
       }
