@@ -59,15 +59,24 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
   c.add_option("--refine", a.refine, "Re-choose the coupled plan's headings from this many per weed (0: off)")
       ->check(kNonNegative)
       ->capture_default_str();
+  add_start_option(c, a.start);
+  c.add_flag("--open", a.open,
+             "Plan an open path from --start that ends on the last weed, instead of the closed tour (the paper's)");
 }
 
-void add_drive_options(CLI::App& c, DriveArgs& a) {
+void add_start_option(CLI::App& c, std::vector<double>& start) {
+  c.add_option("--start", start,
+               "Robot's start pose X,Y,HEADING (metres, metres, radians, in the field's frame); default: on the "
+               "tour's first weed")
+      ->delimiter(',')
+      ->expected(3);
+}
+
+void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   c.add_option("--model", a.model, "Generated model to drive: unicycle (the paper's) or unicycle_accel")
       ->check(CLI::IsMember({"unicycle", "unicycle_accel"}))
       ->capture_default_str();
-  c.add_option("--start", a.start, "Start pose X,Y,HEADING (metres, metres, radians); default: on the first weed")
-      ->delimiter(',')
-      ->expected(3);
+  if (with_start) add_start_option(c, a.start);
   c.add_flag("--closed", a.closed, "Drive the closing segment back to the first weed too");
   c.add_option("--r-min", a.r_min_m, "Minimum turning radius of the robot, metres")
       ->check(kPositive)
@@ -121,6 +130,10 @@ mission::PlanSettings plan_settings(const PlannerArgs& a) {
   s.planner.rounds = a.rounds;
   s.planner.time_limit_s = a.time_limit_s;
   s.refine_headings = a.refine;
+  if (a.open) {
+    if (a.start.empty()) throw std::invalid_argument("--open needs --start X,Y,HEADING: where the path begins");
+    s.planner.open = dtsp::OpenEnds{{a.start[0], a.start[1], a.start[2]}, std::nullopt};
+  }
   return s;
 }
 
@@ -130,7 +143,8 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
                                             "could not follow the plan",
                                             p.radius_m, d.r_min_m));
   mission::DriveSettings s;
-  if (!d.start.empty()) s.start = dubins::Pose{d.start[0], d.start[1], d.start[2]};
+  const std::vector<double>& start = !p.start.empty() ? p.start : d.start;
+  if (!start.empty()) s.start = dubins::Pose{start[0], start[1], start[2]};
   s.closed = d.closed;
   s.turning_radius_m = p.radius_m;
   s.nmpc.robot_radius_m = d.robot_radius_m;

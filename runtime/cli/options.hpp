@@ -21,11 +21,13 @@ struct PlannerArgs {
   int rounds = 200;
   double time_limit_s = 5.0;
   int refine = 80;
+  std::vector<double> start;  // x, y, heading; empty: none
+  bool open = false;          // an open path from start instead of the closed tour
 };
 
 struct DriveArgs {
   std::string model = "unicycle";
-  std::vector<double> start;  // x, y, heading; empty: on the first weed
+  std::vector<double> start;  // simulate only (run and plan take the planner's): x, y, heading
   bool closed = false;
   double r_min_m = 0.5;
   std::vector<double> Q, R, du_max, terminal_tolerance;
@@ -51,9 +53,12 @@ extern const CLI::Validator kPositive;
 extern const CLI::Validator kNonNegative;
 
 void add_planner_options(CLI::App& command, PlannerArgs& args);
-void add_drive_options(CLI::App& command, DriveArgs& args);
+// with_start: also register --start (simulate; plan and run have the planner's).
+void add_drive_options(CLI::App& command, DriveArgs& args, bool with_start);
+void add_start_option(CLI::App& command, std::vector<double>& start);
 void add_common_options(CLI::App& command, CommonArgs& args);
 
+// Throws std::invalid_argument for --open without --start.
 mission::PlanSettings plan_settings(const PlannerArgs& args);
 // Throws std::invalid_argument for a plan radius below r_min.
 mission::DriveSettings drive_settings(const DriveArgs& drive, const PlannerArgs& planner);

@@ -20,7 +20,7 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
       ->required()
       ->check(CLI::ExistingFile);
   add_planner_options(*c, args->planner);
-  add_drive_options(*c, args->drive);
+  add_drive_options(*c, args->drive, false);
   add_common_options(*c, args->common);
   return [c, args, &out, &err]() {
     if (!c->parsed()) return -1;

@@ -78,7 +78,12 @@ PlanStage read_tour_stage(const std::string& tour_path, const std::string& field
                                      field_path, stage.loaded.field.weeds.size()));
   mission::PlannedTour planned;
   planned.method = mission::Method::kCoupled;  // unknown: as written by `rumex plan`
-  planned.tour = mission::tour_through(stops.order, stops.stops, args.radius_m);
+  std::optional<dubins::Pose> start;
+  if (args.open) {
+    if (args.start.empty()) throw std::invalid_argument("--open needs --start X,Y,HEADING: where the path begins");
+    start = dubins::Pose{args.start[0], args.start[1], args.start[2]};
+  }
+  planned.tour = mission::tour_through(stops.order, stops.stops, args.radius_m, start);
   mission::check_against_field(stage.loaded.field, robot_radius_m, planned);
   stage.tours.push_back(std::move(planned));
   stage.reference = mission::reference_lengths(stage.loaded.field);
@@ -94,7 +99,7 @@ void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolde
                     {"lower_bound_m", stage.reference.lower_bound_m},
                     {"ratio_to_lower_bound", main.tour.length_m / stage.reference.lower_bound_m},
                     {"seconds", main.seconds},
-                    {"closed", true},
+                    {"closed", main.tour.closed()},
                     {"weeds", field.weeds.size()},
                     {"turning_radius_m", args.radius_m},
                     {"headings", args.headings},
@@ -190,6 +195,9 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
     t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}  {:>8.2f}\n", mission::to_string(tour.method), tour.tour.length_m,
                      tour.tour.length_m / bound, tour.seconds);
   const mission::PlannedTour& main = plan.tours.front();
+  if (!main.tour.closed())
+    t += "                (an open path from the start pose: the bound is for closed tours and bounds it only "
+         "with its closing edge)\n";
   t += fmt::format("geofence        {}\n", plan.loaded.field.boundary.empty() ? std::string("no boundary given")
                                            : main.outside_fence.empty()
                                                ? std::string("the planned path stays inside the boundary")

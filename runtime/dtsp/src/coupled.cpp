@@ -20,6 +20,10 @@ using detail::DubinsCosts;
 struct Tour {
   std::vector<int> order;     // weeds in visiting order
   std::vector<int> heading;   // heading index at each position
+  // An open path's anchor (its start, an extra weed) at position 0; -1 for a
+  // closed tour. Every move keeps position 0 where it is: relocation skips
+  // it, 2-opt reverses stretches after it, the kicks cut after it.
+  int anchor = -1;
 };
 
 // The m nearest weeds of each weed: moves only ever join a weed to one of
@@ -58,6 +62,7 @@ bool relocate(const DubinsCosts& c, const std::vector<std::vector<int>>& near, T
   std::vector<int> pos = positions(t);
   bool improved = false;
   for (int i = 0; i < n; ++i) {
+    if (t.order[i] == t.anchor) continue;  // an open path's start stays first
     const int p = (i + n - 1) % n, q = (i + 1) % n;
     const double gain = c(t.order[p], t.heading[p], t.order[i], t.heading[i]) +
                         c(t.order[i], t.heading[i], t.order[q], t.heading[q]) -
@@ -139,7 +144,7 @@ void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& nea
 void double_bridge(Tour& t, std::mt19937_64& rng) {
   const int n = static_cast<int>(t.order.size());
   if (n < 8) {
-    std::uniform_int_distribution<int> pick(0, n - 1);
+    std::uniform_int_distribution<int> pick(t.anchor < 0 ? 0 : 1, n - 1);  // an anchor stays at 0
     std::swap(t.order[pick(rng)], t.order[pick(rng)]);
     return;
   }
@@ -148,6 +153,7 @@ void double_bridge(Tour& t, std::mt19937_64& rng) {
   std::sort(cut.begin(), cut.end());
   if (cut[0] == cut[1] || cut[1] == cut[2]) return;
   Tour next;
+  next.anchor = t.anchor;
   for (auto [from, to] : {std::pair{0, cut[0]}, {cut[1], cut[2]}, {cut[0], cut[1]}, {cut[2], n}}) {
     next.order.insert(next.order.end(), t.order.begin() + from, t.order.begin() + to);
     next.heading.insert(next.heading.end(), t.heading.begin() + from, t.heading.begin() + to);
@@ -155,19 +161,60 @@ void double_bridge(Tour& t, std::mt19937_64& rng) {
   t = next;
 }
 
-Plan to_plan(const std::vector<Weed>& weeds, const DubinsCosts& c, Tour t, double rho) {
-  // Start at weed 0, as every plan does.
+Plan to_plan(const std::vector<Weed>& weeds, const DubinsCosts& c, Tour t, double rho,
+             const std::optional<OpenEnds>& open) {
+  Plan plan;
+  if (open) {  // drop the anchor at position 0
+    for (std::size_t i = 1; i < t.order.size(); ++i) {
+      plan.order.push_back(t.order[i]);
+      plan.headings_rad.push_back(c.heading_rad(t.heading[i]));
+    }
+    plan.closed = false;
+    plan.length_m = dubins_path_length(weeds, plan.order, plan.headings_rad, rho, *open);
+    return plan;
+  }
+  // Start at weed 0, as every closed plan does.
   const auto at = std::find(t.order.begin(), t.order.end(), 0) - t.order.begin();
   std::rotate(t.order.begin(), t.order.begin() + at, t.order.end());
   std::rotate(t.heading.begin(), t.heading.begin() + at, t.heading.end());
-  Plan plan;
   plan.order = t.order;
   for (int h : t.heading) plan.headings_rad.push_back(c.heading_rad(h));
   plan.length_m = dubins_tour_length(weeds, plan.order, plan.headings_rad, rho);
   return plan;
 }
 
+// The starting order: the Euclidean tour; for an open path, with the anchor
+// put where it lengthens the tour least, then rotated to the front.
+std::vector<int> starting_order(const std::vector<Weed>& weeds, const std::vector<Weed>& all, int anchor) {
+  std::vector<int> order = euclidean_tour(weeds).order;
+  if (anchor < 0) return order;
+  const int n = static_cast<int>(order.size());
+  int best = 0;
+  double best_added = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const Weed &a = all[order[i]], &b = all[order[(i + 1) % n]], &s = all[anchor];
+    const double added = detail::distance(a, s) + detail::distance(s, b) - detail::distance(a, b);
+    if (added < best_added) best_added = added, best = i;
+  }
+  order.insert(order.begin() + best + 1, anchor);
+  std::rotate(order.begin(), order.begin() + best + 1, order.end());
+  return order;
+}
+
 }  // namespace
+
+double dubins_path_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
+                          const std::vector<double>& headings_rad, double rho, const OpenEnds& ends) {
+  auto pose = [&](std::size_t i) {
+    const Weed& w = weeds.at(order[i]);
+    return dubins::Pose{w.x_m, w.y_m, headings_rad[i]};
+  };
+  if (order.empty()) return ends.end ? dubins::shortest_path(ends.start, *ends.end, rho).length_m() : 0.0;
+  double total = dubins::shortest_path(ends.start, pose(0), rho).length_m();
+  for (std::size_t i = 0; i + 1 < order.size(); ++i) total += dubins::shortest_path(pose(i), pose(i + 1), rho).length_m();
+  if (ends.end) total += dubins::shortest_path(pose(order.size() - 1), *ends.end, rho).length_m();
+  return total;
+}
 
 double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
                           const std::vector<double>& headings_rad, double rho) {
@@ -186,10 +233,16 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   detail::check_field(weeds);
   detail::check_options(options);
   const auto start = std::chrono::steady_clock::now();
-  const auto near = detail::nearest_weeds(weeds, kNeighbours);
-  const DubinsCosts costs(weeds, options.headings, options.turning_radius_m, near);
+  // An open path is a closed tour through one more node, the anchor: from it
+  // to the first weed is the lead-in from the start pose, from the last weed
+  // back to it is the way to the end pose (or nothing).
+  std::vector<Weed> all = weeds;
+  const int anchor = options.open ? static_cast<int>(weeds.size()) : -1;
+  if (options.open) all.push_back({options.open->start.x_m, options.open->start.y_m});
+  const auto near = detail::nearest_weeds(all, kNeighbours);
+  const DubinsCosts costs(all, options.headings, options.turning_radius_m, near, options.open);
 
-  Tour best{euclidean_tour(weeds).order, std::vector<int>(weeds.size(), 0)};
+  Tour best{starting_order(weeds, all, anchor), std::vector<int>(all.size(), 0), anchor};
   best_headings(costs, best);
   local_search(costs, near, best);
   double best_length = length(costs, best);
@@ -209,7 +262,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
       best_length = l;
     }
   }
-  return to_plan(weeds, costs, best, options.turning_radius_m);
+  return to_plan(weeds, costs, best, options.turning_radius_m, options.open);
 }
 
 Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options) {

@@ -42,4 +42,31 @@ std::vector<int> best_cycle_headings(int n, int k, EdgeCost&& edge_cost) {
   return best_heading;
 }
 
+// Optimal headings along an open path: start_cost(b) into position 0,
+// edge_cost(i, a, b) from position i to i + 1, end_cost(a) out of position
+// n - 1. O(n k^2).
+template <class StartCost, class EdgeCost, class EndCost>
+std::vector<int> best_path_headings(int n, int k, StartCost&& start_cost, EdgeCost&& edge_cost, EndCost&& end_cost) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<int>> from(n, std::vector<int>(k, 0));
+  std::vector<double> cost(k), next(k);
+  for (int b = 0; b < k; ++b) cost[b] = start_cost(b);
+  for (int i = 1; i < n; ++i) {
+    for (int b = 0; b < k; ++b) {
+      next[b] = kInf;
+      for (int a = 0; a < k; ++a) {
+        const double v = cost[a] + edge_cost(i - 1, a, b);
+        if (v < next[b]) next[b] = v, from[i][b] = a;
+      }
+    }
+    std::swap(cost, next);
+  }
+  std::vector<int> heading(n, 0);
+  double best = kInf;
+  for (int b = 0; b < k; ++b)
+    if (cost[b] + end_cost(b) < best) best = cost[b] + end_cost(b), heading[n - 1] = b;
+  for (int i = n - 1; i > 0; --i) heading[i - 1] = from[i][heading[i]];
+  return heading;
+}
+
 }  // namespace rumex::dtsp::detail

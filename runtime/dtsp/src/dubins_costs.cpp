@@ -8,8 +8,14 @@
 namespace rumex::dtsp::detail {
 
 DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rho,
-                         const std::vector<std::vector<int>>& near)
-    : weeds_(weeds), near_(near), rho_(rho), k_(headings), nodes_(static_cast<int>(weeds.size()) * headings) {
+                         const std::vector<std::vector<int>>& near, const std::optional<OpenEnds>& open)
+    : weeds_(weeds),
+      near_(near),
+      open_(open),
+      anchor_(open ? static_cast<int>(weeds.size()) - 1 : -1),
+      rho_(rho),
+      k_(headings),
+      nodes_(static_cast<int>(weeds.size()) * headings) {
   const int n = static_cast<int>(weeds.size());
   if (nodes_ <= kFullMatrixNodes) {
     full_.assign(static_cast<std::size_t>(nodes_) * nodes_, 0.0);
@@ -41,7 +47,8 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
 double DubinsCosts::heading_rad(int h) const { return 2.0 * std::numbers::pi * h / k_; }
 
 double DubinsCosts::compute(int a, int ha, int b, int hb) const {
-  const dubins::Pose from{weeds_[a].x_m, weeds_[a].y_m, heading_rad(ha)};
+  const dubins::Pose from = a == anchor_ ? open_->start : dubins::Pose{weeds_[a].x_m, weeds_[a].y_m, heading_rad(ha)};
+  if (b == anchor_) return open_->end ? dubins::shortest_path(from, *open_->end, rho_).length_m() : 0.0;
   const dubins::Pose to{weeds_[b].x_m, weeds_[b].y_m, heading_rad(hb)};
   return dubins::shortest_path(from, to, rho_).length_m();
 }

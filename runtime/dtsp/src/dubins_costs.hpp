@@ -8,6 +8,7 @@
 // does: its moves join weeds to candidates.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "rumex/dtsp/planner.hpp"
@@ -18,9 +19,11 @@ class DubinsCosts {
  public:
   static constexpr long kFullMatrixNodes = 5000;
 
-  // `weeds` and `near` must outlive the costs.
+  // `weeds` and `near` must outlive the costs. With `open`, the last weed is
+  // the path's anchor: edges out of it start at open->start (whatever its
+  // heading index), edges into it end at open->end, or cost nothing.
   DubinsCosts(const std::vector<Weed>& weeds, int headings, double turning_radius_m,
-              const std::vector<std::vector<int>>& near);
+              const std::vector<std::vector<int>>& near, const std::optional<OpenEnds>& open = std::nullopt);
 
   int headings() const { return k_; }
   double heading_rad(int h) const;
@@ -37,6 +40,8 @@ class DubinsCosts {
 
   const std::vector<Weed>& weeds_;
   const std::vector<std::vector<int>>& near_;
+  std::optional<OpenEnds> open_;
+  int anchor_ = -1;
   double rho_;
   int k_;
   int nodes_;

@@ -10,7 +10,8 @@
 
 namespace rumex::dtsp {
 
-Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine, double rho) {
+Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine, double rho,
+                     const std::optional<OpenEnds>& open) {
   detail::check_field(weeds);
   if (fine < 1) throw std::invalid_argument("refine_headings: fine_headings must be at least 1");
   const int n = static_cast<int>(plan.order.size());
@@ -24,11 +25,22 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
       for (int b = 0; b < fine; ++b)
         edge[i][a * fine + b] = dubins::shortest_path({p.x_m, p.y_m, heading(a)}, {q.x_m, q.y_m, heading(b)}, rho).length_m();
   }
-  const std::vector<int> best_heading =
-      detail::best_cycle_headings(n, fine, [&](int i, int a, int b) { return edge[i][a * fine + b]; });
-  Plan refined{plan.order, {}, 0.0};
-  for (int h : best_heading) refined.headings_rad.push_back(heading(h));
-  refined.length_m = dubins_tour_length(weeds, refined.order, refined.headings_rad, rho);
+  auto edge_cost = [&](int i, int a, int b) { return edge[i][a * fine + b]; };
+  Plan refined{plan.order, {}, 0.0, !open};
+  if (!open) {
+    for (int h : detail::best_cycle_headings(n, fine, edge_cost)) refined.headings_rad.push_back(heading(h));
+    refined.length_m = dubins_tour_length(weeds, refined.order, refined.headings_rad, rho);
+    return refined;
+  }
+  auto pose = [&](int i, int h) {
+    const Weed& w = weeds.at(plan.order[i]);
+    return dubins::Pose{w.x_m, w.y_m, heading(h)};
+  };
+  const auto best = detail::best_path_headings(
+      n, fine, [&](int b) { return dubins::shortest_path(open->start, pose(0, b), rho).length_m(); }, edge_cost,
+      [&](int a) { return open->end ? dubins::shortest_path(pose(n - 1, a), *open->end, rho).length_m() : 0.0; });
+  for (int h : best) refined.headings_rad.push_back(heading(h));
+  refined.length_m = dubins_path_length(weeds, refined.order, refined.headings_rad, rho, *open);
   return refined;
 }
 

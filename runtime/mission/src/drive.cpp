@@ -45,8 +45,8 @@ double time_allowance_s(const std::vector<dubins::Path>& segments, double dwell_
 
 Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, const DriveSettings& settings) {
   const std::size_t n = tour.stops.size();
-  const int first = settings.start ? entry_stop(tour, *settings.start, settings.turning_radius_m) : 0;
-  const dubins::Pose start = settings.start.value_or(tour.stops[first]);
+  const int first = tour.closed() && settings.start ? entry_stop(tour, *settings.start, settings.turning_radius_m) : 0;
+  const dubins::Pose start = tour.start ? *tour.start : settings.start.value_or(tour.stops[first]);
   for (const Obstacle& o : field.obstacles) {
     const double gap = std::hypot(start.x_m - o.center.x_m, start.y_m - o.center.y_m) - o.radius_m;
     if (gap < settings.nmpc.robot_radius_m)
@@ -56,13 +56,18 @@ Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, c
   }
 
   Drive drive;
-  drive.segments.push_back(dubins::shortest_path(start, tour.stops[first], settings.turning_radius_m));
-  drive.weed_of_segment.push_back(tour.order[first]);
-  const std::size_t legs = settings.closed ? n : n - 1;
-  for (std::size_t k = 0; k < legs; ++k) {
-    const std::size_t i = (first + k) % n;
-    drive.segments.push_back(tour.segments[i]);
-    drive.weed_of_segment.push_back(tour.order[(i + 1) % n]);
+  if (tour.start) {  // an open path already starts at the robot
+    drive.segments = tour.segments;
+    drive.weed_of_segment = tour.order;
+  } else {
+    drive.segments.push_back(dubins::shortest_path(start, tour.stops[first], settings.turning_radius_m));
+    drive.weed_of_segment.push_back(tour.order[first]);
+    const std::size_t legs = settings.closed ? n : n - 1;
+    for (std::size_t k = 0; k < legs; ++k) {
+      const std::size_t i = (first + k) % n;
+      drive.segments.push_back(tour.segments[i]);
+      drive.weed_of_segment.push_back(tour.order[(i + 1) % n]);
+    }
   }
 
   nmpc::NmpcController controller(model, settings.nmpc);

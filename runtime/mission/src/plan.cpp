@@ -1,5 +1,6 @@
 #include "rumex/mission/plan.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -31,12 +32,15 @@ dtsp::Plan euclidean_plan(const std::vector<dtsp::Weed>& weeds) {
 
 }  // namespace
 
-Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>& stops, double turning_radius_m) {
+Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>& stops, double turning_radius_m,
+                  const std::optional<dubins::Pose>& start) {
   if (stops.size() < 2) throw std::invalid_argument("a tour needs at least 2 stops");
   if (order.size() != stops.size()) throw std::invalid_argument("a tour needs one weed index per stop");
-  Tour t{order, stops, {}, 0.0};
+  Tour t{order, stops, {}, 0.0, start};
   for (std::size_t i = 0; i < stops.size(); ++i) {
-    t.segments.push_back(dubins::shortest_path(stops[i], stops[(i + 1) % stops.size()], turning_radius_m));
+    const dubins::Pose& from = start ? (i == 0 ? *start : stops[i - 1]) : stops[i];
+    const dubins::Pose& to = start ? stops[i] : stops[(i + 1) % stops.size()];
+    t.segments.push_back(dubins::shortest_path(from, to, turning_radius_m));
     t.length_m += t.segments.back().length_m();
   }
   return t;
@@ -60,7 +64,21 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
                     : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, settings.planner)
                                                    : euclidean_plan(field.weeds);
   if (method == Method::kCoupled && settings.refine_headings > 0)
-    plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m);
+    plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m,
+                                 settings.planner.open);
+  if (settings.planner.open && plan.closed) {
+    // The baselines plan closed tours: enter theirs at the weed nearest to the start.
+    const dubins::Pose& s0 = settings.planner.open->start;
+    std::size_t first = 0;
+    for (std::size_t i = 1; i < plan.order.size(); ++i) {
+      const auto& a = field.weeds[plan.order[i]];
+      const auto& b = field.weeds[plan.order[first]];
+      if (std::hypot(a.x_m - s0.x_m, a.y_m - s0.y_m) < std::hypot(b.x_m - s0.x_m, b.y_m - s0.y_m)) first = i;
+    }
+    std::rotate(plan.order.begin(), plan.order.begin() + static_cast<std::ptrdiff_t>(first), plan.order.end());
+    std::rotate(plan.headings_rad.begin(), plan.headings_rad.begin() + static_cast<std::ptrdiff_t>(first),
+                plan.headings_rad.end());
+  }
   std::vector<dubins::Pose> stops;
   for (std::size_t i = 0; i < plan.order.size(); ++i) {
     const dtsp::Weed& w = field.weeds[plan.order[i]];
@@ -68,7 +86,9 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
   }
   PlannedTour planned;
   planned.method = method;
-  planned.tour = tour_through(plan.order, stops, settings.planner.turning_radius_m);
+  const std::optional<dubins::Pose> open_start =
+      settings.planner.open ? std::optional(settings.planner.open->start) : std::nullopt;
+  planned.tour = tour_through(plan.order, stops, settings.planner.turning_radius_m, open_start);
   planned.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   check_against_field(field, robot_radius_m, planned);
   return planned;

@@ -269,3 +269,26 @@ TEST_CASE("a start pose inside an obstacle is refused before anything is written
   CHECK_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("rumex run --open: an open path from the start pose, driven from there", "[cli][run][open]") {
+  const fs::path dir = fresh_folder();
+  const CommandRun r = run_rumex_command({"run", kSmallField.string(), "--out", (dir / "out").string(), "--quiet",
+                                          "--open", "--start", "-1,-1,0", "--method", "coupled"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const json plan = json::parse(read(dir / "out" / "plan.json"));
+  const json metrics = json::parse(read(dir / "out" / "metrics.json"));
+  CHECK(plan["closed"] == false);
+  // The path as driven is the path as planned: lead-in from the start, no closing edge.
+  CHECK(metrics["drive_length_m"].get<double>() == Approx(plan["length_m"].get<double>()).epsilon(1e-12));
+  CHECK(metrics["weeds_reached"] == 12);
+  CHECK(metrics["constraint_violations"] == 0);
+  const auto log = csv_rows(dir / "out" / "log.csv");
+  CHECK(std::stod(log.front().at("x")) == -1.0);
+  CHECK(std::stod(log.front().at("y")) == -1.0);
+  const CommandRun no_start = run_rumex_command({"plan", kSmallField.string(), "--out", (dir / "x").string(), "--open"});
+  CHECK(no_start.code != 0);
+  CHECK_THAT(no_start.err, Catch::Contains("--open needs --start"));
+  CHECK_FALSE(fs::exists(dir / "x"));
+  fs::remove_all(dir);
+}

@@ -131,3 +131,70 @@ TEST_CASE("refining the headings on a finer set never lengthens the plan and usu
   CHECK(fine.length_m < coarse.length_m - 1e-3);
   CHECK(fine.length_m == Approx(dubins_tour_length(w, fine.order, fine.headings_rad, 0.5)).epsilon(1e-12));
 }
+
+namespace {
+
+// The open-path optimum by enumeration: every order and every heading index.
+double brute_force_open_optimum(const std::vector<Weed>& w, int k, double rho, const OpenEnds& ends) {
+  const int n = static_cast<int>(w.size());
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  auto heading = [&](int h) { return 2.0 * std::numbers::pi * h / k; };
+  double best = 1e300;
+  do {
+    std::vector<int> h(n, 0);
+    for (;;) {
+      std::vector<double> headings;
+      for (int i = 0; i < n; ++i) headings.push_back(heading(h[i]));
+      best = std::min(best, dubins_path_length(w, order, headings, rho, ends));
+      int i = 0;
+      while (i < n && ++h[i] == k) h[i++] = 0;
+      if (i == n) break;
+    }
+  } while (std::next_permutation(order.begin(), order.end()));
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("open paths from the robot's pose: the exact optimum on small instances, with and without an end pose",
+          "[dtsp][optimum][open]") {
+  int found = 0, instances = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const int n = 5;
+    const auto w = uniform_field(n, 3.0, 3.0, seed);
+    OpenEnds ends{{-1.0, -1.0, 0.3 * static_cast<double>(seed)}, std::nullopt};
+    if (seed % 2 == 0) ends.end = rumex::dubins::Pose{4.0, 4.0, 1.0};
+    const double optimum = brute_force_open_optimum(w, 4, 0.5, ends);
+    PlanOptions o;
+    o.headings = 4;
+    o.seed = seed;
+    o.rounds = 100;
+    o.time_limit_s = 60;
+    o.open = ends;
+    const Plan p = plan_coupled(w, o);
+    INFO("seed " << seed << ": plan " << p.length_m << ", optimum " << optimum);
+    CHECK_FALSE(p.closed);
+    std::vector<int> sorted = p.order;
+    std::sort(sorted.begin(), sorted.end());
+    CHECK(sorted == std::vector<int>{0, 1, 2, 3, 4});
+    CHECK(p.length_m == Approx(dubins_path_length(w, p.order, p.headings_rad, 0.5, ends)).epsilon(1e-12));
+    CHECK(p.length_m >= optimum - 1e-9);
+    found += p.length_m <= optimum + 1e-9;
+    ++instances;
+  }
+  CHECK(found == instances);
+}
+
+TEST_CASE("refining an open path's headings never lengthens it", "[dtsp][open][refine]") {
+  const auto w = uniform_field(30, 6.0, 8.0, 3);
+  PlanOptions o;
+  o.headings = 8;
+  o.open = OpenEnds{{0.0, -1.0, 1.57}, std::nullopt};
+  const Plan p = plan_coupled(w, o);
+  const Plan refined = refine_headings(w, p, 32, o.turning_radius_m, o.open);  // 32: a multiple of 8
+  CHECK_FALSE(refined.closed);
+  CHECK(refined.order == p.order);
+  CHECK(refined.length_m <= p.length_m + 1e-9);
+  CHECK(refined.length_m == Approx(dubins_path_length(w, refined.order, refined.headings_rad, 0.5, *o.open)));
+}

@@ -10,7 +10,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
+
+#include "rumex/dubins/dubins.hpp"
 
 namespace rumex::dtsp {
 
@@ -19,33 +22,50 @@ struct Weed {
   double y_m = 0.0;
 };
 
+// An open path instead of the closed tour: it starts where the robot stands
+// and ends on the last weed, or drives on to `end` if given.
+struct OpenEnds {
+  dubins::Pose start;
+  std::optional<dubins::Pose> end;
+};
+
 struct PlanOptions {
   double turning_radius_m = 0.5;
   int headings = 10;        // K, candidate headings k 2 pi / K per weed
   std::uint64_t seed = 1;   // the perturbations of the coupled search
   int rounds = 200;         // perturbation rounds of the coupled search
   double time_limit_s = 5;  // stops the rounds early (then results depend on speed)
+  // Unset: the closed tour (the paper's). Set: the open path from start.
+  std::optional<OpenEnds> open;
   // Called once per round of the coupled search: seconds so far, best length so far.
   std::function<void(double elapsed_s, double best_length_m)> progress;
 };
 
 // A closed tour: visit weeds[order[0]], weeds[order[1]], ... and back, with
-// heading headings_rad[i] at the i-th visited weed.
+// heading headings_rad[i] at the i-th visited weed. An open plan (closed ==
+// false) starts at its OpenEnds::start, visits the weeds in order and ends on
+// the last one (or at OpenEnds::end).
 struct Plan {
   std::vector<int> order;
   std::vector<double> headings_rad;
-  double length_m = 0.0;  // closed Dubins tour through exactly these poses
+  double length_m = 0.0;  // the Dubins tour or path through exactly these poses
+  bool closed = true;
 };
 
 // Beyond the paper: the best headings for the plan's fixed order from a much
 // finer set (fine_headings per weed, spaced 2 pi / fine_headings), by dynamic
 // programming around the cycle. With fine_headings a multiple of the plan's K
 // the result is never longer. Returns the refined plan.
-Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine_headings, double turning_radius_m);
+// For an open plan pass its ends: the DP then runs along the path.
+Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine_headings, double turning_radius_m,
+                     const std::optional<OpenEnds>& open = std::nullopt);
 
 // Closed Dubins tour length through the given poses.
 double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
                           const std::vector<double>& headings_rad, double turning_radius_m);
+// Open Dubins path length: start, the given poses in order, then end if set.
+double dubins_path_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
+                          const std::vector<double>& headings_rad, double turning_radius_m, const OpenEnds& ends);
 
 // Throws std::invalid_argument for fewer than 2 weeds, non-finite
 // coordinates, duplicate weeds, a non-positive radius or K < 1.

@@ -22,8 +22,8 @@ struct DriveProgress {
 
 struct DriveSettings {
   // Where the robot stands at t = 0; default: on the tour's first stop. With
-  // a start pose, the tour is entered at the stop nearest to it (by Dubins
-  // length) through a lead-in segment.
+  // a start pose, a closed tour is entered at the stop nearest to it (by
+  // Dubins length) through a lead-in segment. An open path's own start wins.
   std::optional<dubins::Pose> start;
   // Also drive the closing segment back to the first weed (the paper's closed
   // tour); by default the run ends on the last weed.

@@ -4,6 +4,7 @@
 // obstacle's clearance (the planner knows neither).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,21 +21,27 @@ enum class Method { kCoupled, kDecoupled, kEuclidean };
 const char* to_string(Method method);
 
 struct PlanSettings {
-  dtsp::PlanOptions planner;
+  dtsp::PlanOptions planner;  // planner.open: an open path from its start
   int refine_headings = 80;  // coupled only: re-choose headings from this many (0: off)
 };
 
 // A closed tour: stops[i] is field.weeds[order[i]] with its heading;
 // segments[i] runs from stops[i] to stops[i + 1], the last one back to stops[0].
+// An open path (start set): segments[0] runs from the start to stops[0],
+// segments[i] from stops[i - 1] to stops[i]; it ends on the last stop.
 struct Tour {
   std::vector<int> order;
   std::vector<dubins::Pose> stops;
   std::vector<dubins::Path> segments;
   double length_m = 0.0;
+  std::optional<dubins::Pose> start;
+  bool closed() const { return !start; }
 };
 
-// The tour through these stops, in this order, for turning radius rho.
-Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>& stops, double turning_radius_m);
+// The tour through these stops, in this order, for turning radius rho; an
+// open path from `start` if given.
+Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>& stops, double turning_radius_m,
+                  const std::optional<dubins::Pose>& start = std::nullopt);
 
 struct ObstacleCrossing {
   int obstacle = 0;  // index into field.obstacles
