@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <thread>
 
 #include "cycle_dp.hpp"
 #include "dubins_costs.hpp"
@@ -242,26 +243,41 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   const auto near = detail::nearest_weeds(all, kNeighbours);
   const DubinsCosts costs(all, options.headings, options.turning_radius_m, near, options.open);
 
-  Tour best{starting_order(weeds, all, anchor), std::vector<int>(all.size(), 0), anchor};
-  best_headings(costs, best);
-  local_search(costs, near, best);
-  double best_length = length(costs, best);
+  Tour start_tour{starting_order(weeds, all, anchor), std::vector<int>(all.size(), 0), anchor};
+  best_headings(costs, start_tour);
+  local_search(costs, near, start_tour);
 
-  std::mt19937_64 rng(options.seed);
-  for (int round = 0; round < options.rounds; ++round) {
-    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (options.progress) options.progress(elapsed_s, best_length);
-    if (elapsed_s > options.time_limit_s) break;
-    Tour candidate = best;
-    double_bridge(candidate, rng);
-    best_headings(costs, candidate);
-    local_search(costs, near, candidate);
-    const double l = length(costs, candidate);
-    if (l < best_length - 1e-9) {
-      best = std::move(candidate);
-      best_length = l;
+  // Two independent searches from the same local optimum, one per core, with
+  // seeds `seed` and `seed + 1`; the shorter wins (the first on a tie), so
+  // the result depends on the seed only (and on the speed, with a time limit).
+  struct Search {
+    Tour best;
+    double length = 0.0;
+  };
+  auto search = [&](std::uint64_t seed, bool report) {
+    Search out{start_tour, length(costs, start_tour)};
+    std::mt19937_64 rng(seed);
+    for (int round = 0; round < options.rounds; ++round) {
+      const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (report && options.progress) options.progress(elapsed_s, out.length);
+      if (elapsed_s > options.time_limit_s) break;
+      Tour candidate = out.best;
+      double_bridge(candidate, rng);
+      best_headings(costs, candidate);
+      local_search(costs, near, candidate);
+      const double l = length(costs, candidate);
+      if (l < out.length - 1e-9) {
+        out.best = std::move(candidate);
+        out.length = l;
+      }
     }
-  }
+    return out;
+  };
+  Search second;
+  std::thread other([&] { second = search(options.seed + 1, false); });
+  Search first = search(options.seed, true);
+  other.join();
+  const Tour& best = second.length < first.length - 1e-9 ? second.best : first.best;
   return to_plan(weeds, costs, best, options.turning_radius_m, options.open);
 }
 
