@@ -14,9 +14,11 @@ using namespace rumex::dtsp;
 
 namespace {
 
-// The generalized-TSP optimum by enumeration: every order (weed 0 first) and
-// every heading index at every weed.
-double brute_force_optimum(const std::vector<Weed>& w, int k, double rho) {
+// The optimum by enumeration: every order (with weed 0 first when
+// fix_first: a closed tour has no first weed) and every heading index at
+// every weed, measured by length(order, headings).
+template <class Length>
+double brute_force(const std::vector<Weed>& w, int k, bool fix_first, Length&& length) {
   const int n = static_cast<int>(w.size());
   std::vector<int> order(n);
   for (int i = 0; i < n; ++i) order[i] = i;
@@ -27,13 +29,19 @@ double brute_force_optimum(const std::vector<Weed>& w, int k, double rho) {
     for (;;) {
       std::vector<double> headings;
       for (int i = 0; i < n; ++i) headings.push_back(heading(h[i]));
-      best = std::min(best, dubins_tour_length(w, order, headings, rho));
+      best = std::min(best, length(order, headings));
       int i = 0;
       while (i < n && ++h[i] == k) h[i++] = 0;
       if (i == n) break;
     }
-  } while (std::next_permutation(order.begin() + 1, order.end()));
+  } while (std::next_permutation(order.begin() + (fix_first ? 1 : 0), order.end()));
   return best;
+}
+
+double brute_force_optimum(const std::vector<Weed>& w, int k, double rho) {
+  return brute_force(w, k, true, [&](const std::vector<int>& order, const std::vector<double>& headings) {
+    return dubins_tour_length(w, order, headings, rho);
+  });
 }
 
 void check_visits_each_once(const std::vector<Weed>& w, const Plan& p) {
@@ -132,30 +140,6 @@ TEST_CASE("refining the headings on a finer set never lengthens the plan and usu
   CHECK(fine.length_m == Approx(dubins_tour_length(w, fine.order, fine.headings_rad, 0.5)).epsilon(1e-12));
 }
 
-namespace {
-
-// The open-path optimum by enumeration: every order and every heading index.
-double brute_force_open_optimum(const std::vector<Weed>& w, int k, double rho, const OpenEnds& ends) {
-  const int n = static_cast<int>(w.size());
-  std::vector<int> order(n);
-  for (int i = 0; i < n; ++i) order[i] = i;
-  auto heading = [&](int h) { return 2.0 * std::numbers::pi * h / k; };
-  double best = 1e300;
-  do {
-    std::vector<int> h(n, 0);
-    for (;;) {
-      std::vector<double> headings;
-      for (int i = 0; i < n; ++i) headings.push_back(heading(h[i]));
-      best = std::min(best, dubins_path_length(w, order, headings, rho, ends));
-      int i = 0;
-      while (i < n && ++h[i] == k) h[i++] = 0;
-      if (i == n) break;
-    }
-  } while (std::next_permutation(order.begin(), order.end()));
-  return best;
-}
-
-}  // namespace
 
 TEST_CASE("open paths from the robot's pose: the exact optimum on small instances, with and without an end pose",
           "[dtsp][optimum][open]") {
@@ -165,7 +149,9 @@ TEST_CASE("open paths from the robot's pose: the exact optimum on small instance
     const auto w = uniform_field(n, 3.0, 3.0, seed);
     OpenEnds ends{{-1.0, -1.0, 0.3 * static_cast<double>(seed)}, std::nullopt};
     if (seed % 2 == 0) ends.end = rumex::dubins::Pose{4.0, 4.0, 1.0};
-    const double optimum = brute_force_open_optimum(w, 4, 0.5, ends);
+    const double optimum = brute_force(w, 4, false, [&](const std::vector<int>& order, const std::vector<double>& headings) {
+      return dubins_path_length(w, order, headings, 0.5, ends);
+    });
     PlanOptions o;
     o.headings = 4;
     o.seed = seed;
