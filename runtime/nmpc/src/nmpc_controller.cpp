@@ -155,10 +155,12 @@ void NmpcController::replay_last_prediction(std::span<const double> state, StepR
     out.predicted_states.emplace_back(last_good_->x.begin() + l.x(j), last_good_->x.begin() + l.x(j) + l.nx);
 }
 
-bool NmpcController::prediction_ends_at_rest() const {
-  if (!last_good_ || !model_.ode) return false;
+bool NmpcController::prediction_ends_at_rest() const { return last_good_ends_at_rest_; }
+
+bool NmpcController::ends_at_rest(const nlp::PrimalDual& prediction) const {
+  if (!model_.ode) return false;
   const OcpLayout& l = layout_;
-  std::vector<double> final_state(last_good_->x.begin() + l.x(l.horizon), last_good_->x.begin() + l.x(l.horizon) + l.nx);
+  std::vector<double> final_state(prediction.x.begin() + l.x(l.horizon), prediction.x.begin() + l.x(l.horizon) + l.nx);
   std::vector<double> zero(static_cast<std::size_t>(l.nu), 0.0), rate(static_cast<std::size_t>(l.nx));
   std::vector<double> work(static_cast<std::size_t>(std::max(model_.work_size, 1)));
   model_.ode(final_state.data(), zero.data(), rate.data(), work.data());
@@ -208,6 +210,7 @@ StepResult NmpcController::step(std::span<const double> state) {
 
   if (r.success()) {
     last_good_ = r.solution;
+    last_good_ends_at_rest_ = ends_at_rest(*last_good_);
     steps_since_good_ = 0;
     warm_valid_ = true;
   } else {

@@ -105,6 +105,7 @@ class NmpcController {
   void write_block(const BlockRef& block, std::span<const double> values, const char* what);
   void prepare_start(std::span<const double> state);
   void shift_into_warm_start();
+  bool ends_at_rest(const nlp::PrimalDual& prediction) const;
   // Fills out.input and out.predicted_states from the last good prediction,
   // `steps_since_good_` samples after it was made (zero input once used up).
   void replay_last_prediction(std::span<const double> state, StepResult& out) const;
@@ -118,6 +119,7 @@ class NmpcController {
 
   nlp::PrimalDual warm_;                  // scratch for the shifted start
   std::optional<nlp::PrimalDual> last_good_;
+  bool last_good_ends_at_rest_ = false;   // decided once per good solve
   int steps_since_good_ = 0;
   bool warm_valid_ = false;               // last_good_ belongs to the current segment
   int failed_solves_ = 0;
