@@ -54,6 +54,10 @@ rumex_add_test_executable(runtime_dtsp_tests
   SOURCES runtime/dtsp/planner_test.cpp
   LIBRARIES rumex::dtsp)
 
+rumex_add_test_executable(runtime_mission_tests
+  SOURCES runtime/mission/drive_test.cpp
+  LIBRARIES rumex::mission rumex_generated_unicycle)
+
 rumex_add_test_executable(runtime_geo_tests
   SOURCES runtime/geo/local_frame_test.cpp
   LIBRARIES rumex::geo)

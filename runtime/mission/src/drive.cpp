@@ -1,5 +1,7 @@
 #include "rumex/mission/drive.hpp"
 
+#include "rumex/mission/geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -31,6 +33,69 @@ void nearest_obstacles(const Field& field, std::span<const double> state, std::s
                       [&](const nmpc::Circle& a, const nmpc::Circle& b) { return clearance(a) < clearance(b); });
     out.resize(slots);
   }
+}
+
+// A via pose beside `o`, level with the closest approach of `path`, on the
+// side the path passes: `clearance` from the obstacle's edge.
+dubins::Pose via_beside(const dubins::Path& path, const Obstacle& o, double clearance, bool other_side) {
+  double best_s = 0.0, best_d = INFINITY;
+  for (double s = 0.0; s <= path.length_m(); s += 0.05) {
+    const dubins::Pose p = path.pose_at(s);
+    const double d = std::hypot(p.x_m - o.center.x_m, p.y_m - o.center.y_m);
+    if (d < best_d) best_d = d, best_s = s;
+  }
+  const dubins::Pose p = path.pose_at(best_s);
+  double nx = p.x_m - o.center.x_m, ny = p.y_m - o.center.y_m;
+  const double norm = std::hypot(nx, ny);
+  if (norm < 1e-6) nx = -std::sin(p.heading_rad), ny = std::cos(p.heading_rad);  // dead centre: go left
+  else nx /= norm, ny /= norm;
+  if (other_side) nx = -nx, ny = -ny;
+  const double r = o.radius_m + clearance;
+  return {o.center.x_m + r * nx, o.center.y_m + r * ny, p.heading_rad};
+}
+
+bool clear_of_all(const dubins::Path& path, const Field& field, double robot_radius_m) {
+  for (const Obstacle& o : field.obstacles)
+    if (!stretches_within({path}, o, robot_radius_m).empty()) return false;
+  return true;
+}
+
+// Obstacles on the path: the planner knows none, and with the terminal
+// condition on p(s) the controller cannot jump the reference past one. So a
+// segment that comes within the robot's radius of an obstacle is split at a
+// via point beside it, which the follower passes without stopping.
+void detour_obstacles(const Field& field, double robot_radius_m, double rho, Drive& drive) {
+  Drive out;
+  for (std::size_t k = 0; k < drive.segments.size(); ++k) {
+    const dubins::Path& segment = drive.segments[k];
+    const Obstacle* blocking = nullptr;
+    for (const Obstacle& o : field.obstacles)
+      if (!stretches_within({segment}, o, robot_radius_m).empty()) blocking = &o;
+    bool replaced = false;
+    if (blocking) {
+      for (double margin : {0.5, 1.0, 1.5}) {  // beyond the robot's radius
+        for (bool other_side : {false, true}) {
+          const dubins::Pose via = via_beside(segment, *blocking, robot_radius_m + margin, other_side);
+          const dubins::Path to_via = dubins::shortest_path(segment.pose_at(0.0), via, rho);
+          const dubins::Path onward = dubins::shortest_path(via, segment.end(), rho);
+          if (!clear_of_all(to_via, field, robot_radius_m) || !clear_of_all(onward, field, robot_radius_m)) continue;
+          out.segments.push_back(to_via);
+          out.weed_of_segment.push_back(-1);
+          out.segments.push_back(onward);
+          out.weed_of_segment.push_back(drive.weed_of_segment[k]);
+          replaced = true;
+          break;
+        }
+        if (replaced) break;
+      }
+    }
+    if (!replaced) {  // clear, or no detour found: the controller stops safely in front
+      out.segments.push_back(segment);
+      out.weed_of_segment.push_back(drive.weed_of_segment[k]);
+    }
+  }
+  drive.segments = std::move(out.segments);
+  drive.weed_of_segment = std::move(out.weed_of_segment);
 }
 
 double time_allowance_s(const std::vector<dubins::Path>& segments, double dwell_s) {
@@ -70,12 +135,15 @@ Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, c
     }
   }
 
+  detour_obstacles(field, settings.nmpc.robot_radius_m, settings.turning_radius_m, drive);
+
   nmpc::NmpcController controller(model, settings.nmpc);
   controller.set_tuning(settings.tuning);
   std::vector<double> initial(controller.layout().nx, 0.0);
   initial[0] = start.x_m, initial[1] = start.y_m, initial[2] = start.heading_rad;
 
   sim::SimulationSettings sim_settings = settings.simulation;
+  for (int weed : drive.weed_of_segment) sim_settings.ends_on_weed.push_back(weed >= 0);
   if (sim_settings.max_time_s <= 0.0)
     sim_settings.max_time_s = time_allowance_s(drive.segments, sim_settings.follower.dwell_s);
   std::vector<nmpc::Circle> circles;
@@ -89,7 +157,7 @@ Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, c
   double solve_s = 0.0;
   long solves = 0;
   if (settings.progress) {
-    const int total = static_cast<int>(drive.segments.size());
+    const int total = static_cast<int>(std::count(sim_settings.ends_on_weed.begin(), sim_settings.ends_on_weed.end(), true));
     sim_settings.after_step = [&, total](const sim::LogRow& row, int treated) {
       if (row.iterations > 0) solve_s += row.solve_time_s, ++solves;
       settings.progress({treated, total, row.t_s, solves ? 1e3 * solve_s / static_cast<double>(solves) : 0.0});

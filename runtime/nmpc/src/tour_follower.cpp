@@ -7,9 +7,12 @@
 namespace rumex::nmpc {
 
 TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path> tour,
-                           const FollowerSettings& settings)
-    : controller_(controller), tour_(std::move(tour)), settings_(settings) {
+                           const FollowerSettings& settings, std::vector<bool> ends_on_weed)
+    : controller_(controller), tour_(std::move(tour)), settings_(settings), ends_on_weed_(std::move(ends_on_weed)) {
   if (tour_.empty()) throw std::invalid_argument("tour follower: the tour has no segment");
+  if (ends_on_weed_.empty()) ends_on_weed_.assign(tour_.size(), true);
+  if (ends_on_weed_.size() != tour_.size())
+    throw std::invalid_argument("tour follower: one ends-on-weed flag per segment, please");
 }
 
 TourFollower::Output TourFollower::update(std::span<const double> state, double t_s) {
@@ -62,7 +65,17 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
       phase_ == Phase::kDwelling || (phase_ == Phase::kStopping && controller_.prediction_ends_at_rest());
   out.step = replay ? controller_.hold(state) : controller_.step(state);
   out.segment = segment_;
-  if (phase_ == Phase::kDriving && error <= settings_.position_tolerance_m && out.step.s >= 1.0 - settings_.s_epsilon) {
+  const bool last = segment_ + 1 == static_cast<int>(tour_.size());
+  if (phase_ == Phase::kDriving && !ends_on_weed_[segment_] && !last && error <= settings_.via_tolerance_m &&
+      out.step.s >= 1.0 - settings_.via_s_epsilon) {
+    // Past a via point: straight on to the next segment, no stop.
+    ++segment_;
+    controller_.set_segment(tour_[segment_], state[2]);
+    out.phase = phase_;
+    return out;
+  }
+  if (phase_ == Phase::kDriving && ends_on_weed_[segment_] && error <= settings_.position_tolerance_m &&
+      out.step.s >= 1.0 - settings_.s_epsilon) {
     phase_ = Phase::kStopping;
     visits_.push_back({segment_, t_s, 0.0, error});
   }

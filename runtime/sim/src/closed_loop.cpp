@@ -1,6 +1,7 @@
 // The closed loop: measure, control, integrate, log.
 #include "rumex/sim/closed_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -34,13 +35,15 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
   const double dt = controller.layout().dt_s;
   if (static_cast<int>(initial_state.size()) != controller.layout().nx)
     throw std::invalid_argument("simulation: initial state has the wrong size");
-  nmpc::TourFollower follower(controller, tour, settings.follower);
+  nmpc::TourFollower follower(controller, tour, settings.follower, settings.ends_on_weed);
   std::mt19937_64 rng(settings.plant.seed);
   std::normal_distribution<double> process(0.0, settings.plant.process_noise_std);
   std::normal_distribution<double> measurement(0.0, settings.plant.measurement_noise_std);
 
   SimulationResult result;
-  result.weeds_total = static_cast<int>(tour.size());
+  result.weeds_total = settings.ends_on_weed.empty()
+                           ? static_cast<int>(tour.size())
+                           : static_cast<int>(std::count(settings.ends_on_weed.begin(), settings.ends_on_weed.end(), true));
   std::vector<double> state = initial_state;
   const auto steps = static_cast<long>(std::ceil(settings.max_time_s / dt));
   for (long n = 0; n <= steps; ++n) {

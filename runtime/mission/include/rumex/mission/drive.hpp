@@ -36,8 +36,8 @@ struct DriveSettings {
 };
 
 struct Drive {
-  std::vector<dubins::Path> segments;  // as driven: lead-in first
-  std::vector<int> weed_of_segment;    // field index of the weed each segment ends on
+  std::vector<dubins::Path> segments;  // as driven: lead-in first, detours around obstacles split in two
+  std::vector<int> weed_of_segment;    // field index of the weed each segment ends on; -1: a via point
   sim::SimulationResult result;
 };
 

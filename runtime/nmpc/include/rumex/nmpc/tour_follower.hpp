@@ -17,6 +17,11 @@ struct FollowerSettings {
   double s_epsilon = 1e-3;             // reached needs s >= 1 - s_epsilon
   double stop_speed_mps = 0.01;        // "stopped" below this speed
   double dwell_s = 1.0;                // time standing on each weed
+  // A via point (a segment that ends on no weed, e.g. a detour around an
+  // obstacle) is passed, not stopped on: the next segment starts once the
+  // robot is this close to it with s >= 1 - via_s_epsilon.
+  double via_tolerance_m = 0.3;
+  double via_s_epsilon = 0.05;
 };
 
 enum class Phase { kDriving, kStopping, kDwelling, kDone };
@@ -30,8 +35,11 @@ struct WeedVisit {
 
 class TourFollower {
  public:
-  // `tour[i]` ends on weed i. Throws std::invalid_argument for an empty tour.
-  TourFollower(NmpcController& controller, std::vector<dubins::Path> tour, const FollowerSettings& settings = {});
+  // `tour[i]` ends on weed i, unless ends_on_weed[i] is false (a via point;
+  // empty: every segment ends on a weed). Throws std::invalid_argument for an
+  // empty tour or a mask of the wrong size.
+  TourFollower(NmpcController& controller, std::vector<dubins::Path> tour, const FollowerSettings& settings = {},
+               std::vector<bool> ends_on_weed = {});
 
   struct Output {
     StepResult step;
@@ -50,6 +58,7 @@ class TourFollower {
   NmpcController& controller_;
   std::vector<dubins::Path> tour_;
   FollowerSettings settings_;
+  std::vector<bool> ends_on_weed_;
   int segment_ = 0;
   Phase phase_ = Phase::kDriving;
   bool started_ = false;

@@ -26,6 +26,7 @@ struct SimulationSettings {
   PlantSettings plant;
   nmpc::FollowerSettings follower;
   double max_time_s = 600.0;  // stop even if the tour is not done
+  std::vector<bool> ends_on_weed;  // per segment (empty: all); see TourFollower
   // Called with the measured state before each sample's control step (e.g. to
   // give the controller the obstacles nearest to the robot).
   std::function<void(std::span<const double> measured_state)> before_step;

@@ -1,0 +1,43 @@
+// The mission layer's drive: an obstacle right on the planned path is passed
+// through a via point beside it, with the robot's clearance, and every weed is
+// still reached.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "rumex/mission/drive.hpp"
+#include "rumex/mission/metrics.hpp"
+#include "unicycle_nlp.h"
+
+using namespace rumex;
+
+TEST_CASE("an obstacle on the path: a detour beside it, clearance kept, every weed reached", "[mission][obstacle]") {
+  mission::Field field;
+  field.weeds = {{0.0, 0.0}, {5.0, 0.0}, {5.0, 3.0}};
+  field.obstacles.push_back({"stone", {2.5, 0.05}, 0.3, {}});  // on the straight from weed 0 to weed 1
+  const std::vector<dubins::Pose> stops{{0.0, 0.0, 0.0}, {5.0, 0.0, 1.5708}, {5.0, 3.0, 3.1416}};
+  const mission::Tour tour = mission::tour_through({0, 1, 2}, stops, 0.55);
+
+  mission::PlannedTour planned;
+  planned.tour = tour;
+  mission::check_against_field(field, 0.3, planned);
+  REQUIRE_FALSE(planned.through_obstacles.empty());  // the plan does run through it
+
+  mission::DriveSettings settings;
+  settings.nmpc.time_budget_s = 0.0;
+  settings.nmpc.robot_radius_m = 0.3;
+  const mission::Drive drive = mission::drive_tour(unicycle_nlp, field, tour, settings);
+  CHECK(std::count(drive.weed_of_segment.begin(), drive.weed_of_segment.end(), -1) == 1);  // one via point
+  REQUIRE(drive.result.finished);
+  const auto metrics = mission::measure(field, planned, mission::reference_lengths(field), drive,
+                                        mission::input_limits(unicycle_nlp, settings.tuning), 0.05);
+  CHECK(metrics.weeds_reached == 3);
+  CHECK(metrics.constraint_violations == 0);
+  CHECK(metrics.solver_failures == 0);
+  double closest = INFINITY;
+  for (const auto& row : drive.result.log)
+    closest = std::min(closest, std::hypot(row.state[0] - 2.5, row.state[1] - 0.05) - 0.3);
+  INFO("closest approach to the stone's edge: " << closest << " m");
+  CHECK(closest >= 0.3 - 1e-3);  // the robot's radius, to a millimetre of inter-sample motion
+}
