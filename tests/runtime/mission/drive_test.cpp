@@ -8,6 +8,7 @@
 
 #include "rumex/mission/drive.hpp"
 #include "rumex/mission/metrics.hpp"
+#include "../../support/fixed_tour.hpp"
 #include "unicycle_nlp.h"
 
 using namespace rumex;
@@ -40,4 +41,44 @@ TEST_CASE("an obstacle on the path: a detour beside it, clearance kept, every we
     closest = std::min(closest, std::hypot(row.state[0] - 2.5, row.state[1] - 0.05) - 0.3);
   INFO("closest approach to the stone's edge: " << closest << " m");
   CHECK(closest >= 0.3 - 1e-3);  // the robot's radius, to a millimetre of inter-sample motion
+}
+
+TEST_CASE("the ten-weed test tour with a circle obstacle on its first straight: passed with clearance, all weeds",
+          "[mission][obstacle][closed-loop]") {
+  // The fixed tour as an open path from the robot's start: the same segments.
+  const auto segments = test::fixed_tour();
+  mission::Field field;
+  std::vector<int> order;
+  std::vector<dubins::Pose> stops;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const dubins::Pose end = segments[i].end();
+    field.weeds.push_back({end.x_m, end.y_m});
+    order.push_back(static_cast<int>(i));
+    stops.push_back(end);
+  }
+  const mission::Tour tour = mission::tour_through(order, stops, test::kTourRadius, segments[0].pose_at(0.0));
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    REQUIRE(tour.segments[i].length_m() == Approx(segments[i].length_m()).epsilon(1e-12));
+  const mission::Point stone{1.0, 0.0};  // dead centre on the straight from the start to weed 0
+  field.obstacles.push_back({"stone", stone, 0.2, {}});
+
+  mission::DriveSettings settings;
+  settings.nmpc.time_budget_s = 0.0;
+  settings.nmpc.robot_radius_m = 0.3;
+  settings.turning_radius_m = test::kTourRadius;
+  const mission::Drive drive = mission::drive_tour(unicycle_nlp, field, tour, settings);
+  REQUIRE(drive.result.finished);
+  mission::PlannedTour planned;
+  planned.tour = tour;
+  const auto metrics = mission::measure(field, planned, mission::reference_lengths(field), drive,
+                                        mission::input_limits(unicycle_nlp, settings.tuning), 0.05);
+  CHECK(metrics.weeds_reached == 10);
+  CHECK(metrics.max_final_error_m <= 0.05);
+  CHECK(metrics.constraint_violations == 0);
+  CHECK(metrics.solver_failures == 0);
+  double closest = INFINITY;
+  for (const auto& row : drive.result.log)
+    closest = std::min(closest, std::hypot(row.state[0] - stone.x_m, row.state[1] - stone.y_m) - 0.2);
+  INFO("closest approach to the stone's edge: " << closest << " m");
+  CHECK(closest >= 0.3 - 1e-3);
 }
