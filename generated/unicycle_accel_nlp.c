@@ -17,16 +17,19 @@
 static double rumex_sinc_derivative(int order, double x)
 {
   if (fabs(x) < 1.0) {
+    /* 20 terms, each x^power / power! from the one before: the NMPC's
+     * arguments sit in this branch, so it is hot (an inner loop per term
+     * made it 5 % of a whole NMPC solve). */
+    const int first = (order + 1) / 2;
+    int power = 2 * first - order; /* 0 or 1 */
+    double scaled = power == 0 ? 1.0 : x; /* x^power / power! */
     double sum = 0.0;
     int n;
-    for (n = (order + 1) / 2; n < (order + 1) / 2 + 20; ++n) {
-      int power = 2 * n - order;
-      double term = 1.0 / (double)(2 * n + 1);
-      int i;
-      for (i = 1; i <= power; ++i) {
-        term *= x / (double)i; /* x^power / power! */
-      }
+    for (n = first; n < first + 20; ++n) {
+      const double term = scaled / (double)(2 * n + 1);
       sum += (n % 2 == 0) ? term : -term;
+      scaled *= x * x / ((double)(power + 1) * (double)(power + 2));
+      power += 2;
     }
     return sum;
   } else {
