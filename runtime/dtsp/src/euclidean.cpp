@@ -184,9 +184,10 @@ bool or_opt(const std::vector<Weed>& w, const std::vector<std::vector<int>>& nea
 EuclideanTour euclidean_tour(const std::vector<Weed>& weeds) {
   detail::check_field(weeds);
   std::vector<int> order = nearest_neighbour(weeds);
-  const auto near = detail::nearest_weeds(weeds, kCandidates);
+  const bool exhaustive = static_cast<int>(weeds.size()) <= kExhaustiveUpTo;
+  const auto near = exhaustive ? std::vector<std::vector<int>>{} : detail::nearest_weeds(weeds, kCandidates);
   auto improve = [&](std::vector<int>& o) {
-    if (static_cast<int>(weeds.size()) <= kExhaustiveUpTo) {
+    if (exhaustive) {
       while (two_opt_exhaustive(weeds, o) || or_opt_exhaustive(weeds, o)) {
       }
       return;
