@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -46,6 +47,26 @@ struct Options {
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+// --ipopt NAME=VALUE: Ipopt types its options, so a whole integer goes in as
+// an integer, another number as a number, anything else as a string.
+void set_ipopt_option(nlp::IpoptOptions& options, const std::string& name, const std::string& value) {
+  std::size_t used = 0;
+  try {
+    const int whole = std::stoi(value, &used);
+    if (used == value.size()) {
+      options.integer_options[name] = whole;
+      return;
+    }
+    const double number = std::stod(value, &used);
+    if (used == value.size()) {
+      options.numeric_options[name] = number;
+      return;
+    }
+  } catch (const std::exception&) {
+  }
+  options.string_options[name] = value;
 }
 
 void pin_to(int cpu) {
@@ -186,7 +207,7 @@ int main(int argc, char** argv) {
         const std::string kv = value();
         const auto eq = kv.find('=');
         if (eq == std::string::npos) throw std::invalid_argument("--ipopt takes NAME=VALUE");
-        o.settings.ipopt.string_options[kv.substr(0, eq)] = kv.substr(eq + 1);
+        set_ipopt_option(o.settings.ipopt, kv.substr(0, eq), kv.substr(eq + 1));
       } else throw std::invalid_argument("unknown option " + arg);
     } catch (const std::exception& e) {
       std::cerr << "nmpc_bench: " << e.what() << "\n";

@@ -1,14 +1,18 @@
 // How the MA27 contract's arrays are used (see ma27_contract.h):
 //   IKEEP[3N]: [order P | elimination tree | column counts of L]
 //   A:  [values NZ | D N | L N_L | Ax NZ | Y N | row scale N | norm 1]
-//   IW: [header 2 | P N | Lp N+1 | Li N_L | Pinv N | Pattern N | Flag N |
-//        Lnz N | Ap N+1 | Ai NZ | slot NZ]
+//   IW: [header 5 | P N | Lp N+1 | Li N_L | Pinv N | Pattern N | Flag N |
+//        Lnz N | Ap N+1 | Ai NZ | slot NZ | IRN NZ | ICN NZ]
 // The solve needs the header, P, Lp, Li, Ap, Ai of IW and D, L, Ax, norm of A.
 #pragma once
 
 namespace rumex::linsolve::detail {
 
-constexpr int kHeaderInts = 2;  // [magic, NZ]
+// [factor magic, NZ, pattern magic, N, N_L]: the last three say that Pinv,
+// Ap, Ai and slot were built, at this layout, for the triplets kept in IRN,
+// ICN and the order P, so that a refactorization of the same structure can
+// reuse them.
+constexpr int kHeaderInts = 5;
 
 struct Analysis {
   int* order;   // P[k] = original row eliminated k-th
@@ -30,7 +34,7 @@ struct FactorLayout {
 };
 
 inline FactorLayout layout_for(long n, long nz, long lnz) {
-  return {nz + n + lnz + nz + 2 * n + 1, kHeaderInts + n + (n + 1) + lnz + 4 * n + (n + 1) + 2 * nz};
+  return {nz + n + lnz + nz + 2 * n + 1, kHeaderInts + n + (n + 1) + lnz + 4 * n + (n + 1) + 4 * nz};
 }
 
 struct RealParts {
@@ -38,7 +42,7 @@ struct RealParts {
 };
 
 struct IntParts {
-  int *header, *order, *lp, *li, *pinv, *pattern, *flag, *lnz, *ap, *ai, *slot;
+  int *header, *order, *lp, *li, *pinv, *pattern, *flag, *lnz, *ap, *ai, *slot, *irn, *icn;
 };
 
 inline RealParts real_parts(double* a, long n, long nz, long lnz) {
@@ -66,6 +70,8 @@ inline IntParts int_parts(int* iw, long n, long nz, long lnz) {
   p.ap = p.lnz + n;
   p.ai = p.ap + (n + 1);
   p.slot = p.ai + nz;
+  p.irn = p.slot + nz;
+  p.icn = p.irn + nz;
   return p;
 }
 

@@ -10,6 +10,7 @@ extern "C" {  // ldl.h has no C++ guard of its own
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "array_layout.hpp"
@@ -21,6 +22,7 @@ using namespace rumex::linsolve::detail;
 
 constexpr double kDefaultZeroPivot = 1e-14;  // relative to the pivot's row
 constexpr int kFactorMagic = 0x4c444c31;     // "LDL1": IW holds a factor
+constexpr int kPatternMagic = 0x50415431;    // "PAT1": IW holds a permuted pattern
 constexpr int kScratchVectors = 3;           // W holds z, r and dz of the refinement
 constexpr int kMaxRefinementSteps = 10;      // each must halve the residual
 constexpr double kBackwardErrorGoal = 1e-15;  // a few units of rounding
@@ -30,6 +32,15 @@ bool start_call(int n, int nz, int* info) {
   if (n >= 1 && nz >= 0) return true;
   info[RUMEX_MA27_INFO_FLAG] = n < 1 ? RUMEX_MA27_BAD_N : RUMEX_MA27_BAD_NZ;
   return false;
+}
+
+// Whether IW holds the permuted pattern of exactly these triplets and order.
+// The layout in the header comes first: only at the same layout are the
+// copies where they were written.
+bool pattern_is_for(const IntParts& p, int n, int nz, long lnz, const int* irn, const int* icn, const int* order) {
+  auto same = [](const int* a, const int* b, int count) { return std::memcmp(a, b, sizeof(int) * count) == 0; };
+  return p.header[2] == kPatternMagic && p.header[1] == nz && p.header[3] == n && p.header[4] == lnz &&
+         same(p.order, order, n) && same(p.irn, irn, nz) && same(p.icn, icn, nz);
 }
 
 bool lengths_suffice(long lnz, int n, int nz, int la, int liw, int* info) {
@@ -104,9 +115,20 @@ void rumex_ma27bd(int* N, int* NZ, const int* IRN, const int* ICN, double* A, in
   const RealParts r = real_parts(A, n, nz, lnz);
   const IntParts p = int_parts(IW, n, nz, lnz);
 
-  std::copy(analysis.order, analysis.order + n, p.order);
-  for (int k = 0; k < n; ++k) p.pinv[p.order[k]] = k;
-  upper_pattern(n, nz, IRN, ICN, p.pinv, p.ap, p.ai, p.slot);
+  // Ipopt refactorizes the same structure at every iteration: the permuted
+  // pattern is rebuilt only when the triplets or the order differ from the
+  // ones it was built for (rebuilding was a third of a factorization).
+  if (!pattern_is_for(p, n, nz, lnz, IRN, ICN, analysis.order)) {
+    std::copy(analysis.order, analysis.order + n, p.order);
+    for (int k = 0; k < n; ++k) p.pinv[p.order[k]] = k;
+    upper_pattern(n, nz, IRN, ICN, p.pinv, p.ap, p.ai, p.slot);
+    std::copy(IRN, IRN + nz, p.irn);
+    std::copy(ICN, ICN + nz, p.icn);
+    p.header[1] = nz;
+    p.header[2] = kPatternMagic;
+    p.header[3] = n;
+    p.header[4] = static_cast<int>(lnz);
+  }
   double* row_scale = r.row_scale;  // largest magnitude in each permuted row
   double* row_sum = r.y;            // sum of magnitudes, until ldl_numeric takes y
   std::fill(row_scale, row_scale + n, 0.0);

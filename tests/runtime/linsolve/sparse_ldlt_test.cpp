@@ -210,6 +210,71 @@ TEST_CASE("the MA27 contract: workspace lengths, refactorization, bad indices") 
   }
 }
 
+// The same matrix with rows and columns renumbered by `permutation`: the same
+// size and number of entries, another structure.
+Triplets renumbered(const Triplets& t, const std::vector<int>& permutation) {
+  Triplets out;
+  out.n = t.n;
+  out.dense = Eigen::MatrixXd::Zero(t.n, t.n);
+  for (std::size_t k = 0; k < t.rows.size(); ++k) out.add(permutation[t.rows[k]], permutation[t.cols[k]], t.values[k]);
+  return out;
+}
+
+TEST_CASE("one factor array reused across values and structures, as Ipopt reuses it") {
+  // The factor array keeps the permuted pattern between factorizations; it
+  // must notice a new structure of the same size behind an old pattern.
+  // Quasi-definite (H made positive definite, multiplier block -1e-2 I), so
+  // that every renumbering factors without pivoting.
+  Triplets first = random_kkt(20, 8, 1e-2, 11);
+  for (std::size_t k = 0; k < first.rows.size(); ++k) {
+    if (first.rows[k] == first.cols[k] && first.rows[k] < 20) {
+      first.values[k] += 6.0;
+      first.dense(first.rows[k], first.rows[k]) += 6.0;
+    }
+  }
+  std::vector<int> permutation(first.n);
+  for (int i = 0; i < first.n; ++i) permutation[i] = (5 * i + 3) % first.n;  // 5 and 28 are coprime
+  const Triplets second = renumbered(first, permutation);
+  Triplets rescaled = first;
+  for (double& v : rescaled.values) v *= 1.5;
+  rescaled.dense *= 1.5;
+
+  int n = first.n, nz = static_cast<int>(first.rows.size());
+  int icntl[RUMEX_MA27_ICNTL_LENGTH], info[RUMEX_MA27_INFO_LENGTH];
+  double cntl[RUMEX_MA27_CNTL_LENGTH], ops = 0.0;
+  rumex_ma27id(icntl, cntl);
+  std::vector<int> ikeep(3 * n), iw(1);
+  std::vector<int> factor_ints(1 << 14, 0);
+  std::vector<double> factor_reals(1 << 14, 0.0);
+  int liw = 1, nsteps = 0, iflag = 0, maxfrt = 0;
+  int la = static_cast<int>(factor_reals.size()), liw_factor = static_cast<int>(factor_ints.size());
+
+  // Analyse (when the structure is new), factor and solve into the same arrays.
+  auto factor_and_solve = [&](const Triplets& t, bool analyse) {
+    std::vector<int> irn, icn;
+    for (std::size_t k = 0; k < t.rows.size(); ++k) irn.push_back(t.rows[k] + 1), icn.push_back(t.cols[k] + 1);
+    if (analyse) {
+      rumex_ma27ad(&n, &nz, irn.data(), icn.data(), iw.data(), &liw, ikeep.data(), nullptr, &nsteps, &iflag, icntl,
+                   cntl, info, &ops);
+      REQUIRE(info[RUMEX_MA27_INFO_FLAG] == RUMEX_MA27_OK);
+    }
+    std::copy(t.values.begin(), t.values.end(), factor_reals.begin());
+    rumex_ma27bd(&n, &nz, irn.data(), icn.data(), factor_reals.data(), &la, factor_ints.data(), &liw_factor,
+                 ikeep.data(), &nsteps, &maxfrt, nullptr, icntl, cntl, info);
+    REQUIRE(info[RUMEX_MA27_INFO_FLAG] == RUMEX_MA27_OK);
+    CHECK(info[RUMEX_MA27_INFO_NEGATIVE_EIGENVALUES] == dense_negative_eigenvalues(t.dense));
+    std::vector<double> x = random_rhs(n, 5), scratch(maxfrt);
+    const std::vector<double> b = x;
+    rumex_ma27cd(&n, factor_reals.data(), &la, factor_ints.data(), &liw_factor, scratch.data(), &maxfrt, x.data(),
+                 nullptr, &nsteps, icntl, info);
+    return backward_error(t.dense, x, b);
+  };
+  CHECK(factor_and_solve(first, true) < 1e-14);
+  CHECK(factor_and_solve(rescaled, false) < 1e-14);  // same structure, new values
+  CHECK(factor_and_solve(second, true) < 1e-14);     // new structure, same n and nz
+  CHECK(factor_and_solve(first, true) < 1e-14);      // and back
+}
+
 TEST_CASE("two threads factorize and solve different matrices at once, results unchanged") {
   struct Case {
     Triplets t;

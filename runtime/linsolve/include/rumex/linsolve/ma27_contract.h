@@ -13,7 +13,9 @@
  *    (integers). IW is scratch here.
  *  - rumex_ma27bd (factorization): values in A[0..NZ); the factor goes into
  *    A after them and into IW, so the values survive and the call can be
- *    repeated. INFO[14] is the exact number of negative eigenvalues (Sylvester:
+ *    repeated. IW also keeps the permuted pattern, with copies of IRN, ICN
+ *    and the order it was built for: a refactorization of the same structure
+ *    in the same IW reuses it, any other structure rebuilds it. INFO[14] is the exact number of negative eigenvalues (Sylvester:
  *    the signs of D). A zero or tiny pivot is reported as rank deficiency,
  *    INFO[0] = 3, which Ipopt answers by regularizing; LA or LIW too short
  *    give INFO[0] = -4 or -3 with the length needed in INFO[1].
