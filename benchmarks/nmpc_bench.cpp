@@ -109,13 +109,13 @@ Run run_tour(nmpc::NmpcSettings settings, const std::string& linear_solver) {
   run.json = fmt::format(
       "{{\"linear_solver\": \"{}\", \"ipopt_clock\": \"{}\", \"steps\": {}, \"min_ms\": {:.3f}, "
       "\"median_ms\": {:.3f}, \"p95_ms\": {:.3f}, \"p99_ms\": {:.3f}, \"max_ms\": {:.3f}, "
-      "\"iterations_median\": {}, \"per_iteration_ms\": {:.4f}, \"eval_share\": {:.4f}, "
+      "\"iterations_median\": {}, \"iterations_total\": {}, \"per_iteration_ms\": {:.4f}, \"eval_share\": {:.4f}, "
       "\"linear_solver_share\": {:.4f}, \"failures\": {}, "
       "\"budget_overruns\": {}, \"weeds_reached\": {}, \"weeds_total\": {}, \"max_final_error_m\": {:.4f}, "
       "\"wall_s\": {:.3f}}}",
       linear_solver, settings.ipopt.clock == nlp::IpoptClock::kStock ? "stock" : "wallclock", ms.size(),
       percentile(ms, 0.0), percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 0.99), percentile(ms, 1.0),
-      percentile(iterations, 0.5), solve_s * 1e3 / total_iterations, eval_s / solve_s,
+      percentile(iterations, 0.5), total_iterations, solve_s * 1e3 / total_iterations, eval_s / solve_s,
       linear_solver == "mumps" ? -1.0 : linear_s / solve_s, r.solver_failures, overruns,
       r.visits.size(), r.weeds_total, max_error, wall_s);
   return run;

@@ -101,6 +101,12 @@ IpoptSolver::IpoptSolver(const rumex_nlp& nlp, const IpoptOptions& options) : im
     register_suitesparse_with_ipopt();
     set_option("linear_solver", std::string("ma27"));
     set_option("linear_system_scaling", std::string("none"));
+    // Ipopt refines every solve at least once by default, which doubles the
+    // back-solves. Ours already refines each solve to rounding level against
+    // the matrix it factored; Ipopt still checks the residual of the full
+    // system and refines when it exceeds residual_ratio_max. Measured on the
+    // NMPC tour: the same 6228 iterations, 14 % fewer instructions.
+    set_option("min_refinement_steps", 0);
   } else {
     set_option("linear_solver", options.linear_solver);
   }
