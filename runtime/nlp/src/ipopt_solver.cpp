@@ -107,6 +107,14 @@ IpoptSolver::IpoptSolver(const rumex_nlp& nlp, const IpoptOptions& options) : im
     // system and refines when it exceeds residual_ratio_max. Measured on the
     // NMPC tour: the same 6228 iterations, 14 % fewer instructions.
     set_option("min_refinement_steps", 0);
+    // Without pivoting, a multiplier row eliminated before the variables it
+    // couples meets an exact zero pivot. Ipopt then adds a constraint
+    // regularization delta_c and factorizes again, and does so from the
+    // start only after three such iterations in a row: that was 2120 wasted
+    // factorizations (a quarter) on the NMPC tour, three per solve. With
+    // delta_c from the start (1e-8 mu^0.25, tiny) the regularized matrix is
+    // what Ipopt factors in the end anyway: same 6228 iterations and results.
+    set_option("perturb_always_cd", std::string("yes"));
   } else {
     set_option("linear_solver", options.linear_solver);
   }
