@@ -2,7 +2,8 @@
 // wall time over synthetic fields (uniform, and clustered as real weeds grow
 // in patches), turning radii and heading counts.
 //
-//   dtsp_bench [--json FILE] [--sizes 50,150] [--headings 4,8,10,16] [--rounds R] [--time-limit S]
+//   dtsp_bench [--json FILE] [--sizes 50,150] [--headings 4,8,10,16] [--fields uniform,clustered]
+//              [--radii 0.5,1] [--rounds R] [--removal-rounds R] [--time-limit S]
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -39,10 +40,22 @@ std::vector<Weed> clustered_field(int n, std::uint64_t seed) {
   return rumex::dtsp::clustered_field(n, 20.0 * scale, 60.0 * scale, seed);
 }
 
+std::vector<std::string> split_words(const std::string& s) {
+  std::vector<std::string> v;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) v.push_back(item);
+  return v;
+}
+
 std::vector<int> parse_list(const std::string& s) {
   std::vector<int> v;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');) v.push_back(std::stoi(item));
+  for (const std::string& item : split_words(s)) v.push_back(std::stoi(item));
+  return v;
+}
+
+std::vector<double> parse_numbers(const std::string& s) {
+  std::vector<double> v;
+  for (const std::string& item : split_words(s)) v.push_back(std::stod(item));
   return v;
 }
 
@@ -51,7 +64,9 @@ std::vector<int> parse_list(const std::string& s) {
 int main(int argc, char** argv) {
   std::string json_path;
   std::vector<int> sizes{50, 150}, headings{4, 8, 10, 16};
-  int rounds = 200;
+  int rounds = 200, removal_rounds = -1;
+  std::vector<std::string> kinds{"uniform", "clustered"};
+  std::vector<double> radii{0.5, 1.0};
   double time_limit_s = 1e9;  // rounds decide, unless a limit is given
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -60,6 +75,9 @@ int main(int argc, char** argv) {
     else if (arg == "--sizes") sizes = parse_list(argv[++i]);
     else if (arg == "--headings") headings = parse_list(argv[++i]);
     else if (arg == "--rounds") rounds = std::stoi(argv[++i]);
+    else if (arg == "--removal-rounds") removal_rounds = std::stoi(argv[++i]);
+    else if (arg == "--fields") kinds = split_words(argv[++i]);
+    else if (arg == "--radii") radii = parse_numbers(argv[++i]);
     else if (arg == "--time-limit") time_limit_s = std::stod(argv[++i]);
     else { std::cerr << "dtsp_bench: unknown option " << arg << "\n"; return 2; }
   }
@@ -67,18 +85,19 @@ int main(int argc, char** argv) {
                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::string json = "[";
   bool first = true;
-  for (const char* kind : {"uniform", "clustered"}) {
+  for (const std::string& kind : kinds) {
     for (int n : sizes) {
-      const auto w = std::string(kind) == "uniform" ? uniform_field(n, 2025) : clustered_field(n, 2025);
+      const auto w = kind == "uniform" ? uniform_field(n, 2025) : clustered_field(n, 2025);
       const double bound = held_karp_bound(w);
       const EuclideanTour euclid_tour = euclidean_tour(w);
       const double euclid = euclid_tour.length_m;
-      for (double rho : {0.5, 1.0}) {
+      for (double rho : radii) {
         for (int k : headings) {
           PlanOptions o;
           o.turning_radius_m = rho;
           o.headings = k;
           o.rounds = rounds;
+          o.removal_rounds = removal_rounds;
           o.time_limit_s = time_limit_s;
           const auto t0 = std::chrono::steady_clock::now();
           const Plan coupled = plan_coupled(w, o);

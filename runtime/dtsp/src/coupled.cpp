@@ -10,6 +10,9 @@
 #include "dubins_costs.hpp"
 #include "field_checks.hpp"
 #include "neighbours.hpp"
+#include "remove_reinsert.hpp"
+#include "window_reorder.hpp"
+#include "tour.hpp"
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/dtsp/planner.hpp"
 
@@ -17,33 +20,25 @@ namespace rumex::dtsp {
 namespace {
 
 using detail::DubinsCosts;
-
-struct Tour {
-  std::vector<int> order;     // weeds in visiting order
-  std::vector<int> heading;   // heading index at each position
-  // An open path's anchor (its start, an extra weed) at position 0; -1 for a
-  // closed tour. Every move keeps position 0 where it is: relocation skips
-  // it, 2-opt reverses stretches after it, the kicks cut after it.
-  int anchor = -1;
-};
+using detail::Tour;
+using detail::length;
+using detail::positions;
 
 // The m nearest weeds of each weed: moves only ever join a weed to one of
 // these, which makes a scan O(n m K) instead of O(n^2 K).
 constexpr int kNeighbours = 12;
 
-std::vector<int> positions(const Tour& t) {
-  std::vector<int> pos(t.order.size());
-  for (std::size_t i = 0; i < t.order.size(); ++i) pos[t.order[i]] = static_cast<int>(i);
-  return pos;
-}
-
-double length(const DubinsCosts& c, const Tour& t) {
-  double total = 0.0;
-  const std::size_t n = t.order.size();
-  for (std::size_t i = 0; i < n; ++i)
-    total += c(t.order[i], t.heading[i], t.order[(i + 1) % n], t.heading[(i + 1) % n]);
-  return total;
-}
+// Default remove-and-reinsert rounds (PlanOptions::removal_rounds < 0).
+constexpr int kRemovalRoundsPerWeed = 100;
+// Remove-and-reinsert: up to this many weeds per round, and a first
+// threshold of a tenth of a mean edge (measured on the clustered 150-weed
+// field: 4, 12 and 16 weeds, thresholds 0 to 0.3, all within 0.2 %).
+constexpr int kMostRemoved = 12;
+constexpr double kStartThresholdEdges = 0.1;
+// Stretches re-ordered exactly: 6 weeds (a patch); 7 costs 4x the time for
+// nothing more on the benchmark fields.
+constexpr int kWindow = 6;
+constexpr int kMostPolishPasses = 10;
 
 // Optimal headings for a fixed order.
 void best_headings(const DubinsCosts& c, Tour& t) {
@@ -138,6 +133,18 @@ void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& nea
     const double before = length(c, t);
     best_headings(c, t);
     if (length(c, t) >= before - 1e-9) return;
+  }
+}
+
+// Exact re-ordering of short stretches, then the local search again, while
+// either improves (one pass at least, more while time is left).
+template <class TimeLeft>
+void polish(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t, TimeLeft&& time_left) {
+  for (int pass = 0; pass < kMostPolishPasses; ++pass) {
+    const double before = length(c, t);
+    detail::reorder_windows(c, t, kWindow);
+    local_search(c, near, t);
+    if (length(c, t) >= before - 1e-9 || !time_left()) return;
   }
 }
 
@@ -254,11 +261,29 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     Tour best;
     double length = 0.0;
   };
+  auto seconds_so_far = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto search = [&](std::uint64_t seed, bool report) {
-    Search out{start_tour, length(costs, start_tour)};
     std::mt19937_64 rng(seed);
+    // First remove-and-reinsert rounds, which scale (up to half the time
+    // limit), then the kicks with full local searches, which polish.
+    Tour tour = start_tour;
+    detail::RemovalSettings removal;
+    removal.rounds = options.removal_rounds >= 0 ? options.removal_rounds
+                                                 : kRemovalRoundsPerWeed * static_cast<int>(weeds.size());
+    removal.start_threshold_edges = kStartThresholdEdges;
+    removal.most_removed = kMostRemoved;
+    long removal_round = 0;
+    removal.keep_going = [&](double length_m) {
+      if (++removal_round % 256 != 0) return true;  // the clock is read every 256 rounds
+      const double elapsed_s = seconds_so_far();
+      if (report && options.progress) options.progress(elapsed_s, length_m);
+      return elapsed_s <= 0.4 * options.time_limit_s;
+    };
+    detail::remove_and_reinsert(costs, near, tour, removal, rng);
+    polish(costs, near, tour, [&] { return seconds_so_far() <= options.time_limit_s; });
+    Search out{tour, length(costs, tour)};
     for (int round = 0; round < options.rounds; ++round) {
-      const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double elapsed_s = seconds_so_far();
       if (report && options.progress) options.progress(elapsed_s, out.length);
       if (elapsed_s > options.time_limit_s) break;
       Tour candidate = out.best;
@@ -271,6 +296,8 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
         out.length = l;
       }
     }
+    polish(costs, near, out.best, [&] { return seconds_so_far() <= options.time_limit_s; });
+    out.length = length(costs, out.best);
     return out;
   };
   Search second;

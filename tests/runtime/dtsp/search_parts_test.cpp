@@ -1,0 +1,118 @@
+// The coupled search's parts on their own: the exact stretch re-ordering and
+// the remove-and-reinsert phase (internal headers of runtime/dtsp).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "dubins_costs.hpp"
+#include "neighbours.hpp"
+#include "remove_reinsert.hpp"
+#include "rumex/dtsp/synthetic_fields.hpp"
+#include "tour.hpp"
+#include "window_reorder.hpp"
+
+using namespace rumex::dtsp;
+using namespace rumex::dtsp::detail;
+
+namespace {
+
+// A tour in index order with random headings: a poor one, on purpose.
+Tour scrambled_tour(int n, int k, unsigned seed) {
+  std::mt19937 rng(seed);
+  Tour t;
+  t.order.resize(n);
+  std::iota(t.order.begin(), t.order.end(), 0);
+  std::shuffle(t.order.begin(), t.order.end(), rng);
+  for (int i = 0; i < n; ++i) t.heading.push_back(std::uniform_int_distribution<int>(0, k - 1)(rng));
+  return t;
+}
+
+bool visits_each_once(const Tour& t, int n) {
+  std::vector<int> sorted = t.order;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  return sorted == all && t.heading.size() == t.order.size();
+}
+
+// The shortest stretch through positions a..a+w-1 of t, any order and any
+// headings, between the fixed poses before and after: every order by brute
+// force, every heading choice by enumeration.
+double best_stretch_by_brute_force(const DubinsCosts& c, const Tour& t, int a, int w) {
+  const int k = c.headings(), before = t.previous(a), after = t.next(a + w - 1);
+  std::vector<int> weeds(t.order.begin() + a, t.order.begin() + a + w);
+  std::sort(weeds.begin(), weeds.end());
+  double best = 1e300;
+  int choices = 1;
+  for (int i = 0; i < w; ++i) choices *= k;
+  do {
+    for (int code = 0; code < choices; ++code) {
+      std::vector<int> h(w);
+      for (int i = 0, rest = code; i < w; ++i, rest /= k) h[i] = rest % k;
+      double total = c(t.order[before], t.heading[before], weeds[0], h[0]) +
+                     c(weeds[w - 1], h[w - 1], t.order[after], t.heading[after]);
+      for (int i = 0; i + 1 < w; ++i) total += c(weeds[i], h[i], weeds[i + 1], h[i + 1]);
+      best = std::min(best, total);
+    }
+  } while (std::next_permutation(weeds.begin(), weeds.end()));
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("re-ordering stretches: never longer, and the last stretch is the exact optimum", "[dtsp][search]") {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const auto weeds = clustered_field(9, 3.0, 3.0, seed);  // one or two patches: loops pay
+    const auto near = nearest_weeds(weeds, 8);
+    const DubinsCosts c(weeds, 4, 0.5, near);
+    Tour t = scrambled_tour(9, 4, seed);
+    const double before = length(c, t);
+    reorder_windows(c, t, 5);
+    INFO("seed " << seed);
+    CHECK(visits_each_once(t, 9));
+    CHECK(length(c, t) <= before + 1e-9);
+    // The last stretch (positions 4..8) is searched last, so nothing moves it after.
+    const double last = edge(c, t, 3) + edge(c, t, 4) + edge(c, t, 5) + edge(c, t, 6) + edge(c, t, 7) + edge(c, t, 8);
+    CHECK(last == Approx(best_stretch_by_brute_force(c, t, 4, 5)).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("remove and reinsert: a shorter tour of the same weeds, its length exact, an anchor kept first",
+          "[dtsp][search]") {
+  const auto weeds = uniform_field(60, 15.0, 15.0, 4);
+  const auto near = nearest_weeds(weeds, 12);
+  const DubinsCosts c(weeds, 8, 0.5, near);
+  for (bool open : {false, true}) {
+    Tour t = scrambled_tour(60, 8, 9);
+    if (open) {  // pretend weed t.order[0] is an open path's anchor
+      t.anchor = t.order[0];
+    }
+    const double before = length(c, t);
+    RemovalSettings settings;
+    settings.rounds = 3000;
+    settings.start_threshold_edges = 0.1;
+    std::mt19937_64 rng(5);
+    const double after = remove_and_reinsert(c, near, t, settings, rng);
+    INFO((open ? "open" : "closed"));
+    CHECK(visits_each_once(t, 60));
+    CHECK(after == Approx(length(c, t)).epsilon(1e-12));
+    CHECK(after < 0.6 * before);  // from a random order, most of the waste goes
+    if (open) CHECK(t.order[0] == t.anchor);
+  }
+}
+
+TEST_CASE("remove and reinsert with the same seed gives the same tour", "[dtsp][search][determinism]") {
+  const auto weeds = clustered_field(48, 8.0, 8.0, 2);
+  const auto near = nearest_weeds(weeds, 12);
+  const DubinsCosts c(weeds, 10, 0.5, near);
+  RemovalSettings settings;
+  settings.rounds = 500;
+  Tour a = scrambled_tour(48, 10, 3), b = a;
+  std::mt19937_64 rng_a(7), rng_b(7);
+  remove_and_reinsert(c, near, a, settings, rng_a);
+  remove_and_reinsert(c, near, b, settings, rng_b);
+  CHECK(a.order == b.order);
+  CHECK(a.heading == b.heading);
+}
