@@ -10,6 +10,7 @@
 #include "dubins_costs.hpp"
 #include "field_checks.hpp"
 #include "neighbours.hpp"
+#include "local_search.hpp"
 #include "remove_reinsert.hpp"
 #include "window_reorder.hpp"
 #include "tour.hpp"
@@ -23,6 +24,8 @@ using detail::DubinsCosts;
 using detail::Tour;
 using detail::length;
 using detail::positions;
+using detail::best_headings;
+using detail::local_search;
 
 // The m nearest weeds of each weed: moves only ever join a weed to one of
 // these, which makes a scan O(n m K) instead of O(n^2 K).
@@ -39,102 +42,6 @@ constexpr double kStartThresholdEdges = 0.1;
 // nothing more on the benchmark fields.
 constexpr int kWindow = 6;
 constexpr int kMostPolishPasses = 10;
-
-// Optimal headings for a fixed order.
-void best_headings(const DubinsCosts& c, Tour& t) {
-  const int n = static_cast<int>(t.order.size());
-  t.heading = detail::best_cycle_headings(n, c.headings(), [&](int i, int a, int b) {
-    return c(t.order[i], a, t.order[(i + 1) % n], b);
-  });
-}
-
-// Moves weeds next to one of their near weeds, with their best heading there,
-// wherever that shortens the tour: one sweep over the tour, applying every
-// improving move as it is found (a scan that restarts after each move costs
-// O(n) scans, which is what kept thousands of weeds out of reach).
-bool relocate(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
-  const int n = static_cast<int>(t.order.size()), k = c.headings();
-  if (n < 4) return false;
-  std::vector<int> pos = positions(t);
-  bool improved = false;
-  for (int i = 0; i < n; ++i) {
-    if (t.order[i] == t.anchor) continue;  // an open path's start stays first
-    const int p = (i + n - 1) % n, q = (i + 1) % n;
-    const double gain = c(t.order[p], t.heading[p], t.order[i], t.heading[i]) +
-                        c(t.order[i], t.heading[i], t.order[q], t.heading[q]) -
-                        c(t.order[p], t.heading[p], t.order[q], t.heading[q]);
-    bool moved = false;
-    for (int v : near[t.order[i]]) {
-      for (int j : {(pos[v] + n - 1) % n, pos[v]}) {  // the edges before and after v
-        const int jn = (j + 1) % n;
-        if (j == i || jn == i || j == p) continue;  // j == p: the same place
-        const double base = c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
-        for (int h = 0; h < k && !moved; ++h) {
-          const double added =
-              c(t.order[j], t.heading[j], t.order[i], h) + c(t.order[i], h, t.order[jn], t.heading[jn]) - base;
-          if (added < gain - 1e-9) {
-            const int weed = t.order[i];
-            t.order.erase(t.order.begin() + i);
-            t.heading.erase(t.heading.begin() + i);
-            const int at = (j < i ? j : j - 1) + 1;
-            t.order.insert(t.order.begin() + at, weed);
-            t.heading.insert(t.heading.begin() + at, h);
-            moved = true;
-          }
-        }
-        if (moved) break;
-      }
-      if (moved) break;
-    }
-    if (moved) {
-      improved = true;
-      pos = positions(t);
-    }
-  }
-  return improved;
-}
-
-// 2-opt with headings: reversing a stretch and turning its headings by pi
-// keeps every inner edge's length (D(a, b) = D(b + pi, a + pi)), so only the
-// two boundary edges change. Needs K even, so that pi is a candidate turn.
-// The new edge joins a weed to one of its near weeds. One sweep, as relocate.
-bool reverse_stretch(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
-  const int n = static_cast<int>(t.order.size()), k = c.headings();
-  if (k % 2 != 0 || n < 4) return false;
-  auto flip = [&](int h) { return (h + k / 2) % k; };
-  std::vector<int> pos = positions(t);
-  bool improved = false;
-  for (int i = 0; i < n - 1; ++i)
-    for (int v : near[t.order[i]]) {
-      const int j = pos[v];
-      if (j < i + 2) continue;
-      const int jn = (j + 1) % n;
-      if (jn == i) continue;
-      const double before = c(t.order[i], t.heading[i], t.order[i + 1], t.heading[i + 1]) +
-                            c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
-      const double after = c(t.order[i], t.heading[i], t.order[j], flip(t.heading[j])) +
-                           c(t.order[i + 1], flip(t.heading[i + 1]), t.order[jn], t.heading[jn]);
-      if (after < before - 1e-9) {
-        std::reverse(t.order.begin() + i + 1, t.order.begin() + j + 1);
-        std::reverse(t.heading.begin() + i + 1, t.heading.begin() + j + 1);
-        for (int m = i + 1; m <= j; ++m) t.heading[m] = flip(t.heading[m]);
-        for (int m = i + 1; m <= j; ++m) pos[t.order[m]] = m;
-        improved = true;
-        break;  // order[i + 1] changed: its near weeds are another list
-      }
-    }
-  return improved;
-}
-
-void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
-  for (;;) {
-    while (relocate(c, near, t) || reverse_stretch(c, near, t)) {
-    }
-    const double before = length(c, t);
-    best_headings(c, t);
-    if (length(c, t) >= before - 1e-9) return;
-  }
-}
 
 // Exact re-ordering of short stretches, then the local search again, while
 // either improves (one pass at least, more while time is left).
@@ -264,8 +171,13 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   auto seconds_so_far = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto search = [&](std::uint64_t seed, bool report) {
     std::mt19937_64 rng(seed);
-    // First remove-and-reinsert rounds, which scale (up to half the time
-    // limit), then the kicks with full local searches, which polish.
+    // Phases, cheapest per weed first: remove-and-reinsert rounds (up to
+    // 60 % of the time limit), exact stretch re-ordering, then kicks of the
+    // whole tour with full local searches, which polish but cost O(n K^3)
+    // each, and a last re-ordering. Each phase stops at its share of the
+    // limit or after its rounds. (Kicks inside short stretches were tried as
+    // a phase between: 580 us a round at 150 weeds for 0.3 % on one field of
+    // eight, so dropped.)
     Tour tour = start_tour;
     detail::RemovalSettings removal;
     removal.rounds = options.removal_rounds >= 0 ? options.removal_rounds
@@ -274,10 +186,10 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     removal.most_removed = kMostRemoved;
     long removal_round = 0;
     removal.keep_going = [&](double length_m) {
-      if (++removal_round % 256 != 0) return true;  // the clock is read every 256 rounds
+      if (++removal_round % 16 != 0) return true;  // the clock is read every 16 rounds
       const double elapsed_s = seconds_so_far();
       if (report && options.progress) options.progress(elapsed_s, length_m);
-      return elapsed_s <= 0.4 * options.time_limit_s;
+      return elapsed_s <= 0.6 * options.time_limit_s;
     };
     detail::remove_and_reinsert(costs, near, tour, removal, rng);
     polish(costs, near, tour, [&] { return seconds_so_far() <= options.time_limit_s; });

@@ -17,20 +17,21 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
       k_(headings),
       nodes_(static_cast<int>(weeds.size()) * headings) {
   const int n = static_cast<int>(weeds.size());
+  m_ = near.empty() ? 0 : static_cast<int>(near[0].size());
   if (nodes_ <= kFullMatrixNodes) {
-    full_.assign(static_cast<std::size_t>(nodes_) * nodes_, 0.0);
-    auto fill_rows = [&](int first, int stride) {
-      for (int from = first; from < nodes_; from += stride)
-        for (int to = 0; to < nodes_; ++to)
-          if (to / k_ != from / k_)  // never within one weed
-            full_[static_cast<std::size_t>(from) * nodes_ + to] = compute(from / k_, from % k_, to / k_, to % k_);
+    full_ = std::vector<std::atomic<double>>(static_cast<std::size_t>(nodes_) * nodes_);
+    for (auto& slot : full_) slot.store(-1.0, std::memory_order_relaxed);
+    auto fill_weeds = [&](int first, int stride) {
+      for (int a = first; a < n; a += stride)
+        for (int b : near[a])
+          for (int ha = 0; ha < k_; ++ha)
+            for (int hb = 0; hb < k_; ++hb) (*this)(a, ha, b, hb);  // computes and keeps it
     };
-    std::thread other(fill_rows, 1, 2);  // both cores: rows interleaved
-    fill_rows(0, 2);
+    std::thread other(fill_weeds, 1, 2);  // both cores: weeds interleaved
+    fill_weeds(0, 2);
     other.join();
     return;
   }
-  m_ = near.empty() ? 0 : static_cast<int>(near[0].size());
   candidates_.assign(static_cast<std::size_t>(n) * m_ * k_ * k_, 0.0);
   auto fill_weeds = [&](int first, int stride) {
     for (int a = first; a < n; a += stride)

@@ -1,13 +1,20 @@
 // Dubins lengths between (weed, heading) nodes of different weeds: the
 // generalized-TSP costs of the coupled planner, computed on two threads.
 //
-// Up to kFullMatrixNodes nodes every length is stored ((n K)^2 doubles, 200 MB
-// at the limit). Beyond, only the lengths from each weed to its candidate
-// weeds are stored (n m K^2 doubles: 2000 weeds, m = 12, K = 10 is 19 MB) and
-// any other length is computed when asked for, which the local search rarely
-// does: its moves join weeds to candidates.
+// Up to kFullMatrixNodes nodes there is room for every length ((n K)^2
+// doubles, 200 MB at the limit), but only the lengths from each weed to its
+// candidate weeds are computed up front; any other is computed when first
+// asked for and kept (computing all of them took 7 s at 400 weeds, K = 10,
+// most never read). Beyond, only the candidate lengths are stored (n m K^2
+// doubles: 2000 weeds, m = 12, K = 10 is 19 MB) and any other length is
+// computed each time it is asked for, which the local search rarely does:
+// its moves join weeds to candidates.
+//
+// Lookups are safe from several threads: a length computed by two threads at
+// once is stored twice, with the same value.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <vector>
 
@@ -30,8 +37,14 @@ class DubinsCosts {
   bool stores_all() const { return !full_.empty(); }
   // From weed a with heading index ha to weed b with heading index hb.
   double operator()(int a, int ha, int b, int hb) const {
-    if (!full_.empty()) return full_[(static_cast<std::size_t>(a) * k_ + ha) * nodes_ + b * k_ + hb];
-    return sparse(a, ha, b, hb);
+    if (full_.empty()) return sparse(a, ha, b, hb);
+    std::atomic<double>& slot = full_[(static_cast<std::size_t>(a) * k_ + ha) * nodes_ + b * k_ + hb];
+    double length = slot.load(std::memory_order_relaxed);
+    if (length < 0.0) {  // not computed yet
+      length = a == b ? 0.0 : compute(a, ha, b, hb);
+      slot.store(length, std::memory_order_relaxed);
+    }
+    return length;
   }
 
  private:
@@ -45,7 +58,7 @@ class DubinsCosts {
   double rho_;
   int k_;
   int nodes_;
-  std::vector<double> full_;        // [(n K)^2], or empty
+  mutable std::vector<std::atomic<double>> full_;  // [(n K)^2], -1 until computed; or empty
   std::vector<double> candidates_;  // [n][m][K][K] when full_ is empty
   int m_ = 0;
 };

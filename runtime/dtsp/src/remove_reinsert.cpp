@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "cycle_dp.hpp"
+#include "local_search.hpp"
 
 namespace rumex::dtsp::detail {
 namespace {
@@ -50,22 +50,6 @@ Insertion cheapest_insertion(const DubinsCosts& c, const Tour& t, const std::vec
   if (best.after < 0)
     for (int j = 0; j < t.size(); ++j) consider(j);
   return best;
-}
-
-// Best headings for positions a..b (no wrap) with the headings before and
-// after them fixed; returns the change of the tour's length (never > 0).
-double rechoose_headings(const DubinsCosts& c, Tour& t, int a, int b) {
-  const int run = b - a + 1, before = t.previous(a), after = t.next(b);
-  double old_cost = edge(c, t, before);
-  for (int i = a; i <= b; ++i) old_cost += edge(c, t, i);
-  auto start_cost = [&](int h) { return c(t.order[before], t.heading[before], t.order[a], h); };
-  auto edge_cost = [&](int i, int ha, int hb) { return c(t.order[a + i], ha, t.order[a + i + 1], hb); };
-  auto end_cost = [&](int h) { return c(t.order[b], h, t.order[after], t.heading[after]); };
-  const std::vector<int> h = best_path_headings(run, c.headings(), start_cost, edge_cost, end_cost);
-  double new_cost = start_cost(h[0]) + end_cost(h[run - 1]);
-  for (int i = 0; i + 1 < run; ++i) new_cost += edge_cost(i, h[i], h[i + 1]);
-  std::copy(h.begin(), h.end(), t.heading.begin() + a);
-  return new_cost - old_cost;
 }
 
 // Takes the weed at a random position (never the anchor) and some of its

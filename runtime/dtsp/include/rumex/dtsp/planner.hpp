@@ -35,7 +35,7 @@ struct PlanOptions {
   std::uint64_t seed = 1;   // the perturbations of the coupled search
   int rounds = 200;         // perturbation rounds of the coupled search
   // Remove-and-reinsert rounds before them (-1: 100 per weed); they stop
-  // at half the time limit.
+  // at 60 % of the time limit.
   int removal_rounds = -1;
   double time_limit_s = 5;  // stops the rounds early (then results depend on speed)
   // Unset: the closed tour (the paper's). Set: the open path from start.

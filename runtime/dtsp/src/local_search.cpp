@@ -1,0 +1,121 @@
+#include "local_search.hpp"
+
+#include <algorithm>
+
+#include "cycle_dp.hpp"
+
+namespace rumex::dtsp::detail {
+
+// Optimal headings for a fixed order.
+void best_headings(const DubinsCosts& c, Tour& t) {
+  const int n = static_cast<int>(t.order.size());
+  t.heading = detail::best_cycle_headings(n, c.headings(), [&](int i, int a, int b) {
+    return c(t.order[i], a, t.order[(i + 1) % n], b);
+  });
+}
+
+// Moves weeds next to one of their near weeds, with their best heading there,
+// wherever that shortens the tour: one sweep over the tour, applying every
+// improving move as it is found (a scan that restarts after each move costs
+// O(n) scans, which is what kept thousands of weeds out of reach).
+bool relocate(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
+  const int n = static_cast<int>(t.order.size()), k = c.headings();
+  if (n < 4) return false;
+  std::vector<int> pos = positions(t);
+  bool improved = false;
+  for (int i = 0; i < n; ++i) {
+    if (t.order[i] == t.anchor) continue;  // an open path's start stays first
+    const int p = (i + n - 1) % n, q = (i + 1) % n;
+    const double gain = c(t.order[p], t.heading[p], t.order[i], t.heading[i]) +
+                        c(t.order[i], t.heading[i], t.order[q], t.heading[q]) -
+                        c(t.order[p], t.heading[p], t.order[q], t.heading[q]);
+    bool moved = false;
+    for (int v : near[t.order[i]]) {
+      for (int j : {(pos[v] + n - 1) % n, pos[v]}) {  // the edges before and after v
+        const int jn = (j + 1) % n;
+        if (j == i || jn == i || j == p) continue;  // j == p: the same place
+        const double base = c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
+        for (int h = 0; h < k && !moved; ++h) {
+          const double added =
+              c(t.order[j], t.heading[j], t.order[i], h) + c(t.order[i], h, t.order[jn], t.heading[jn]) - base;
+          if (added < gain - 1e-9) {
+            const int weed = t.order[i];
+            t.order.erase(t.order.begin() + i);
+            t.heading.erase(t.heading.begin() + i);
+            const int at = (j < i ? j : j - 1) + 1;
+            t.order.insert(t.order.begin() + at, weed);
+            t.heading.insert(t.heading.begin() + at, h);
+            moved = true;
+          }
+        }
+        if (moved) break;
+      }
+      if (moved) break;
+    }
+    if (moved) {
+      improved = true;
+      pos = positions(t);
+    }
+  }
+  return improved;
+}
+
+// 2-opt with headings: reversing a stretch and turning its headings by pi
+// keeps every inner edge's length (D(a, b) = D(b + pi, a + pi)), so only the
+// two boundary edges change. Needs K even, so that pi is a candidate turn.
+// The new edge joins a weed to one of its near weeds. One sweep, as relocate.
+bool reverse_stretch(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
+  const int n = static_cast<int>(t.order.size()), k = c.headings();
+  if (k % 2 != 0 || n < 4) return false;
+  auto flip = [&](int h) { return (h + k / 2) % k; };
+  std::vector<int> pos = positions(t);
+  bool improved = false;
+  for (int i = 0; i < n - 1; ++i)
+    for (int v : near[t.order[i]]) {
+      const int j = pos[v];
+      if (j < i + 2) continue;
+      const int jn = (j + 1) % n;
+      if (jn == i) continue;
+      const double before = c(t.order[i], t.heading[i], t.order[i + 1], t.heading[i + 1]) +
+                            c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
+      const double after = c(t.order[i], t.heading[i], t.order[j], flip(t.heading[j])) +
+                           c(t.order[i + 1], flip(t.heading[i + 1]), t.order[jn], t.heading[jn]);
+      if (after < before - 1e-9) {
+        std::reverse(t.order.begin() + i + 1, t.order.begin() + j + 1);
+        std::reverse(t.heading.begin() + i + 1, t.heading.begin() + j + 1);
+        for (int m = i + 1; m <= j; ++m) t.heading[m] = flip(t.heading[m]);
+        for (int m = i + 1; m <= j; ++m) pos[t.order[m]] = m;
+        improved = true;
+        break;  // order[i + 1] changed: its near weeds are another list
+      }
+    }
+  return improved;
+}
+
+void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
+  for (;;) {
+    while (relocate(c, near, t) || reverse_stretch(c, near, t)) {
+    }
+    const double before = length(c, t);
+    best_headings(c, t);
+    if (length(c, t) >= before - 1e-9) return;
+  }
+}
+
+// Best headings for positions a..b (no wrap) with the headings before and
+// after them fixed; returns the change of the tour's length (never > 0).
+double rechoose_headings(const DubinsCosts& c, Tour& t, int a, int b) {
+  const int run = b - a + 1, before = t.previous(a), after = t.next(b);
+  double old_cost = edge(c, t, before);
+  for (int i = a; i <= b; ++i) old_cost += edge(c, t, i);
+  auto start_cost = [&](int h) { return c(t.order[before], t.heading[before], t.order[a], h); };
+  auto edge_cost = [&](int i, int ha, int hb) { return c(t.order[a + i], ha, t.order[a + i + 1], hb); };
+  auto end_cost = [&](int h) { return c(t.order[b], h, t.order[after], t.heading[after]); };
+  const std::vector<int> h = best_path_headings(run, c.headings(), start_cost, edge_cost, end_cost);
+  double new_cost = start_cost(h[0]) + end_cost(h[run - 1]);
+  for (int i = 0; i + 1 < run; ++i) new_cost += edge_cost(i, h[i], h[i + 1]);
+  std::copy(h.begin(), h.end(), t.heading.begin() + a);
+  return new_cost - old_cost;
+}
+
+}  // namespace rumex::dtsp::detail
