@@ -54,6 +54,10 @@ PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, dou
   stage.field_path = field_path;
   stage.loaded = io::read_field(field_path);
   mission::PlanSettings settings = plan_settings(args);
+  // The reference first: its Euclidean tour is every planner's start.
+  progress.show("planning: Euclidean tour and lower bound", true);
+  stage.reference = mission::reference_lengths(stage.loaded.field);
+  settings.planner.euclidean_order = stage.reference.euclidean_order;
   for (const mission::Method method : methods_of(args.method)) {
     settings.planner.progress = [&progress, method](double elapsed_s, double best_m) {
       progress.show(fmt::format("planning ({}): {:.1f} s, best {:.2f} m", mission::to_string(method), elapsed_s, best_m));
@@ -61,8 +65,6 @@ PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, dou
     progress.show(fmt::format("planning ({})", mission::to_string(method)), true);
     stage.tours.push_back(mission::plan_field(stage.loaded.field, method, settings, robot_radius_m));
   }
-  progress.show("planning: lower bound", true);
-  stage.reference = mission::reference_lengths(stage.loaded.field);
   progress.done();
   return stage;
 }

@@ -100,8 +100,9 @@ Plan to_plan(const std::vector<Weed>& weeds, const DubinsCosts& c, Tour t, doubl
 
 // The starting order: the Euclidean tour; for an open path, with the anchor
 // put where it lengthens the tour least, then rotated to the front.
-std::vector<int> starting_order(const std::vector<Weed>& weeds, const std::vector<Weed>& all, int anchor) {
-  std::vector<int> order = euclidean_tour(weeds).order;
+std::vector<int> starting_order(const std::vector<Weed>& weeds, const std::vector<Weed>& all, int anchor,
+                                const PlanOptions& options) {
+  std::vector<int> order = detail::euclidean_order(weeds, options);
   if (anchor < 0) return order;
   const int n = static_cast<int>(order.size());
   int best = 0;
@@ -157,7 +158,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   const auto near = detail::nearest_weeds(all, kNeighbours);
   const DubinsCosts costs(all, options.headings, options.turning_radius_m, near, options.open);
 
-  Tour start_tour{starting_order(weeds, all, anchor), std::vector<int>(all.size(), 0), anchor};
+  Tour start_tour{starting_order(weeds, all, anchor, options), std::vector<int>(all.size(), 0), anchor};
   best_headings(costs, start_tour);
   local_search(costs, near, start_tour);
 
@@ -223,7 +224,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
 Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   detail::check_field(weeds);
   detail::check_options(options);
-  const std::vector<int> order = euclidean_tour(weeds).order;
+  const std::vector<int> order = detail::euclidean_order(weeds, options);
   const std::size_t n = order.size();
   // Alternating Algorithm: odd-numbered edges (1st, 3rd, ...) are driven
   // straight, so both of their ends take that edge's direction; the even

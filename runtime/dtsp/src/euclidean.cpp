@@ -1,10 +1,11 @@
 // The Euclidean TSP: a tour by 2-opt and Or-opt, and the Held-Karp bound.
 #include <algorithm>
 #include <array>
-#include <random>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
+#include <stdexcept>
 
 #include "field_checks.hpp"
 #include "neighbours.hpp"
@@ -224,11 +225,13 @@ EuclideanTour euclidean_tour(const std::vector<Weed>& weeds) {
   return {order, closed_length(weeds, order)};
 }
 
-double held_karp_bound(const std::vector<Weed>& weeds, int iterations) {
+double held_karp_bound(const std::vector<Weed>& weeds, int iterations, std::optional<double> tour_length_m) {
   detail::check_field(weeds);
   const int n = static_cast<int>(weeds.size());
   if (n == 2) return 2.0 * distance(weeds[0], weeds[1]);
-  const double upper = euclidean_tour(weeds).length_m;
+  if (tour_length_m && !(*tour_length_m > 0.0 && std::isfinite(*tour_length_m)))
+    throw std::invalid_argument("held_karp_bound: a tour length must be a positive number of metres");
+  const double upper = tour_length_m ? *tour_length_m : euclidean_tour(weeds).length_m;
   std::vector<double> pi(n, 0.0);
   std::vector<int> degree(n);
   double best = 0.0, step_scale = 2.0;

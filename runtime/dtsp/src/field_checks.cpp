@@ -33,4 +33,16 @@ void check_options(const PlanOptions& o) {
   if (o.rounds < 0) throw std::invalid_argument("planner: rounds must be >= 0");
 }
 
+std::vector<int> euclidean_order(const std::vector<Weed>& weeds, const PlanOptions& o) {
+  if (o.euclidean_order.empty()) return euclidean_tour(weeds).order;
+  std::vector<int> sorted = o.euclidean_order;
+  std::sort(sorted.begin(), sorted.end());
+  bool permutation = sorted.size() == weeds.size();
+  for (std::size_t i = 0; permutation && i < sorted.size(); ++i) permutation = sorted[i] == static_cast<int>(i);
+  if (!permutation)
+    throw std::invalid_argument("planner: euclidean_order must list every weed exactly once (" +
+                                std::to_string(weeds.size()) + " weeds)");
+  return o.euclidean_order;
+}
+
 }  // namespace rumex::dtsp::detail

@@ -20,4 +20,8 @@ inline double distance(const Weed& a, const Weed& b) {
   return std::sqrt(dx * dx + dy * dy);
 }
 
+// PlanOptions::euclidean_order if given (checked to be a permutation of the
+// weeds), else the Euclidean tour's order computed now.
+std::vector<int> euclidean_order(const std::vector<Weed>& weeds, const PlanOptions& o);
+
 }  // namespace rumex::dtsp::detail

@@ -18,13 +18,14 @@ const char* to_string(Method method) {
 
 namespace {
 
-dtsp::Plan euclidean_plan(const std::vector<dtsp::Weed>& weeds) {
-  const auto tour = dtsp::euclidean_tour(weeds);
-  dtsp::Plan plan{tour.order, {}, 0.0};
-  const std::size_t n = tour.order.size();
+dtsp::Plan euclidean_plan(const std::vector<dtsp::Weed>& weeds, const dtsp::PlanOptions& options) {
+  dtsp::Plan plan{options.euclidean_order.empty() ? dtsp::euclidean_tour(weeds).order : options.euclidean_order, {},
+                  0.0};
+  const std::size_t n = plan.order.size();
+  if (n != weeds.size()) throw std::invalid_argument("euclidean_order must list every weed exactly once");
   for (std::size_t i = 0; i < n; ++i) {
-    const auto& a = weeds[tour.order[i]];
-    const auto& b = weeds[tour.order[(i + 1) % n]];
+    const auto& a = weeds[plan.order[i]];
+    const auto& b = weeds[plan.order[(i + 1) % n]];
     plan.headings_rad.push_back(std::atan2(b.y_m - a.y_m, b.x_m - a.x_m));
   }
   return plan;
@@ -47,7 +48,9 @@ Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>
 }
 
 FieldReference reference_lengths(const Field& field) {
-  return {dtsp::euclidean_tour(field.weeds).length_m, dtsp::held_karp_bound(field.weeds)};
+  dtsp::EuclideanTour tour = dtsp::euclidean_tour(field.weeds);
+  const double bound = dtsp::held_karp_bound(field.weeds, 300, tour.length_m);
+  return {tour.length_m, bound, std::move(tour.order)};
 }
 
 void check_against_field(const Field& field, double robot_radius_m, PlannedTour& planned) {
@@ -62,7 +65,7 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
   const auto start = std::chrono::steady_clock::now();
   dtsp::Plan plan = method == Method::kCoupled     ? dtsp::plan_coupled(field.weeds, settings.planner)
                     : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, settings.planner)
-                                                   : euclidean_plan(field.weeds);
+                                                   : euclidean_plan(field.weeds, settings.planner);
   if (method == Method::kCoupled && settings.refine_headings > 0)
     plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m,
                                  settings.planner.open);

@@ -184,3 +184,26 @@ TEST_CASE("refining an open path's headings never lengthens it", "[dtsp][open][r
   CHECK(refined.length_m <= p.length_m + 1e-9);
   CHECK(refined.length_m == Approx(dubins_path_length(w, refined.order, refined.headings_rad, 0.5, *o.open)));
 }
+
+TEST_CASE("a Euclidean tour computed once serves every planner, and a wrong one is refused", "[dtsp][reuse]") {
+  const auto w = uniform_field(30, 8.0, 8.0, 11);
+  PlanOptions o;
+  o.rounds = 20;
+  o.time_limit_s = 60;
+  const EuclideanTour euclid = euclidean_tour(w);
+  PlanOptions given = o;
+  given.euclidean_order = euclid.order;
+  const Plan coupled = plan_coupled(w, o), coupled_given = plan_coupled(w, given);
+  CHECK(coupled_given.order == coupled.order);
+  CHECK(coupled_given.length_m == coupled.length_m);
+  CHECK(plan_decoupled(w, given).length_m == plan_decoupled(w, o).length_m);
+  CHECK(held_karp_bound(w, 300, euclid.length_m) == held_karp_bound(w));
+
+  PlanOptions wrong = o;
+  wrong.euclidean_order = euclid.order;
+  wrong.euclidean_order.pop_back();
+  CHECK_THROWS_WITH(plan_coupled(w, wrong), Catch::Contains("euclidean_order must list every weed exactly once"));
+  wrong.euclidean_order.push_back(wrong.euclidean_order.front());  // a duplicate instead of the missing weed
+  CHECK_THROWS_WITH(plan_decoupled(w, wrong), Catch::Contains("euclidean_order"));
+  CHECK_THROWS_WITH(held_karp_bound(w, 300, -1.0), Catch::Contains("positive"));
+}

@@ -40,6 +40,11 @@ struct PlanOptions {
   double time_limit_s = 5;  // stops the rounds early (then results depend on speed)
   // Unset: the closed tour (the paper's). Set: the open path from start.
   std::optional<OpenEnds> open;
+  // The Euclidean tour's order of these weeds, if already computed (it is
+  // the coupled search's start and the decoupled plan's order); empty:
+  // computed here. At 2000 weeds it takes 2.5 s, so callers planning
+  // several ways compute it once (mission::reference_lengths does).
+  std::vector<int> euclidean_order;
   // Called once per round of the coupled search: seconds so far, best length so far.
   std::function<void(double elapsed_s, double best_length_m)> progress;
 };
@@ -83,7 +88,10 @@ struct EuclideanTour {
 EuclideanTour euclidean_tour(const std::vector<Weed>& weeds);
 
 // Held-Karp 1-tree bound of the Euclidean instance by subgradient ascent: no
-// closed tour through the weeds, Dubins or not, is shorter.
-double held_karp_bound(const std::vector<Weed>& weeds, int iterations = 300);
+// closed tour through the weeds, Dubins or not, is shorter. The ascent aims
+// its steps at the length of a known tour: the Euclidean tour's, computed
+// here unless given as tour_length_m.
+double held_karp_bound(const std::vector<Weed>& weeds, int iterations = 300,
+                       std::optional<double> tour_length_m = std::nullopt);
 
 }  // namespace rumex::dtsp

@@ -59,6 +59,9 @@ struct PlannedTour {
 struct FieldReference {
   double euclidean_tour_m = 0.0;
   double lower_bound_m = 0.0;  // Held-Karp: no closed tour is shorter
+  // The Euclidean tour itself: pass it as PlanSettings::planner.euclidean_order
+  // so that plan_field does not compute it again for every method.
+  std::vector<int> euclidean_order;
 };
 
 FieldReference reference_lengths(const Field& field);
