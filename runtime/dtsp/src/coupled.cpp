@@ -1,4 +1,6 @@
-// The coupled planner: generalized-TSP local search over order and headings.
+// The coupled planner: generalized-TSP search over order and headings, its
+// phases put together (the moves are in local_search, remove_reinsert and
+// window_reorder).
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -6,16 +8,15 @@
 #include <random>
 #include <thread>
 
-#include "cycle_dp.hpp"
 #include "dubins_costs.hpp"
 #include "field_checks.hpp"
-#include "neighbours.hpp"
 #include "local_search.hpp"
+#include "neighbours.hpp"
 #include "remove_reinsert.hpp"
-#include "window_reorder.hpp"
-#include "tour.hpp"
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/dtsp/planner.hpp"
+#include "tour.hpp"
+#include "window_reorder.hpp"
 
 namespace rumex::dtsp {
 namespace {
@@ -23,7 +24,6 @@ namespace {
 using detail::DubinsCosts;
 using detail::Tour;
 using detail::length;
-using detail::positions;
 using detail::best_headings;
 using detail::local_search;
 

@@ -70,11 +70,6 @@ std::vector<int> pick_removal(const Tour& t, const std::vector<std::vector<int>>
   return pool;
 }
 
-// pos[weed] for the weeds in the tour, with room for the ones out of it.
-void update_positions(const Tour& t, std::vector<int>& pos) {
-  for (int i = 0; i < t.size(); ++i) pos[t.order[i]] = i;
-}
-
 // One round; returns the change of the tour's length.
 double one_round(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t, int most,
                  std::vector<char>& in_tour, std::mt19937_64& rng) {
@@ -88,7 +83,7 @@ double one_round(const DubinsCosts& c, const std::vector<std::vector<int>>& near
   std::shuffle(removed.begin(), removed.end(), rng);
   std::vector<int> pos(in_tour.size(), -1);
   for (int w : removed) {
-    update_positions(t, pos);
+    fill_positions(t, pos);
     const Insertion at = cheapest_insertion(c, t, pos, in_tour, near[w], w);
     t.order.insert(t.order.begin() + at.after + 1, w);
     t.heading.insert(t.heading.begin() + at.after + 1, at.heading);
@@ -98,7 +93,7 @@ double one_round(const DubinsCosts& c, const std::vector<std::vector<int>>& near
   // Re-choose headings on the runs of positions within the margin of a
   // reinserted weed, each against fixed headings on both sides.
   const int n = t.size();
-  update_positions(t, pos);
+  fill_positions(t, pos);
   std::vector<char> marked(n, 0);
   for (int w : removed)
     for (int i = std::max(0, pos[w] - kHeadingMargin); i <= std::min(n - 1, pos[w] + kHeadingMargin); ++i)

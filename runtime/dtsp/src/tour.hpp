@@ -21,10 +21,16 @@ struct Tour {
   int previous(int i) const { return i == 0 ? size() - 1 : i - 1; }
 };
 
-// pos[weed] = its position in the tour.
+// pos[weed] = its position in the tour, for the weeds in it; pos must have
+// room for every weed index (weeds taken out keep stale entries).
+inline void fill_positions(const Tour& t, std::vector<int>& pos) {
+  for (int i = 0; i < t.size(); ++i) pos[t.order[i]] = i;
+}
+
+// The same, for a tour that holds every weed.
 inline std::vector<int> positions(const Tour& t) {
   std::vector<int> pos(t.order.size());
-  for (std::size_t i = 0; i < t.order.size(); ++i) pos[t.order[i]] = static_cast<int>(i);
+  fill_positions(t, pos);
   return pos;
 }
 
