@@ -221,6 +221,18 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   return to_plan(weeds, costs, best, options.turning_radius_m, options.open);
 }
 
+Plan plan_euclidean(const std::vector<Weed>& weeds, const PlanOptions& options) {
+  detail::check_field(weeds);
+  Plan plan{detail::euclidean_order(weeds, options), {}, 0.0};
+  const std::size_t n = plan.order.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Weed& a = weeds[plan.order[i]];
+    const Weed& b = weeds[plan.order[(i + 1) % n]];
+    plan.headings_rad.push_back(std::atan2(b.y_m - a.y_m, b.x_m - a.x_m));
+  }
+  return plan;
+}
+
 Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   detail::check_field(weeds);
   detail::check_options(options);

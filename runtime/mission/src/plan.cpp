@@ -16,23 +16,6 @@ const char* to_string(Method method) {
   return "unknown";
 }
 
-namespace {
-
-dtsp::Plan euclidean_plan(const std::vector<dtsp::Weed>& weeds, const dtsp::PlanOptions& options) {
-  dtsp::Plan plan{options.euclidean_order.empty() ? dtsp::euclidean_tour(weeds).order : options.euclidean_order, {},
-                  0.0};
-  const std::size_t n = plan.order.size();
-  if (n != weeds.size()) throw std::invalid_argument("euclidean_order must list every weed exactly once");
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& a = weeds[plan.order[i]];
-    const auto& b = weeds[plan.order[(i + 1) % n]];
-    plan.headings_rad.push_back(std::atan2(b.y_m - a.y_m, b.x_m - a.x_m));
-  }
-  return plan;
-}
-
-}  // namespace
-
 Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>& stops, double turning_radius_m,
                   const std::optional<dubins::Pose>& start) {
   if (stops.size() < 2) throw std::invalid_argument("a tour needs at least 2 stops");
@@ -65,7 +48,7 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
   const auto start = std::chrono::steady_clock::now();
   dtsp::Plan plan = method == Method::kCoupled     ? dtsp::plan_coupled(field.weeds, settings.planner)
                     : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, settings.planner)
-                                                   : euclidean_plan(field.weeds, settings.planner);
+                                                   : dtsp::plan_euclidean(field.weeds, settings.planner);
   if (method == Method::kCoupled && settings.refine_headings > 0)
     plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m,
                                  settings.planner.open);

@@ -197,6 +197,7 @@ TEST_CASE("a Euclidean tour computed once serves every planner, and a wrong one 
   CHECK(coupled_given.order == coupled.order);
   CHECK(coupled_given.length_m == coupled.length_m);
   CHECK(plan_decoupled(w, given).length_m == plan_decoupled(w, o).length_m);
+  CHECK(plan_euclidean(w, given).order == euclid.order);
   CHECK(held_karp_bound(w, 300, euclid.length_m) == held_karp_bound(w));
 
   PlanOptions wrong = o;
@@ -205,5 +206,6 @@ TEST_CASE("a Euclidean tour computed once serves every planner, and a wrong one 
   CHECK_THROWS_WITH(plan_coupled(w, wrong), Catch::Contains("euclidean_order must list every weed exactly once"));
   wrong.euclidean_order.push_back(wrong.euclidean_order.front());  // a duplicate instead of the missing weed
   CHECK_THROWS_WITH(plan_decoupled(w, wrong), Catch::Contains("euclidean_order"));
+  CHECK_THROWS_WITH(plan_euclidean(w, wrong), Catch::Contains("euclidean_order"));
   CHECK_THROWS_WITH(held_karp_bound(w, 300, -1.0), Catch::Contains("positive"));
 }

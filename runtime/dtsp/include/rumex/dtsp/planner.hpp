@@ -79,6 +79,9 @@ double dubins_path_length(const std::vector<Weed>& weeds, const std::vector<int>
 // coordinates, duplicate weeds, a non-positive radius or K < 1.
 Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options);
 Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options);
+// The Euclidean tour with each heading along the edge leaving the weed: the
+// order a robot without a turning radius would drive (length_m unset).
+Plan plan_euclidean(const std::vector<Weed>& weeds, const PlanOptions& options);
 
 struct EuclideanTour {
   std::vector<int> order;

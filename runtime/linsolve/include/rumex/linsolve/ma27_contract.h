@@ -15,8 +15,8 @@
  *    A after them and into IW, so the values survive and the call can be
  *    repeated. IW also keeps the permuted pattern, with copies of IRN, ICN
  *    and the order it was built for: a refactorization of the same structure
- *    in the same IW reuses it, any other structure rebuilds it. INFO[14] is the exact number of negative eigenvalues (Sylvester:
- *    the signs of D). A zero or tiny pivot is reported as rank deficiency,
+ *    in the same IW reuses it, any other structure rebuilds it. INFO[14] is
+ *    the exact number of negative eigenvalues (Sylvester: the signs of D). A zero or tiny pivot is reported as rank deficiency,
  *    INFO[0] = 3, which Ipopt answers by regularizing; LA or LIW too short
  *    give INFO[0] = -4 or -3 with the length needed in INFO[1].
  *  - rumex_ma27cd (solve): RHS[N] is overwritten by the solution; W needs
