@@ -9,6 +9,7 @@
 #include "dubins_costs.hpp"
 #include "neighbours.hpp"
 #include "remove_reinsert.hpp"
+#include "rumex/dubins/dubins.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
 #include "tour.hpp"
 #include "window_reorder.hpp"
@@ -115,4 +116,31 @@ TEST_CASE("remove and reinsert with the same seed gives the same tour", "[dtsp][
   remove_and_reinsert(c, near, b, settings, rng_b);
   CHECK(a.order == b.order);
   CHECK(a.heading == b.heading);
+}
+
+TEST_CASE("the coupled search's Dubins lengths: computed up front, when first asked for, or each time, all exact",
+          "[dtsp][search]") {
+  // 30 weeds at K = 8 keep a matrix (240 nodes), 501 at K = 10 do not (5010
+  // nodes); a 4-weed candidate list leaves most pairs to be computed later.
+  for (const auto& [count, k] : {std::pair{30, 8}, std::pair{501, 10}}) {
+    const auto weeds = uniform_field(count, 6.0, 6.0, 8);
+    const auto near = nearest_weeds(weeds, 4);
+    const DubinsCosts c(weeds, k, 0.5, near);
+    CHECK(c.stores_all() == (count == 30));
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> weed(0, count - 1), heading(0, k - 1);
+    auto check_pair = [&](int a, int b) {
+      const int ha = heading(rng), hb = heading(rng);
+      const double expected = rumex::dubins::shortest_path({weeds[a].x_m, weeds[a].y_m, c.heading_rad(ha)},
+                                                           {weeds[b].x_m, weeds[b].y_m, c.heading_rad(hb)}, 0.5)
+                                  .length_m();
+      CHECK(c(a, ha, b, hb) == expected);
+      CHECK(c(a, ha, b, hb) == expected);  // and again, from wherever it is kept
+    };
+    for (int trial = 0; trial < 200; ++trial) {
+      const int a = weed(rng), b = weed(rng);
+      if (a != b) check_pair(a, b);             // mostly not candidates
+      check_pair(a, near[a][trial % 4]);         // candidates
+    }
+  }
 }
