@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
@@ -50,10 +51,15 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
       ->check(CLI::Range(1, 360))
       ->capture_default_str();
   c.add_option("--seed", a.seed, "Seed of the coupled search (same seed, same tour)")->capture_default_str();
-  c.add_option("--rounds", a.rounds, "Perturbation rounds of the coupled search")
+  c.add_option("--rounds", a.rounds, "Double-bridge rounds (kicks of the whole tour) of the coupled search")
       ->check(kNonNegative)
       ->capture_default_str();
-  c.add_option("--time-limit", a.time_limit_s, "Stop the coupled search's rounds after this, seconds")
+  c.add_option("--removal-rounds", a.removal_rounds,
+               "Remove-and-reinsert rounds of the coupled search, before the kicks (-1: 100 per weed)")
+      ->check(CLI::Range(-1, std::numeric_limits<int>::max()))
+      ->capture_default_str();
+  c.add_option("--time-limit", a.time_limit_s,
+               "Stop the coupled search's phases after this, seconds (set-up and a last re-ordering pass come on top)")
       ->check(kPositive)
       ->capture_default_str();
   c.add_option("--refine", a.refine, "Re-choose the coupled plan's headings from this many per weed (0: off)")
@@ -128,6 +134,7 @@ mission::PlanSettings plan_settings(const PlannerArgs& a) {
   s.planner.headings = a.headings;
   s.planner.seed = a.seed;
   s.planner.rounds = a.rounds;
+  s.planner.removal_rounds = a.removal_rounds;
   s.planner.time_limit_s = a.time_limit_s;
   s.refine_headings = a.refine;
   if (a.open) {

@@ -19,6 +19,7 @@ struct PlannerArgs {
   int headings = 10;
   std::uint64_t seed = 1;
   int rounds = 200;
+  int removal_rounds = -1;
   double time_limit_s = 5.0;
   int refine = 80;
   std::vector<double> start;  // x, y, heading; empty: none

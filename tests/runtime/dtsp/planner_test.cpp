@@ -125,6 +125,9 @@ TEST_CASE("the planners refuse bad fields and options", "[dtsp][errors]") {
   o.turning_radius_m = 0.5;
   o.headings = 0;
   CHECK_THROWS_WITH(plan_decoupled({{0, 0}, {1, 1}}, o), Catch::Contains("at least 1"));
+  o.headings = 4;
+  o.removal_rounds = -2;
+  CHECK_THROWS_WITH(plan_coupled({{0, 0}, {1, 1}}, o), Catch::Contains("removal rounds"));
 }
 
 TEST_CASE("refining the headings on a finer set never lengthens the plan and usually shortens it", "[dtsp][refine]") {
