@@ -2,6 +2,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 
 #include "cycle_dp.hpp"
 #include "field_checks.hpp"
@@ -16,15 +17,24 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
   if (fine < 1) throw std::invalid_argument("refine_headings: fine_headings must be at least 1");
   const int n = static_cast<int>(plan.order.size());
   auto heading = [&](int h) { return 2.0 * std::numbers::pi * h / fine; };
-  // edge[i][a * fine + b]: from the i-th visited weed with heading a to the next with b.
+  // edge[i][a * fine + b]: from the i-th visited weed with heading a to the
+  // next with b. These n fine^2 Dubins paths are most of the work (12.8 M
+  // at 2000 weeds and 80 headings): on both cores, edges interleaved.
+  for (int i : plan.order) (void)weeds.at(i);  // an index out of range throws here, not on a thread
   std::vector<std::vector<double>> edge(n, std::vector<double>(static_cast<std::size_t>(fine) * fine));
-  for (int i = 0; i < n; ++i) {
-    const Weed& p = weeds.at(plan.order[i]);
-    const Weed& q = weeds.at(plan.order[(i + 1) % n]);
-    for (int a = 0; a < fine; ++a)
-      for (int b = 0; b < fine; ++b)
-        edge[i][a * fine + b] = dubins::shortest_path({p.x_m, p.y_m, heading(a)}, {q.x_m, q.y_m, heading(b)}, rho).length_m();
-  }
+  auto fill_edges = [&](int first, int stride) {
+    for (int i = first; i < n; i += stride) {
+      const Weed& p = weeds[plan.order[i]];
+      const Weed& q = weeds[plan.order[(i + 1) % n]];
+      for (int a = 0; a < fine; ++a)
+        for (int b = 0; b < fine; ++b)
+          edge[i][a * fine + b] =
+              dubins::shortest_path({p.x_m, p.y_m, heading(a)}, {q.x_m, q.y_m, heading(b)}, rho).length_m();
+    }
+  };
+  std::thread other(fill_edges, 1, 2);
+  fill_edges(0, 2);
+  other.join();
   auto edge_cost = [&](int i, int a, int b) { return edge[i][a * fine + b]; };
   Plan refined{plan.order, {}, 0.0, !open};
   if (!open) {
