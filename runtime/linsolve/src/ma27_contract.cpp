@@ -133,15 +133,24 @@ void rumex_ma27bd(int* N, int* NZ, const int* IRN, const int* ICN, double* A, in
   double* row_sum = r.y;            // sum of magnitudes, until ldl_numeric takes y
   std::fill(row_scale, row_scale + n, 0.0);
   std::fill(row_sum, row_sum + n, 0.0);
-  for (int t = 0; t < nz; ++t) {
-    if (p.slot[t] < 0) continue;
-    r.ax[p.slot[t]] = r.values[t];
-    const double magnitude = std::abs(r.values[t]);
-    const int i = p.pinv[IRN[t] - 1], j = p.pinv[ICN[t] - 1];
-    row_scale[i] = std::max(row_scale[i], magnitude);
-    row_scale[j] = std::max(row_scale[j], magnitude);
-    row_sum[i] += magnitude;
-    if (i != j) row_sum[j] += magnitude;
+  for (int t = 0; t < nz; ++t)
+    if (p.slot[t] >= 0) r.ax[p.slot[t]] = r.values[t];
+  // Row statistics over the permuted upper triangle, column by column: the
+  // column's own maximum and sum stay in registers.
+  for (int col = 0; col < n; ++col) {
+    double col_scale = row_scale[col], col_sum = row_sum[col];
+    for (int q = p.ap[col]; q < p.ap[col + 1]; ++q) {
+      const int row = p.ai[q];
+      const double magnitude = std::abs(r.ax[q]);
+      col_scale = std::max(col_scale, magnitude);
+      col_sum += magnitude;
+      if (row != col) {
+        row_scale[row] = std::max(row_scale[row], magnitude);
+        row_sum[row] += magnitude;
+      }
+    }
+    row_scale[col] = col_scale;
+    row_sum[col] = col_sum;
   }
   *r.norm = *std::max_element(row_sum, row_sum + n);
   p.lp[0] = 0;
