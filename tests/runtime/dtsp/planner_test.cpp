@@ -212,3 +212,28 @@ TEST_CASE("a Euclidean tour computed once serves every planner, and a wrong one 
   CHECK_THROWS_WITH(plan_euclidean(w, wrong), Catch::Contains("euclidean_order"));
   CHECK_THROWS_WITH(held_karp_bound(w, 300, -1.0), Catch::Contains("positive"));
 }
+
+TEST_CASE("tiny fields and few headings: every phase of the coupled search copes", "[dtsp][edge]") {
+  // Below the sizes where the search's phases switch on (stretches of six,
+  // removal of up to twelve), with K odd (no reversal) and K = 1.
+  for (int n = 2; n <= 9; ++n) {
+    for (int k : {1, 2, 3}) {
+      for (bool open : {false, true}) {
+        const auto w = uniform_field(n, 2.0, 2.0, static_cast<std::uint64_t>(10 * n + k));
+        PlanOptions o;
+        o.headings = k;
+        o.rounds = 5;
+        o.time_limit_s = 60;
+        if (open) o.open = OpenEnds{{-1.0, -1.0, 0.0}, std::nullopt};
+        const Plan p = plan_coupled(w, o);
+        INFO("n " << n << ", K " << k << (open ? ", open" : ", closed"));
+        std::vector<int> sorted = p.order;
+        std::sort(sorted.begin(), sorted.end());
+        for (int i = 0; i < n; ++i) CHECK(sorted[i] == i);
+        const double recomputed = open ? dubins_path_length(w, p.order, p.headings_rad, 0.5, *o.open)
+                                       : dubins_tour_length(w, p.order, p.headings_rad, 0.5);
+        CHECK(p.length_m == Approx(recomputed).epsilon(1e-12));
+      }
+    }
+  }
+}
