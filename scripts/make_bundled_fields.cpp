@@ -14,6 +14,7 @@
 #include "rumex/dtsp/synthetic_fields.hpp"
 #include "rumex/geo/local_frame.hpp"
 #include "rumex/io/atomic_file.hpp"
+#include "rumex/io/outputs.hpp"
 
 using namespace rumex;
 using nlohmann::ordered_json;
@@ -31,8 +32,8 @@ std::string csv(const std::vector<dtsp::Weed>& weeds) {
 }
 
 ordered_json position(const geo::LocalFrame& frame, double x, double y) {
-  const geo::LonLat p = frame.to_lon_lat({x, y});
-  return {std::round(p.lon_deg * 1e8) / 1e8, std::round(p.lat_deg * 1e8) / 1e8};
+  const geo::LonLat p = io::lon_lat_for_files(frame, x, y);  // as rumex's own outputs
+  return {p.lon_deg, p.lat_deg};
 }
 
 ordered_json ring(const geo::LocalFrame& frame, const std::vector<std::pair<double, double>>& corners) {

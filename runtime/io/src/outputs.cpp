@@ -23,12 +23,16 @@ const char* phase_name(nmpc::Phase p) {
 }
 
 nlohmann::ordered_json lon_lat(const geo::LocalFrame& frame, double x_m, double y_m) {
-  const geo::LonLat p = frame.to_lon_lat({x_m, y_m});
-  // 1e-8 degrees is about a millimetre: enough, and files stay readable.
-  return {std::round(p.lon_deg * 1e8) / 1e8, std::round(p.lat_deg * 1e8) / 1e8};
+  const geo::LonLat p = lon_lat_for_files(frame, x_m, y_m);
+  return {p.lon_deg, p.lat_deg};
 }
 
 }  // namespace
+
+geo::LonLat lon_lat_for_files(const geo::LocalFrame& frame, double x_m, double y_m) {
+  const geo::LonLat p = frame.to_lon_lat({x_m, y_m});
+  return {std::round(p.lon_deg * 1e8) / 1e8, std::round(p.lat_deg * 1e8) / 1e8};
+}
 
 std::string tour_csv(const mission::Tour& tour, const mission::Field& field) {
   std::string out = "index,x,y,heading\n";

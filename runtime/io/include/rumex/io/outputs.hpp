@@ -11,6 +11,11 @@
 
 namespace rumex::io {
 
+// A local point in longitude and latitude as rumex's GeoJSON files hold it:
+// rounded to 1e-8 degrees, about a millimetre (enough, and files stay
+// readable).
+geo::LonLat lon_lat_for_files(const geo::LocalFrame& frame, double x_m, double y_m);
+
 // index,x,y,heading: the visited weeds in order (index: the weed's row in the
 // input, 0-based; heading in radians, counter-clockwise from x).
 std::string tour_csv(const mission::Tour& tour, const mission::Field& field);
