@@ -57,7 +57,7 @@ rumex_add_test_executable(runtime_dtsp_tests
 target_include_directories(runtime_dtsp_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/dtsp/src)
 
 rumex_add_test_executable(runtime_mission_tests
-  SOURCES runtime/mission/drive_test.cpp
+  SOURCES runtime/mission/drive_test.cpp runtime/mission/plan_test.cpp
   LIBRARIES rumex::mission rumex_generated_unicycle)
 
 rumex_add_test_executable(runtime_geo_tests

@@ -10,17 +10,6 @@
 namespace rumex::mission {
 namespace {
 
-// Index of the stop the lead-in from `start` reaches soonest.
-int entry_stop(const Tour& tour, const dubins::Pose& start, double radius_m) {
-  int best = 0;
-  double best_length = INFINITY;
-  for (std::size_t i = 0; i < tour.stops.size(); ++i) {
-    const double l = dubins::shortest_path(start, tour.stops[i], radius_m).length_m();
-    if (l < best_length) best_length = l, best = static_cast<int>(i);
-  }
-  return best;
-}
-
 // The controller's slots hold the obstacles nearest to the robot: those
 // within its horizon are the ones that matter.
 void nearest_obstacles(const Field& field, std::span<const double> state, std::size_t slots,
@@ -110,7 +99,7 @@ double time_allowance_s(const std::vector<dubins::Path>& segments, double dwell_
 
 Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, const DriveSettings& settings) {
   const std::size_t n = tour.stops.size();
-  const int first = tour.closed() && settings.start ? entry_stop(tour, *settings.start, settings.turning_radius_m) : 0;
+  const int first = tour.closed() && settings.start ? static_cast<int>(entry_stop(tour.stops, *settings.start, settings.turning_radius_m)) : 0;
   const dubins::Pose start = tour.start ? *tour.start : settings.start.value_or(tour.stops[first]);
   for (const Obstacle& o : field.obstacles) {
     const double gap = std::hypot(start.x_m - o.center.x_m, start.y_m - o.center.y_m) - o.radius_m;

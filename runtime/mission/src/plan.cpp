@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rumex::mission {
@@ -30,6 +31,16 @@ Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>
   return t;
 }
 
+std::size_t entry_stop(const std::vector<dubins::Pose>& stops, const dubins::Pose& start, double turning_radius_m) {
+  std::size_t best = 0;
+  double best_length = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    const double l = dubins::shortest_path(start, stops[i], turning_radius_m).length_m();
+    if (l < best_length) best_length = l, best = i;
+  }
+  return best;
+}
+
 FieldReference reference_lengths(const Field& field) {
   dtsp::EuclideanTour tour = dtsp::euclidean_tour(field.weeds);
   const double bound = dtsp::held_karp_bound(field.weeds, 300, tour.length_m);
@@ -52,23 +63,17 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
   if (method == Method::kCoupled && settings.refine_headings > 0)
     plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m,
                                  settings.planner.open);
-  if (settings.planner.open && plan.closed) {
-    // The baselines plan closed tours: enter theirs at the weed nearest to the start.
-    const dubins::Pose& s0 = settings.planner.open->start;
-    std::size_t first = 0;
-    for (std::size_t i = 1; i < plan.order.size(); ++i) {
-      const auto& a = field.weeds[plan.order[i]];
-      const auto& b = field.weeds[plan.order[first]];
-      if (std::hypot(a.x_m - s0.x_m, a.y_m - s0.y_m) < std::hypot(b.x_m - s0.x_m, b.y_m - s0.y_m)) first = i;
-    }
-    std::rotate(plan.order.begin(), plan.order.begin() + static_cast<std::ptrdiff_t>(first), plan.order.end());
-    std::rotate(plan.headings_rad.begin(), plan.headings_rad.begin() + static_cast<std::ptrdiff_t>(first),
-                plan.headings_rad.end());
-  }
   std::vector<dubins::Pose> stops;
   for (std::size_t i = 0; i < plan.order.size(); ++i) {
     const dtsp::Weed& w = field.weeds[plan.order[i]];
     stops.push_back({w.x_m, w.y_m, plan.headings_rad[i]});
+  }
+  if (settings.planner.open && plan.closed) {
+    // The baselines plan closed tours: enter theirs where the drive would.
+    const auto first = static_cast<std::ptrdiff_t>(
+        entry_stop(stops, settings.planner.open->start, settings.planner.turning_radius_m));
+    std::rotate(plan.order.begin(), plan.order.begin() + first, plan.order.end());
+    std::rotate(stops.begin(), stops.begin() + first, stops.end());
   }
   PlannedTour planned;
   planned.method = method;

@@ -43,6 +43,11 @@ struct Tour {
 Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>& stops, double turning_radius_m,
                   const std::optional<dubins::Pose>& start = std::nullopt);
 
+// Where a closed tour is entered from a start pose: the stop the shortest
+// Dubins path from it reaches (the drive and the baselines' open plans both
+// use this rule).
+std::size_t entry_stop(const std::vector<dubins::Pose>& stops, const dubins::Pose& start, double turning_radius_m);
+
 struct ObstacleCrossing {
   int obstacle = 0;  // index into field.obstacles
   Stretch stretch;
