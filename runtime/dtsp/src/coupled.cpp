@@ -170,6 +170,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     double length = 0.0;
   };
   auto seconds_so_far = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto within_limit = [&] { return seconds_so_far() <= options.time_limit_s; };
   auto search = [&](std::uint64_t seed, bool report) {
     std::mt19937_64 rng(seed);
     // Phases, cheapest per weed first: remove-and-reinsert rounds (up to
@@ -193,7 +194,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
       return elapsed_s <= 0.6 * options.time_limit_s;
     };
     detail::remove_and_reinsert(costs, near, tour, removal, rng);
-    polish(costs, near, tour, [&] { return seconds_so_far() <= options.time_limit_s; });
+    polish(costs, near, tour, within_limit);
     Search out{tour, length(costs, tour)};
     for (int round = 0; round < options.rounds; ++round) {
       const double elapsed_s = seconds_so_far();
@@ -209,7 +210,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
         out.length = l;
       }
     }
-    polish(costs, near, out.best, [&] { return seconds_so_far() <= options.time_limit_s; });
+    polish(costs, near, out.best, within_limit);
     out.length = length(costs, out.best);
     return out;
   };

@@ -1,9 +1,9 @@
 #include "dubins_costs.hpp"
 
 #include <numbers>
-#include <thread>
 
 #include "rumex/dubins/dubins.hpp"
+#include "two_cores.hpp"
 
 namespace rumex::dtsp::detail {
 
@@ -27,9 +27,7 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
           for (int ha = 0; ha < k_; ++ha)
             for (int hb = 0; hb < k_; ++hb) (*this)(a, ha, b, hb);  // computes and keeps it
     };
-    std::thread other(fill_weeds, 1, 2);  // both cores: weeds interleaved
-    fill_weeds(0, 2);
-    other.join();
+    on_two_cores(fill_weeds);
     return;
   }
   candidates_.assign(static_cast<std::size_t>(n) * m_ * k_ * k_, 0.0);
@@ -40,9 +38,7 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
           for (int hb = 0; hb < k_; ++hb)
             candidates_[((static_cast<std::size_t>(a) * m_ + c) * k_ + ha) * k_ + hb] = compute(a, ha, near[a][c], hb);
   };
-  std::thread other(fill_weeds, 1, 2);
-  fill_weeds(0, 2);
-  other.join();
+  on_two_cores(fill_weeds);
 }
 
 double DubinsCosts::heading_rad(int h) const { return 2.0 * std::numbers::pi * h / k_; }

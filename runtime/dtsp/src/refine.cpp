@@ -2,12 +2,12 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
 #include "cycle_dp.hpp"
 #include "field_checks.hpp"
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/dubins/dubins.hpp"
+#include "two_cores.hpp"
 
 namespace rumex::dtsp {
 
@@ -32,9 +32,7 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
               dubins::shortest_path({p.x_m, p.y_m, heading(a)}, {q.x_m, q.y_m, heading(b)}, rho).length_m();
     }
   };
-  std::thread other(fill_edges, 1, 2);
-  fill_edges(0, 2);
-  other.join();
+  detail::on_two_cores(fill_edges);
   auto edge_cost = [&](int i, int a, int b) { return edge[i][a * fine + b]; };
   Plan refined{plan.order, {}, 0.0, !open};
   if (!open) {
