@@ -8,3 +8,6 @@ target_link_libraries(nmpc_bench PRIVATE rumex::sim rumex_generated_unicycle fmt
 
 add_executable(dtsp_bench dtsp_bench.cpp)
 target_link_libraries(dtsp_bench PRIVATE rumex::dtsp fmt::fmt)
+
+add_executable(dtsp_exact_bench dtsp_exact_bench.cpp)
+target_link_libraries(dtsp_exact_bench PRIVATE rumex::dtsp fmt::fmt)

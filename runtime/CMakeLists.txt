@@ -55,6 +55,8 @@ add_library(rumex_dtsp STATIC
   dtsp/src/euclidean.cpp
   dtsp/src/dubins_costs.cpp
   dtsp/src/coupled.cpp
+  dtsp/src/exact.cpp
+  dtsp/src/tour.cpp
   dtsp/src/local_search.cpp
   dtsp/src/remove_reinsert.cpp
   dtsp/src/window_reorder.cpp

@@ -51,7 +51,7 @@ rumex_add_test_executable(runtime_sim_tests
   LIBRARIES rumex::sim rumex_generated_unicycle rumex_generated_unicycle_accel)
 
 rumex_add_test_executable(runtime_dtsp_tests
-  SOURCES runtime/dtsp/planner_test.cpp runtime/dtsp/search_parts_test.cpp
+  SOURCES runtime/dtsp/planner_test.cpp runtime/dtsp/search_parts_test.cpp runtime/dtsp/exact_test.cpp
   LIBRARIES rumex::dtsp)
 # The search parts are tested on their own, through the library's internal headers.
 target_include_directories(runtime_dtsp_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/dtsp/src)

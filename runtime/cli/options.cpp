@@ -55,7 +55,7 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
       ->check(kNonNegative)
       ->capture_default_str();
   c.add_option("--removal-rounds", a.removal_rounds,
-               "Remove-and-reinsert rounds of the coupled search, before the kicks (-1: 100 per weed)")
+               "Remove-and-reinsert rounds of the coupled search, before the kicks (-1: 100 per weed, at least 10000)")
       ->check(CLI::Range(-1, std::numeric_limits<int>::max()))
       ->capture_default_str();
   c.add_option("--time-limit", a.time_limit_s,

@@ -31,8 +31,12 @@ using detail::local_search;
 // these, which makes a scan O(n m K) instead of O(n^2 K).
 constexpr int kNeighbours = 12;
 
-// Default remove-and-reinsert rounds (PlanOptions::removal_rounds < 0).
+// Default remove-and-reinsert rounds (PlanOptions::removal_rounds < 0), and
+// at least kLeastRemovalRounds: small fields cost little per round, and 100
+// per weed left one of 20 clustered 16-weed fields (rho 1, K 10) 4.5 % above
+// the exact optimum; with 10 000 rounds 0.04 % (dtsp_exact_bench).
 constexpr int kRemovalRoundsPerWeed = 100;
+constexpr int kLeastRemovalRounds = 10000;
 // Remove-and-reinsert: up to this many weeds per round, and a first
 // threshold of a tenth of a mean edge (measured on the clustered 150-weed
 // field: 4, 12 and 16 weeds, thresholds 0 to 0.3, all within 0.2 %).
@@ -74,28 +78,6 @@ void double_bridge(Tour& t, std::mt19937_64& rng) {
     next.heading.insert(next.heading.end(), t.heading.begin() + from, t.heading.begin() + to);
   }
   t = next;
-}
-
-Plan to_plan(const std::vector<Weed>& weeds, const DubinsCosts& c, Tour t, double rho,
-             const std::optional<OpenEnds>& open) {
-  Plan plan;
-  if (open) {  // drop the anchor at position 0
-    for (std::size_t i = 1; i < t.order.size(); ++i) {
-      plan.order.push_back(t.order[i]);
-      plan.headings_rad.push_back(c.heading_rad(t.heading[i]));
-    }
-    plan.closed = false;
-    plan.length_m = dubins_path_length(weeds, plan.order, plan.headings_rad, rho, *open);
-    return plan;
-  }
-  // Start at weed 0, as every closed plan does.
-  const auto at = std::find(t.order.begin(), t.order.end(), 0) - t.order.begin();
-  std::rotate(t.order.begin(), t.order.begin() + at, t.order.end());
-  std::rotate(t.heading.begin(), t.heading.begin() + at, t.heading.end());
-  plan.order = t.order;
-  for (int h : t.heading) plan.headings_rad.push_back(c.heading_rad(h));
-  plan.length_m = dubins_tour_length(weeds, plan.order, plan.headings_rad, rho);
-  return plan;
 }
 
 // The starting order: the Euclidean tour; for an open path, with the anchor
@@ -182,8 +164,9 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     // eight, so dropped.)
     Tour tour = start_tour;
     detail::RemovalSettings removal;
-    removal.rounds = options.removal_rounds >= 0 ? options.removal_rounds
-                                                 : kRemovalRoundsPerWeed * static_cast<int>(weeds.size());
+    removal.rounds = options.removal_rounds >= 0
+                         ? options.removal_rounds
+                         : std::max(kRemovalRoundsPerWeed * static_cast<int>(weeds.size()), kLeastRemovalRounds);
     removal.start_threshold_edges = kStartThresholdEdges;
     removal.most_removed = kMostRemoved;
     long removal_round = 0;
@@ -219,7 +202,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   Search first = search(options.seed, true);
   other.join();
   const Tour& best = second.length < first.length - 1e-9 ? second.best : first.best;
-  return to_plan(weeds, costs, best, options.turning_radius_m, options.open);
+  return detail::to_plan(weeds, costs, best, options.turning_radius_m, options.open);
 }
 
 Plan plan_euclidean(const std::vector<Weed>& weeds, const PlanOptions& options) {

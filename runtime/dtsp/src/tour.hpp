@@ -2,6 +2,7 @@
 // index per position, and the lengths every move needs.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "dubins_costs.hpp"
@@ -45,5 +46,11 @@ inline double length(const DubinsCosts& c, const Tour& t) {
   for (int i = 0; i < t.size(); ++i) total += edge(c, t, i);
   return total;
 }
+
+// The plan a search's tour stands for: headings in radians, lengths
+// recomputed from the poses; a closed tour rotated to start at weed 0, an
+// open path without its anchor.
+Plan to_plan(const std::vector<Weed>& weeds, const DubinsCosts& c, Tour t, double rho,
+             const std::optional<OpenEnds>& open);
 
 }  // namespace rumex::dtsp::detail

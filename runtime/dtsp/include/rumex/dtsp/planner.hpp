@@ -34,8 +34,8 @@ struct PlanOptions {
   int headings = 10;        // K, candidate headings k 2 pi / K per weed
   std::uint64_t seed = 1;   // the perturbations of the coupled search
   int rounds = 200;         // perturbation rounds of the coupled search
-  // Remove-and-reinsert rounds before them (-1: 100 per weed); they stop
-  // at 60 % of the time limit.
+  // Remove-and-reinsert rounds before them (-1: 100 per weed, at least
+  // 10 000); they stop at 60 % of the time limit.
   int removal_rounds = -1;
   double time_limit_s = 5;  // stops the rounds early (then results depend on speed)
   // Unset: the closed tour (the paper's). Set: the open path from start.
@@ -82,6 +82,18 @@ Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options);
 // The Euclidean tour with each heading along the edge leaving the weed: the
 // order a robot without a turning radius would drive (length_m unset).
 Plan plan_euclidean(const std::vector<Weed>& weeds, const PlanOptions& options);
+
+// The exact optimum of the coupled problem (the generalized TSP on K
+// headings per weed; closed, or open with options.open), by dynamic
+// programming over subsets of weeds (Held-Karp with a heading per weed):
+// 2^n n K entries of memory, 2^n n^2 K^3 steps. No heuristic and no seed: the
+// yardstick for the coupled search on fields too big to brute-force, and the
+// plan for a handful of weeds. Throws std::invalid_argument beyond
+// kMostExactWeeds weeds or kMostExactStates table entries (512 MiB of doubles;
+// 16 weeds at K = 10 need 5 M entries and about 10 s), and as plan_coupled.
+inline constexpr int kMostExactWeeds = 20;
+inline constexpr double kMostExactStates = 1 << 26;
+Plan plan_exact(const std::vector<Weed>& weeds, const PlanOptions& options);
 
 struct EuclideanTour {
   std::vector<int> order;
