@@ -39,8 +39,9 @@ const CLI::Validator kNonNegative = number_check(true);
 void add_planner_options(CLI::App& c, PlannerArgs& a) {
   c.add_option("--method", a.method,
                "Planner: coupled (the paper's), decoupled (Euclidean order + Alternating Algorithm), both "
-               "(plan both, drive the coupled), or euclidean (plan only)")
-      ->check(CLI::IsMember({"coupled", "decoupled", "both", "euclidean"}))
+               "(plan both, drive the coupled), euclidean (plan only), or exact (the coupled problem's optimum, "
+               "up to about 16 weeds)")
+      ->check(CLI::IsMember({"coupled", "decoupled", "both", "euclidean", "exact"}))
       ->capture_default_str();
   c.add_option("--radius", a.radius_m,
                "Turning radius of the plan, metres; at least --r-min, and best 10 % above it so the controller "
@@ -62,7 +63,7 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
                "Stop the coupled search's phases after this, seconds (set-up and a last re-ordering pass come on top)")
       ->check(kPositive)
       ->capture_default_str();
-  c.add_option("--refine", a.refine, "Re-choose the coupled plan's headings from this many per weed (0: off)")
+  c.add_option("--refine", a.refine, "Re-choose the coupled (or exact) plan's headings from this many per weed (0: off)")
       ->check(kNonNegative)
       ->capture_default_str();
   add_start_option(c, a.start);

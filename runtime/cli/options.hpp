@@ -14,7 +14,7 @@
 namespace rumex::cli {
 
 struct PlannerArgs {
-  std::string method = "coupled";  // coupled | decoupled | both | euclidean
+  std::string method = "coupled";  // coupled | decoupled | both | euclidean | exact
   double radius_m = 0.55;
   int headings = 10;
   std::uint64_t seed = 1;

@@ -25,7 +25,7 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
   return [c, args, &out, &err]() {
     if (!c->parsed()) return -1;
     if (args->planner.method == "euclidean")
-      throw std::invalid_argument("--method euclidean plans only; run drives coupled or decoupled tours");
+      throw std::invalid_argument("--method euclidean plans only; run drives coupled, decoupled or exact tours");
     // Settings problems (radius below r_min) before any planning.
     (void)drive_settings(args->drive, args->planner);
     Progress progress(err, args->common.quiet);

@@ -17,6 +17,7 @@ std::vector<mission::Method> methods_of(const std::string& name) {
   if (name == "both") return {mission::Method::kCoupled, mission::Method::kDecoupled};
   if (name == "decoupled") return {mission::Method::kDecoupled};
   if (name == "euclidean") return {mission::Method::kEuclidean};
+  if (name == "exact") return {mission::Method::kExact};
   return {mission::Method::kCoupled};
 }
 
@@ -105,7 +106,8 @@ void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolde
                     {"weeds", field.weeds.size()},
                     {"turning_radius_m", args.radius_m},
                     {"headings", args.headings},
-                    {"refine_headings", main.method == mission::Method::kCoupled ? args.refine : 0},
+                    {"refine_headings",
+                     main.method == mission::Method::kCoupled || main.method == mission::Method::kExact ? args.refine : 0},
                     {"seed", args.seed},
                     {"geofence_breaches", stretches_json(main.outside_fence)},
                     {"obstacle_crossings", crossings_json(field, main.through_obstacles)}};

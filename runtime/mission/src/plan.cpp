@@ -13,6 +13,7 @@ const char* to_string(Method method) {
     case Method::kCoupled: return "coupled";
     case Method::kDecoupled: return "decoupled";
     case Method::kEuclidean: return "euclidean";
+    case Method::kExact: return "exact";
   }
   return "unknown";
 }
@@ -59,8 +60,10 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
   const auto start = std::chrono::steady_clock::now();
   dtsp::Plan plan = method == Method::kCoupled     ? dtsp::plan_coupled(field.weeds, settings.planner)
                     : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, settings.planner)
+                    : method == Method::kExact     ? dtsp::plan_exact(field.weeds, settings.planner)
                                                    : dtsp::plan_euclidean(field.weeds, settings.planner);
-  if (method == Method::kCoupled && settings.refine_headings > 0)
+  // Both answer the generalized TSP on K headings; finer ones still shorten it.
+  if ((method == Method::kCoupled || method == Method::kExact) && settings.refine_headings > 0)
     plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m,
                                  settings.planner.open);
   std::vector<dubins::Pose> stops;

@@ -56,6 +56,38 @@ TEST_CASE("rumex plan writes a tour and a plan that agree with each other", "[cl
   fs::remove_all(dir);
 }
 
+TEST_CASE("rumex plan --method exact writes the optimum, never longer than the coupled plan", "[cli][plan][exact]") {
+  const fs::path dir = fresh_folder();
+  const auto field = write(dir, "field.csv", "x,y\n0,0\n1,2\n3,1\n2,3\n0.5,1.5\n4,4\n");
+  auto plan_with = [&](const std::string& method) {
+    const std::string out = (dir / method).string();
+    const Run r = run_rumex_command(
+        {"plan", field.string(), "--radius", "0.5", "--headings", "8", "--refine", "0", "--method", method, "--out", out});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    return nlohmann::json::parse(std::ifstream(fs::path(out) / "plan.json"));
+  };
+  const auto exact = plan_with("exact"), coupled = plan_with("coupled");
+  CHECK(exact["method"] == "exact");
+  CHECK(exact["length_m"].get<double>() <= coupled["length_m"].get<double>() + 1e-9);
+  rumex::dtsp::PlanOptions o;
+  o.turning_radius_m = 0.5;
+  o.headings = 8;
+  const std::vector<rumex::dtsp::Weed> weeds{{0, 0}, {1, 2}, {3, 1}, {2, 3}, {0.5, 1.5}, {4, 4}};
+  CHECK(exact["length_m"].get<double>() == Approx(rumex::dtsp::plan_exact(weeds, o).length_m).epsilon(1e-12));
+
+  // Beyond the exact planner's table: its message, and nothing written.
+  std::string many = "x,y\n";
+  for (int i = 0; i < 21; ++i) many += std::to_string(i) + "," + std::to_string(i % 3) + "\n";
+  const auto big = write(dir, "big.csv", many);
+  const std::string out = (dir / "big").string();
+  const Run r = run_rumex_command({"plan", big.string(), "--method", "exact", "--out", out});
+  CHECK(r.code != 0);
+  CHECK_THAT(r.err, Catch::Contains("exact plan: 21 weeds"));
+  CHECK_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("rumex plan refuses bad input with one clear line and writes nothing", "[cli][plan][errors]") {
   const fs::path dir = fresh_folder();
   const std::string out = (dir / "out").string();

@@ -17,12 +17,14 @@ namespace rumex::mission {
 
 // kEuclidean: the Euclidean tour's order, each heading toward the next weed,
 // Dubins connections: what ignoring the turning radius in planning costs.
-enum class Method { kCoupled, kDecoupled, kEuclidean };
+// kExact: the coupled problem solved exactly (dtsp::plan_exact), for fields
+// of up to about 16 weeds.
+enum class Method { kCoupled, kDecoupled, kEuclidean, kExact };
 const char* to_string(Method method);
 
 struct PlanSettings {
   dtsp::PlanOptions planner;  // planner.open: an open path from its start
-  int refine_headings = 80;  // coupled only: re-choose headings from this many (0: off)
+  int refine_headings = 80;  // coupled and exact: re-choose headings from this many (0: off)
 };
 
 // A closed tour: stops[i] is field.weeds[order[i]] with its heading;
