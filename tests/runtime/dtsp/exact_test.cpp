@@ -1,6 +1,6 @@
 // The exact planner (subset dynamic programming) against enumeration, and the
 // coupled search against the exact planner on fields too big to enumerate:
-// patches of weeds closer than 2 rho, where a search has most to find.
+// patches of weeds, where a search has most to find.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -13,8 +13,10 @@ namespace rumex::dtsp {
 // n weeds uniform on a width x height rectangle from (0, 0).
 std::vector<Weed> uniform_field(int n, double width_m, double height_m, std::uint64_t seed);
 
-// n weeds in patches of about six within 0.6 m of a patch centre (closer than
-// 2 rho for rho = 0.5 m, as dock grows), patch centres uniform on the rectangle.
+// n weeds in patches of six, each uniform on a 1.2 m square around the patch
+// centre (as dock grows), patch centres uniform on the rectangle. Two weeds of
+// a patch are at most 1.7 m apart: closer than 2 rho for rho = 1 m always, for
+// rho = 0.5 m in 88 % of pairs.
 std::vector<Weed> clustered_field(int n, double width_m, double height_m, std::uint64_t seed);
 
 }  // namespace rumex::dtsp
