@@ -179,6 +179,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     detail::remove_and_reinsert(costs, near, tour, removal, rng);
     polish(costs, near, tour, within_limit);
     Search out{tour, length(costs, tour)};
+    bool kicks_improved = false;
     for (int round = 0; round < options.rounds; ++round) {
       const double elapsed_s = seconds_so_far();
       if (report && options.progress) options.progress(elapsed_s, out.length);
@@ -191,9 +192,11 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
       if (l < out.length - 1e-9) {
         out.best = std::move(candidate);
         out.length = l;
+        kicks_improved = true;
       }
     }
-    polish(costs, near, out.best, within_limit);
+    // The stretches of an unchanged tour are re-ordered already.
+    if (kicks_improved) polish(costs, near, out.best, within_limit);
     out.length = length(costs, out.best);
     return out;
   };

@@ -15,9 +15,11 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <optional>
 #include <vector>
 
+#include "field_checks.hpp"
 #include "rumex/dtsp/planner.hpp"
 
 namespace rumex::dtsp::detail {
@@ -33,6 +35,13 @@ class DubinsCosts {
               const std::vector<std::vector<int>>& near, const std::optional<OpenEnds>& open = std::nullopt);
 
   int headings() const { return k_; }
+  // No path from weed a to weed b, whatever the headings, is shorter than
+  // this (the straight line): moves skip lengths that cannot pay off, most
+  // of which are not stored beyond kFullMatrixNodes.
+  double at_least(int a, int b) const {
+    if (b == anchor_) return open_->end ? std::hypot(open_->end->x_m - weeds_[a].x_m, open_->end->y_m - weeds_[a].y_m) : 0.0;
+    return distance(weeds_[a], weeds_[b]);
+  }
   double heading_rad(int h) const;
   bool stores_all() const { return !full_.empty(); }
   // From weed a with heading index ha to weed b with heading index hb.

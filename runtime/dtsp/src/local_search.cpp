@@ -35,6 +35,8 @@ bool relocate(const DubinsCosts& c, const std::vector<std::vector<int>>& near, T
         const int jn = (j + 1) % n;
         if (j == i || jn == i || j == p) continue;  // j == p: the same place
         const double base = c(t.order[j], t.heading[j], t.order[jn], t.heading[jn]);
+        // Cannot pay off whatever the heading (a margin over rounding in the lengths).
+        if (c.at_least(t.order[j], t.order[i]) + c.at_least(t.order[i], t.order[jn]) - base >= gain) continue;
         for (int h = 0; h < k && !moved; ++h) {
           const double added =
               c(t.order[j], t.heading[j], t.order[i], h) + c(t.order[i], h, t.order[jn], t.heading[jn]) - base;

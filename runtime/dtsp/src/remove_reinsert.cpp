@@ -36,6 +36,8 @@ Insertion cheapest_insertion(const DubinsCosts& c, const Tour& t, const std::vec
   auto consider = [&](int j) {
     const int jn = t.next(j);
     const double base = edge(c, t, j);
+    // Cannot beat the best so far whatever the heading (with a margin over rounding).
+    if (c.at_least(t.order[j], weed) + c.at_least(weed, t.order[jn]) - base >= best.added + 1e-9) return;
     for (int h = 0; h < c.headings(); ++h) {
       const double added =
           c(t.order[j], t.heading[j], weed, h) + c(weed, h, t.order[jn], t.heading[jn]) - base;
