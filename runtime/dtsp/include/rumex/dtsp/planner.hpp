@@ -90,7 +90,7 @@ Plan plan_euclidean(const std::vector<Weed>& weeds, const PlanOptions& options);
 // yardstick for the coupled search on fields too big to brute-force, and the
 // plan for a handful of weeds. Throws std::invalid_argument beyond
 // kMostExactWeeds weeds or kMostExactStates table entries (512 MiB of doubles;
-// 16 weeds at K = 10 need 5 M entries and about 10 s), and as plan_coupled.
+// 16 weeds at K = 10 need 5 M entries and about 4 s), and as plan_coupled.
 inline constexpr int kMostExactWeeds = 20;
 inline constexpr double kMostExactStates = 1 << 26;
 Plan plan_exact(const std::vector<Weed>& weeds, const PlanOptions& options);
