@@ -174,7 +174,7 @@ TEST_CASE("with seeded noise the robot still stops on every weed, and the same s
   // Not asserted here: under noise, solves fail as the robot closes in on a
   // weed (measured: 138 of ~300, all within the last few centimetres), because
   // the exact terminal pose cannot absorb millimetre jitter; the fallback
-  // keeps the robot on its last good prediction. Open in issue 3.
+  // keeps the robot on its last good prediction (README, "Known limits").
   const auto second = run();
   REQUIRE(second.log.size() == first.log.size());
   CHECK(second.log.back().state == first.log.back().state);
