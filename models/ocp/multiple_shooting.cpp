@@ -1,5 +1,6 @@
 #include "multiple_shooting.hpp"
 
+#include <array>
 #include <stdexcept>
 
 namespace rumex::models {
@@ -37,7 +38,8 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
                                      {"segment", std::vector<double>(kSegmentParameters, 0.0)},
                                      {"obstacles", {}},
                                      {"robot_radius", {0.3}},
-                                     {"terminal_tolerance", {1e-3, 1e-3}}};
+                                     {"terminal_tolerance", {1e-3, 1e-3}},
+                                     {"terminal_slack_weight", {kTerminalSlackWeight}}};
   // Each slot is [centre x, centre y, radius, enabled]; unused slots are
   // disabled, with a centre far away so that no prediction sits on it.
   for (std::size_t j = 0; j < slots; ++j) blocks[3].defaults.insert(blocks[3].defaults.end(), {1e6, 1e6, 0.0, 0.0});
@@ -46,7 +48,8 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   for (const auto& b : blocks) np += b.defaults.size();
 
   const std::size_t stage = nu + nx;
-  rumex::gen::NlpProblem nlp(model.name, N * stage + 1, np);
+  // Variables: N stages, then s, then one slack per terminal row pair.
+  rumex::gen::NlpProblem nlp(model.name, N * stage + 1 + kTerminalSlacks, np);
   ParameterView p;
   std::size_t offset = 0;
   for (const auto& b : blocks) {
@@ -85,9 +88,12 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
       nlp.set_variable(k * stage + nu + i, model.state_lower[i], model.state_upper[i], 0.0);
   }
   nlp.set_variable(s_index, 0.0, 1.0, 0.0);
+  const std::size_t slack_index = s_index + 1;
+  for (std::size_t i = 0; i < kTerminalSlacks; ++i) nlp.set_variable(slack_index + i, 0.0, kInfinity, 0.0);
   nlp.name_variables("u0", 0, nu);
   nlp.name_variables("x1", nu, nx);
   nlp.name_variables("s", s_index, 1);
+  nlp.name_variables("terminal_slack", slack_index, kTerminalSlacks);
 
   Expr cost = model.offset_cost(s, p);
   std::size_t stage_rows = 0;  // rows of one stage: shooting, model rows, obstacles
@@ -125,11 +131,27 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   // at every stage), where LICQ fails and Ipopt ran out of iterations
   // (measured: 19 of 11 000 solves on the bundled meadow). Rows are scaled
   // by the tolerance, so their bounds are constants: [-1, 1].
+  //
+  // Softened by an exact penalty: each pose component may miss its band by a
+  // slack sigma >= 0 (in tolerances), at a cost of terminal_slack_weight per
+  // tolerance. Where the band is reachable the slacks stay zero (the weight
+  // is far above the terminal multipliers, which are O(1) to O(10) in these
+  // scaled rows), so the solution is the hard-constrained one; where it is
+  // not (millimetres of measurement noise in the last centimetres before a
+  // weed: a robot that only drives forward and turns no tighter than r_min
+  // cannot take out the offset there), the solve still succeeds, with the
+  // pose as close as the limits allow, instead of failing.
   const Vec x_end = x(N);
   const Vec& tolerance = p("terminal_tolerance");
-  nlp.add_constraint((x_end[0] - reference.x) / tolerance[0], -1.0, 1.0);
-  nlp.add_constraint((x_end[1] - reference.y) / tolerance[0], -1.0, 1.0);
-  nlp.add_constraint((x_end[2] - reference.heading) / tolerance[1], -1.0, 1.0);
+  const std::array<Expr, kTerminalSlacks> miss{(x_end[0] - reference.x) / tolerance[0],
+                                               (x_end[1] - reference.y) / tolerance[0],
+                                               (x_end[2] - reference.heading) / tolerance[1]};
+  for (std::size_t i = 0; i < kTerminalSlacks; ++i) {
+    const Expr slack = nlp.x()[slack_index + i];
+    nlp.add_constraint(miss[i] + slack, -1.0, kInfinity);
+    nlp.add_constraint(miss[i] - slack, -kInfinity, 1.0);
+    cost += p("terminal_slack_weight")[0] * slack;
+  }
   for (const Row& r : model.terminal_constraints(x_end, u(N - 1), p)) nlp.add_constraint(r.value, r.lower, r.upper);
   nlp.set_objective(cost);
 
@@ -141,6 +163,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   nlp.define_constant("obstacle_slots", static_cast<double>(slots));
   nlp.define_constant("stage_rows", static_cast<double>(stage_rows));
   nlp.define_constant("terminal_rows", static_cast<double>(nlp.constraints().size() - terminal_start));
+  nlp.define_constant("terminal_slacks", static_cast<double>(kTerminalSlacks));
 
   const rumex::gen::SymbolVector state("state", nx), input("input", nu);
   nlp.set_ode({state, input, model.dynamics(state.elements(), input.elements())});

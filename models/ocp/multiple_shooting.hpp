@@ -1,7 +1,8 @@
 // The generic transcription of an NMPC with an artificial reference (Lorenzen
 // et al., as used by Ghorab & Lorenzen): direct multiple shooting with RK4,
-// variables ordered stage by stage [u(0), x(1), u(1), ..., u(N-1), x(N), s],
-// terminal equality pose(x(N)) = p(s) on a Dubins segment, circle obstacles.
+// variables ordered stage by stage [u(0), x(1), u(1), ..., u(N-1), x(N), s,
+// three terminal slacks], terminal pose(x(N)) = p(s) on a Dubins segment
+// (within a tolerance, softened by an exact penalty), circle obstacles.
 // A model supplies only its dynamics, costs and constraints.
 #pragma once
 
@@ -16,6 +17,11 @@
 namespace rumex::models {
 
 using Vec = std::vector<rumex::gen::Expr>;
+
+// The terminal pose rows (x, y, heading) each have a slack, priced at the
+// parameter terminal_slack_weight (default below) per tolerance of miss.
+inline constexpr std::size_t kTerminalSlacks = 3;
+inline constexpr double kTerminalSlackWeight = 1e2;
 
 // Parameters by block name, e.g. p("Q")[0].
 class ParameterView {
@@ -69,10 +75,12 @@ struct ShootingModel {
 };
 
 // The NLP, with blocks x0, u_prev, segment, obstacles, robot_radius and the
-// model's parameters named in p; u0, x1, s named in x; the constants horizon,
-// dt_s, nx, nu, stage_size, obstacle_slots, stage_rows, terminal_rows; and the
+// model's parameters named in p; u0, x1, s, terminal_slack named in x; the
+// constants horizon, dt_s, nx, nu, stage_size, obstacle_slots, stage_rows,
+// terminal_rows, terminal_slacks; and the
 // model's ode. Constraint rows come stage by stage (shooting, model rows,
-// state rows on x(k+1), obstacles), then the terminal rows (pose equality, then the model's).
+// state rows on x(k+1), obstacles), then the terminal rows (two per pose
+// component, then the model's).
 rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSettings& settings);
 
 // One RK4 step of dx/dt = f(x, u) over dt.

@@ -50,7 +50,8 @@ OcpLayout resolve_layout(const rumex_nlp& nlp) {
   if (!(l.dt_s > 0.0)) throw std::invalid_argument(std::string("module ") + nlp.name + " has no positive dt_s");
   if (nlp.ode == nullptr || nlp.ode_nx != l.nx || nlp.ode_nu != l.nu)
     throw std::invalid_argument(std::string("module ") + nlp.name + " has no ode matching its states and inputs");
-  if (l.horizon * l.stage_rows + l.terminal_rows != nlp.m || l.horizon * l.stage_size + 1 != nlp.n)
+  l.terminal_slacks = constant(nlp, "terminal_slacks");
+  if (l.horizon * l.stage_rows + l.terminal_rows != nlp.m || l.horizon * l.stage_size + 1 + l.terminal_slacks != nlp.n)
     throw std::invalid_argument(std::string("module ") + nlp.name + ": sizes disagree with its stage layout");
 
   l.u0 = require(nlp, nlp.x_blocks, nlp.n_x_blocks, "x", "u0", l.nu);

@@ -106,6 +106,48 @@ TEST_CASE("from rest at the start of a straight segment the NMPC drives forward"
   CHECK(v0 <= 0.05 + 1e-8);                         // rate limit from rest
   CHECK(r.solution.x[UNICYCLE_NLP_X_S] > 0.0);      // the reference moved ahead
   CHECK(std::fabs(r.solution.x[UNICYCLE_NLP_X_U0 + 1]) <= 1e-6);  // no reason to turn
+  for (int i = 0; i < UNICYCLE_NLP_TERMINAL_SLACKS; ++i)  // the terminal band is reachable: no slack
+    CHECK(r.solution.x[UNICYCLE_NLP_X_TERMINAL_SLACK + i] <= 1e-6);
+}
+
+TEST_CASE("a terminal pose out of reach still solves: the slacks take what the limits cannot", "[nmpc][solve]") {
+  // Measured in a noisy run: 5.3 cm before the end of a straight segment,
+  // 4.4 mm to its right, heading 25 mrad further right, creeping forward. A
+  // forward-only path of curvature at most 1/r_min = 2 /m takes out at most
+  // about 2 mm of lateral offset over 5.3 cm while turning back to heading 0,
+  // so no input sequence ends within the 1 mm band of the exact pose.
+  const auto path = dubins::shortest_path({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.55);
+  const dubins::Pose robot{2.947, -0.0044, -0.025};
+  std::vector<double> p = parameters_for(path, robot);
+  p[UNICYCLE_NLP_P_U_PREV + 0] = 0.031;
+  p[UNICYCLE_NLP_P_U_PREV + 1] = 0.016;
+  // The controller's cold start (NmpcController): every stage at the measured
+  // state with the last input, s where the last prediction had it; and its
+  // iteration limit.
+  nlp::IpoptOptions options;
+  options.max_iter = 200;
+  nlp::IpoptSolver solver(unicycle_nlp, options);
+  solver.set_parameters(p);
+  std::vector<double> z(unicycle_nlp.n, 0.0);
+  for (int k = 0; k < kN; ++k) {
+    z[k * kStage + 2] = robot.x_m;
+    z[k * kStage + 3] = robot.y_m;
+    z[k * kStage + 4] = robot.heading_rad;
+    z[k * kStage + 0] = 0.031;
+    z[k * kStage + 1] = 0.016;
+  }
+  z[UNICYCLE_NLP_X_S] = 0.98;
+  solver.set_initial_point(z);
+  const auto r = solver.solve();
+  INFO("status " << r.ipopt_status << ", iterations " << r.iterations);
+  REQUIRE(r.success());
+  double slack = 0.0;
+  for (int i = 0; i < UNICYCLE_NLP_TERMINAL_SLACKS; ++i) slack += r.solution.x[UNICYCLE_NLP_X_TERMINAL_SLACK + i];
+  CHECK(slack > 0.5);  // in tolerances: the pose misses its band by a visible part of a millimetre or more
+  // And the miss is the least the limits allow, not a shortcut: the lateral
+  // offset at the end is smaller than where the robot started.
+  const int last = (kN - 1) * kStage + 2;
+  CHECK(std::fabs(r.solution.x[last + 1]) < 0.0044);
 }
 
 TEST_CASE("cold solves from random points: our LDL^T and MUMPS reach the same optimum", "[nmpc][linear-solver]") {

@@ -171,10 +171,12 @@ TEST_CASE("with seeded noise the robot still stops on every weed, and the same s
   REQUIRE(first.finished);
   REQUIRE(first.visits.size() == 3);
   for (const auto& v : first.visits) CHECK(v.final_error_m <= 0.05);
-  // Not asserted here: under noise, solves fail as the robot closes in on a
-  // weed (measured: 138 of ~300, all within the last few centimetres), because
-  // the exact terminal pose cannot absorb millimetre jitter; the fallback
-  // keeps the robot on its last good prediction (README, "Known limits").
+  // The exact terminal pose is often out of reach here: millimetres of
+  // measurement noise in the last centimetres, which a forward-only robot
+  // turning no tighter than r_min cannot take out. With the hard terminal
+  // band 138 of ~300 solves failed; the softened band (an exact penalty on
+  // slacks) keeps every solve feasible.
+  CHECK(first.solver_failures == 0);
   const auto second = run();
   REQUIRE(second.log.size() == first.log.size());
   CHECK(second.log.back().state == first.log.back().state);

@@ -24,6 +24,7 @@ struct OcpLayout {
   int stage_size = 0;  // variables per stage: nu + nx
   int stage_rows = 0;  // constraint rows per stage
   int terminal_rows = 0;
+  int terminal_slacks = 0;  // variables after s: the terminal pose's slacks
   int obstacle_slots = 0;
 
   // In x: u(0), x(1) (later stages follow at stage_size strides) and s.
