@@ -134,9 +134,10 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   //
   // Softened by an exact penalty: each pose component may miss its band by a
   // slack sigma >= 0 (in tolerances), at a cost of terminal_slack_weight per
-  // tolerance. Where the band is reachable the slacks stay zero (the weight
-  // is far above the terminal multipliers, which are O(1) to O(10) in these
-  // scaled rows), so the solution is the hard-constrained one; where it is
+  // tolerance. Where the band is reachable the slacks stay zero (an exact
+  // penalty: the weight exceeds the band's multipliers; a closed-loop test
+  // checks every noise-free prediction ends inside the band), so the
+  // solution is the hard-constrained one; where it is
   // not (millimetres of measurement noise in the last centimetres before a
   // weed: a robot that only drives forward and turns no tighter than r_min
   // cannot take out the offset there), the solve still succeeds, with the

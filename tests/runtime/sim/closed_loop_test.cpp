@@ -73,6 +73,34 @@ TEST_CASE("closed loop over ten weeds: every weed within 5 cm, every constraint,
   check_applied_inputs(result);
 }
 
+TEST_CASE("without noise the terminal slacks stay unused: every prediction ends in the 1 mm band of p(s)",
+          "[sim][closed-loop][terminal]") {
+  // The band is softened by an exact penalty (models/ocp); where it can be
+  // reached the solution must be the hard-constrained one. Each segment of
+  // the tour from rest at its start, until the reference reaches its end.
+  const double tolerance = unicycle_nlp.p_default[UNICYCLE_NLP_P_TERMINAL_TOLERANCE];
+  int solves = 0;
+  for (const dubins::Path& segment : fixed_tour()) {
+    nmpc::NmpcController controller(unicycle_nlp, untimed());
+    std::vector<double> state{segment.start.x_m, segment.start.y_m, segment.start.heading_rad};
+    controller.set_segment(segment, state[2]);
+    for (int step = 0; step < 400; ++step) {
+      const nmpc::StepResult out = controller.step(state);
+      REQUIRE_FALSE(out.fallback);
+      ++solves;
+      const std::vector<double>& end = out.predicted_states.back();
+      const dubins::Pose target = segment.pose_at(out.s * segment.length_m());
+      INFO("segment from (" << segment.start.x_m << ", " << segment.start.y_m << "), step " << step << ", s " << out.s);
+      CHECK(std::fabs(end[0] - target.x_m) <= tolerance + 1e-8);
+      CHECK(std::fabs(end[1] - target.y_m) <= tolerance + 1e-8);
+      CHECK(std::fabs(std::remainder(end[2] - target.heading_rad, 2 * kPi)) <= tolerance + 1e-8);
+      if (out.s >= 0.999) break;
+      state = sim::integrate(unicycle_nlp, state, out.input, UNICYCLE_NLP_DT_S, 10);
+    }
+  }
+  CHECK(solves > 300);
+}
+
 TEST_CASE("an obstacle beside the path, in the way of the robot's shortcut, keeps its clearance",
           "[sim][closed-loop][obstacle]") {
   // Left of segment 5, 1 cm outside the clearance disc of the planned path,
