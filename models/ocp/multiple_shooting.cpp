@@ -137,11 +137,11 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   // tolerance. Where the band is reachable the slacks stay zero (an exact
   // penalty: the weight exceeds the band's multipliers; a closed-loop test
   // checks every noise-free prediction ends inside the band), so the
-  // solution is the hard-constrained one; where it is
-  // not (millimetres of measurement noise in the last centimetres before a
-  // weed: a robot that only drives forward and turns no tighter than r_min
-  // cannot take out the offset there), the solve still succeeds, with the
-  // pose as close as the limits allow, instead of failing.
+  // solution is the hard-constrained one. Where it is not (millimetres of
+  // measurement noise in the last centimetres before a weed: a robot that
+  // only drives forward and turns no tighter than r_min cannot take out the
+  // offset there), the solve still succeeds, with the pose as close as the
+  // limits allow, instead of failing.
   const Vec x_end = x(N);
   const Vec& tolerance = p("terminal_tolerance");
   const std::array<Expr, kTerminalSlacks> miss{(x_end[0] - reference.x) / tolerance[0],
