@@ -111,6 +111,10 @@ void NmpcController::set_tuning(const Tuning& t) {
       if (!(d > 0.0)) throw std::invalid_argument("NMPC: terminal tolerance must be positive");
     write_block(layout_.terminal_tolerance, t.terminal_tolerance, "terminal_tolerance");
   }
+  if (t.terminal_slack_weight) {
+    if (!(*t.terminal_slack_weight > 0.0)) throw std::invalid_argument("NMPC: terminal slack weight must be positive");
+    write_block(layout_.terminal_slack_weight, std::span(&*t.terminal_slack_weight, 1), "terminal_slack_weight");
+  }
 }
 
 void NmpcController::set_last_input(std::span<const double> input) {

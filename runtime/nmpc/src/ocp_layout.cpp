@@ -62,6 +62,7 @@ OcpLayout resolve_layout(const rumex_nlp& nlp) {
   l.segment = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "segment", 9);
   l.robot_radius = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "robot_radius", 1);
   l.terminal_tolerance = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "terminal_tolerance", 2);
+  l.terminal_slack_weight = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "terminal_slack_weight", 1);
   if (l.obstacle_slots > 0)
     l.obstacles = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "obstacles", 4 * l.obstacle_slots);
   l.Q = find_parameter_block(nlp, "Q");

@@ -101,6 +101,30 @@ TEST_CASE("without noise the terminal slacks stay unused: every prediction ends 
   CHECK(solves > 300);
 }
 
+TEST_CASE("the terminal slack weight is what keeps the band: priced low, predictions leave it", "[sim][terminal]") {
+  const auto path = dubins::shortest_path({0.0, 0.0, 0.0}, {3.0, 0.5, 0.0}, kRadius);
+  const double tolerance = unicycle_nlp.p_default[UNICYCLE_NLP_P_TERMINAL_TOLERANCE];
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  nmpc::Tuning cheap;
+  cheap.terminal_slack_weight = 1e-4;
+  controller.set_tuning(cheap);
+  std::vector<double> state{0.0, 0.0, 0.0};
+  controller.set_segment(path, state[2]);
+  double largest_miss = 0.0;
+  for (int step = 0; step < 30; ++step) {
+    const nmpc::StepResult out = controller.step(state);
+    REQUIRE_FALSE(out.fallback);
+    const std::vector<double>& end = out.predicted_states.back();
+    const dubins::Pose target = path.pose_at(out.s * path.length_m());
+    largest_miss = std::max(largest_miss, std::hypot(end[0] - target.x_m, end[1] - target.y_m));
+    state = sim::integrate(unicycle_nlp, state, out.input, UNICYCLE_NLP_DT_S, 10);
+  }
+  CHECK(largest_miss > 10 * tolerance);
+  nmpc::Tuning none;
+  none.terminal_slack_weight = 0.0;
+  CHECK_THROWS_WITH(controller.set_tuning(none), Catch::Contains("slack weight must be positive"));
+}
+
 TEST_CASE("an obstacle beside the path, in the way of the robot's shortcut, keeps its clearance",
           "[sim][closed-loop][obstacle]") {
   // Left of segment 5, 1 cm outside the clearance disc of the planned path,

@@ -37,6 +37,9 @@ struct Tuning {
   // How closely x(N) must meet p(s): [position m, heading rad], both > 0
   // (default 1e-3, 1e-3; the paper's exact equality is the limit 0).
   std::vector<double> terminal_tolerance;
+  // Price of missing that band, per tolerance (default 100): high enough that
+  // the band is kept wherever it can be reached, so rarely worth changing.
+  std::optional<double> terminal_slack_weight;
 };
 
 struct NmpcSettings {

@@ -32,6 +32,7 @@ struct OcpLayout {
   // In p: common to every model of models/ocp.
   BlockRef x0, u_prev, segment, obstacles, robot_radius;
   BlockRef terminal_tolerance;  // [position m, heading rad] of x(N) = p(s)
+  BlockRef terminal_slack_weight;  // price of leaving that band, per tolerance
   // In p: tuning blocks; absent ones have size 0.
   BlockRef Q, R, q_s, r_min, du_max;
 
