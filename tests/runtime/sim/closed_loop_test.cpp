@@ -2,6 +2,7 @@
 // and simulated plant, over a fixed tour with a tight turn and a CCC segment.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -42,6 +43,14 @@ nmpc::NmpcSettings untimed() {
   nmpc::NmpcSettings s;
   s.time_budget_s = 0.0;
   return s;
+}
+
+// How far the prediction's last pose is from p(s) on the segment: x, y, heading.
+std::array<double, 3> terminal_miss(const nmpc::StepResult& out, const dubins::Path& segment) {
+  const std::vector<double>& end = out.predicted_states.back();
+  const dubins::Pose target = segment.pose_at(out.s * segment.length_m());
+  return {std::fabs(end[0] - target.x_m), std::fabs(end[1] - target.y_m),
+          std::fabs(std::remainder(end[2] - target.heading_rad, 2 * kPi))};
 }
 
 }  // namespace
@@ -88,12 +97,9 @@ TEST_CASE("without noise the terminal slacks stay unused: every prediction ends 
       const nmpc::StepResult out = controller.step(state);
       REQUIRE_FALSE(out.fallback);
       ++solves;
-      const std::vector<double>& end = out.predicted_states.back();
-      const dubins::Pose target = segment.pose_at(out.s * segment.length_m());
+      const auto miss = terminal_miss(out, segment);
       INFO("segment from (" << segment.start.x_m << ", " << segment.start.y_m << "), step " << step << ", s " << out.s);
-      CHECK(std::fabs(end[0] - target.x_m) <= tolerance + 1e-8);
-      CHECK(std::fabs(end[1] - target.y_m) <= tolerance + 1e-8);
-      CHECK(std::fabs(std::remainder(end[2] - target.heading_rad, 2 * kPi)) <= tolerance + 1e-8);
+      for (double m : miss) CHECK(m <= tolerance + 1e-8);
       if (out.s >= 0.999) break;
       state = sim::integrate(unicycle_nlp, state, out.input, UNICYCLE_NLP_DT_S, 10);
     }
@@ -114,9 +120,8 @@ TEST_CASE("the terminal slack weight is what keeps the band: priced low, predict
   for (int step = 0; step < 30; ++step) {
     const nmpc::StepResult out = controller.step(state);
     REQUIRE_FALSE(out.fallback);
-    const std::vector<double>& end = out.predicted_states.back();
-    const dubins::Pose target = path.pose_at(out.s * path.length_m());
-    largest_miss = std::max(largest_miss, std::hypot(end[0] - target.x_m, end[1] - target.y_m));
+    const auto miss = terminal_miss(out, path);
+    largest_miss = std::max(largest_miss, std::hypot(miss[0], miss[1]));
     state = sim::integrate(unicycle_nlp, state, out.input, UNICYCLE_NLP_DT_S, 10);
   }
   CHECK(largest_miss > 10 * tolerance);
