@@ -237,26 +237,46 @@ double held_karp_bound(const std::vector<Weed>& weeds, int iterations, std::opti
   double best = 0.0, step_scale = 2.0;
   int since_improvement = 0;
   auto cost = [&](int i, int j) { return distance(weeds[i], weeds[j]) + pi[i] + pi[j]; };
+  std::vector<double> key(n);
+  std::vector<int> parent(n), outside;
   for (int it = 0; it < iterations; ++it) {
     // Minimum spanning tree on 1..n-1 (Prim), plus the two cheapest edges at 0.
+    // The vertices not yet in the tree are kept in one array (swap-removed),
+    // and one pass over them both relaxes their keys and picks the next vertex:
+    // half the work of scanning all n twice per vertex, and the same tree, since
+    // ties go to the smallest index as in that plain form.
     std::fill(degree.begin(), degree.end(), 0);
-    std::vector<double> key(n, std::numeric_limits<double>::infinity());
-    std::vector<int> parent(n, -1);
-    std::vector<char> in_tree(n, 0);
-    key[1] = 0.0;
+    std::fill(key.begin(), key.end(), std::numeric_limits<double>::infinity());
+    std::fill(parent.begin(), parent.end(), -1);
+    outside.resize(n - 2);
+    std::iota(outside.begin(), outside.end(), 2);
     double tree = 0.0;
-    for (int added = 0; added < n - 1; ++added) {
-      int u = -1;
-      for (int v = 1; v < n; ++v)
-        if (!in_tree[v] && (u < 0 || key[v] < key[u])) u = v;
-      in_tree[u] = 1;
+    for (int u = 1;;) {
       if (parent[u] >= 0) {
         tree += cost(u, parent[u]);
         ++degree[u];
         ++degree[parent[u]];
       }
-      for (int v = 1; v < n; ++v)
-        if (!in_tree[v] && cost(u, v) < key[v]) key[v] = cost(u, v), parent[v] = u;
+      if (outside.empty()) break;
+      std::size_t next = 0;
+      const Weed& at = weeds[u];
+      for (std::size_t k = 0; k < outside.size(); ++k) {
+        const int v = outside[k];
+        // The square root only where the edge can beat the key: the test on
+        // squares lets through everything the exact test below accepts
+        // (with a nanometre to spare for rounding), and most edges fail it.
+        const double room = key[v] - pi[u] - pi[v] + 1e-9;
+        const double dx = at.x_m - weeds[v].x_m, dy = at.y_m - weeds[v].y_m;
+        if (room > 0.0 && dx * dx + dy * dy < room * room) {
+          const double c = cost(u, v);
+          if (c < key[v]) key[v] = c, parent[v] = u;
+        }
+        const int w = outside[next];
+        if (key[v] < key[w] || (key[v] == key[w] && v < w)) next = k;
+      }
+      u = outside[next];
+      outside[next] = outside.back();
+      outside.pop_back();
     }
     int first = -1, second = -1;
     for (int v = 1; v < n; ++v) {
