@@ -11,14 +11,16 @@
 #include <fstream>
 #include <iostream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "rumex/dtsp/planner.hpp"
+#include "list_arguments.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
 
 using namespace rumex::dtsp;
+using rumex::bench::parse_numbers;
+using rumex::bench::split_words;
 
 namespace {
 
@@ -27,36 +29,6 @@ double peak_mib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
-
-// 20 m x 60 m scaled to keep the paper's density (150 weeds on it).
-std::vector<Weed> uniform_field(int n, std::uint64_t seed) {
-  const double scale = std::sqrt(n / 150.0);
-  return rumex::dtsp::uniform_field(n, 20.0 * scale, 60.0 * scale, seed);
-}
-
-std::vector<Weed> clustered_field(int n, std::uint64_t seed) {
-  const double scale = std::sqrt(n / 150.0);
-  return rumex::dtsp::clustered_field(n, 20.0 * scale, 60.0 * scale, seed);
-}
-
-std::vector<std::string> split_words(const std::string& s) {
-  std::vector<std::string> v;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');) v.push_back(item);
-  return v;
-}
-
-std::vector<int> parse_list(const std::string& s) {
-  std::vector<int> v;
-  for (const std::string& item : split_words(s)) v.push_back(std::stoi(item));
-  return v;
-}
-
-std::vector<double> parse_numbers(const std::string& s) {
-  std::vector<double> v;
-  for (const std::string& item : split_words(s)) v.push_back(std::stod(item));
-  return v;
 }
 
 }  // namespace
@@ -72,12 +44,12 @@ int main(int argc, char** argv) {
     const std::string arg = argv[i];
     if (i + 1 >= argc) { std::cerr << "dtsp_bench: " << arg << " needs a value\n"; return 2; }
     if (arg == "--json") json_path = argv[++i];
-    else if (arg == "--sizes") sizes = parse_list(argv[++i]);
-    else if (arg == "--headings") headings = parse_list(argv[++i]);
+    else if (arg == "--sizes") sizes = parse_numbers<int>(argv[++i]);
+    else if (arg == "--headings") headings = parse_numbers<int>(argv[++i]);
     else if (arg == "--rounds") rounds = std::stoi(argv[++i]);
     else if (arg == "--removal-rounds") removal_rounds = std::stoi(argv[++i]);
     else if (arg == "--fields") kinds = split_words(argv[++i]);
-    else if (arg == "--radii") radii = parse_numbers(argv[++i]);
+    else if (arg == "--radii") radii = parse_numbers<double>(argv[++i]);
     else if (arg == "--time-limit") time_limit_s = std::stod(argv[++i]);
     else { std::cerr << "dtsp_bench: unknown option " << arg << "\n"; return 2; }
   }
@@ -87,7 +59,7 @@ int main(int argc, char** argv) {
   bool first = true;
   for (const std::string& kind : kinds) {
     for (int n : sizes) {
-      const auto w = kind == "uniform" ? uniform_field(n, 2025) : clustered_field(n, 2025);
+      const auto w = kind == "uniform" ? uniform_field_at_paper_density(n, 2025) : clustered_field_at_paper_density(n, 2025);
       const double bound = held_karp_bound(w);
       const EuclideanTour euclid_tour = euclidean_tour(w);
       const double euclid = euclid_tour.length_m;

@@ -9,33 +9,20 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "rumex/dtsp/planner.hpp"
+#include "list_arguments.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
 
 using namespace rumex::dtsp;
+using rumex::bench::parse_numbers;
+using rumex::bench::split_words;
 
 namespace {
-
-std::vector<std::string> split_words(const std::string& s) {
-  std::vector<std::string> v;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');) v.push_back(item);
-  return v;
-}
-
-template <class Number>
-std::vector<Number> parse_numbers(const std::string& s) {
-  std::vector<Number> v;
-  for (const std::string& item : split_words(s)) v.push_back(static_cast<Number>(std::stod(item)));
-  return v;
-}
 
 double seconds_of(auto&& work) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -80,9 +67,8 @@ int main(int argc, char** argv) {
           double worst = 1.0, exact_s = 0.0, coupled_s = 0.0;
           std::vector<double> baseline_ratio, decoupled_ratio;
           for (int seed = 1; seed <= seeds; ++seed) {
-            const double scale = std::sqrt(n / 150.0);  // 150 weeds on 20 m x 60 m, shrunk
-            const auto w = kind == "uniform" ? uniform_field(n, 20.0 * scale, 60.0 * scale, seed)
-                                             : clustered_field(n, 20.0 * scale, 60.0 * scale, seed);
+            const auto w = kind == "uniform" ? uniform_field_at_paper_density(n, seed)
+                                             : clustered_field_at_paper_density(n, seed);
             PlanOptions o;
             o.turning_radius_m = rho;
             o.headings = k;

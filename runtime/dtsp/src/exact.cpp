@@ -75,8 +75,7 @@ Solution best_from(const DubinsCosts& costs, int first, int first_heading, const
     for (int j = 0; j < m; ++j) {
       if (!(s >> j & 1)) continue;
       for (int h = 0; h < k; ++h) {
-        const double so_far = best.at(s, j, h);
-        if (so_far == kUnreached) continue;
+        const double so_far = best.at(s, j, h);  // finite: every weed reaches every other
         for (int next = 0; next < m; ++next) {
           if (s >> next & 1) continue;
           const std::uint32_t grown = s | std::uint32_t{1} << next;

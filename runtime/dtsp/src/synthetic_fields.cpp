@@ -1,5 +1,6 @@
 #include "rumex/dtsp/synthetic_fields.hpp"
 
+#include <cmath>
 #include <random>
 
 namespace rumex::dtsp {
@@ -21,6 +22,18 @@ std::vector<Weed> clustered_field(int n, double width_m, double height_m, std::u
     for (int k = 0; k < 6 && static_cast<int>(w.size()) < n; ++k) w.push_back({cx + u(rng), cy + u(rng)});
   }
   return w;
+}
+
+namespace {
+double paper_scale(int n) { return std::sqrt(n / 150.0); }
+}  // namespace
+
+std::vector<Weed> uniform_field_at_paper_density(int n, std::uint64_t seed) {
+  return uniform_field(n, 20.0 * paper_scale(n), 60.0 * paper_scale(n), seed);
+}
+
+std::vector<Weed> clustered_field_at_paper_density(int n, std::uint64_t seed) {
+  return clustered_field(n, 20.0 * paper_scale(n), 60.0 * paper_scale(n), seed);
 }
 
 }  // namespace rumex::dtsp

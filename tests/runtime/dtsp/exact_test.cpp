@@ -3,7 +3,6 @@
 // patches of weeds, where a search has most to find.
 #include <catch2/catch.hpp>
 
-#include <cmath>
 
 #include "../../support/brute_force_gtsp.hpp"
 #include "rumex/dtsp/planner.hpp"
@@ -12,16 +11,6 @@
 using namespace rumex::dtsp;
 using rumex::test::brute_force;
 
-namespace {
-
-// The benchmark's clustered field at the paper's density (150 weeds on
-// 20 m x 60 m), shrunk to n weeds: two patches for 12.
-std::vector<Weed> small_clustered_field(int n, std::uint64_t seed) {
-  const double scale = std::sqrt(n / 150.0);
-  return clustered_field(n, 20.0 * scale, 60.0 * scale, seed);
-}
-
-}  // namespace
 
 TEST_CASE("the exact plan is the optimum that enumeration finds, closed and open", "[dtsp][exact]") {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
@@ -58,7 +47,7 @@ TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 1
   for (int k : {4, 10, 16}) {
     int found = 0;
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-      const auto w = small_clustered_field(12, seed);
+      const auto w = clustered_field_at_paper_density(12, seed);  // two patches
       PlanOptions o;
       o.headings = k;
       o.time_limit_s = 60;

@@ -19,4 +19,9 @@ std::vector<Weed> uniform_field(int n, double width_m, double height_m, std::uin
 // rho = 0.5 m in 88 % of pairs.
 std::vector<Weed> clustered_field(int n, double width_m, double height_m, std::uint64_t seed);
 
+// The same at the paper's density: 150 weeds on 20 m x 60 m, the rectangle
+// scaled by sqrt(n / 150) for other n (the benchmarks' fields).
+std::vector<Weed> uniform_field_at_paper_density(int n, std::uint64_t seed);
+std::vector<Weed> clustered_field_at_paper_density(int n, std::uint64_t seed);
+
 }  // namespace rumex::dtsp
