@@ -15,7 +15,6 @@
 #pragma once
 
 #include <atomic>
-#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -39,7 +38,7 @@ class DubinsCosts {
   // this (the straight line): moves skip lengths that cannot pay off, most
   // of which are not stored beyond kFullMatrixNodes.
   double at_least(int a, int b) const {
-    if (b == anchor_) return open_->end ? std::hypot(open_->end->x_m - weeds_[a].x_m, open_->end->y_m - weeds_[a].y_m) : 0.0;
+    if (b == anchor_) return open_->end ? distance(weeds_[a], {open_->end->x_m, open_->end->y_m}) : 0.0;
     return distance(weeds_[a], weeds_[b]);
   }
   double heading_rad(int h) const;
