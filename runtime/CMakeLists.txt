@@ -43,10 +43,18 @@ target_include_directories(rumex_nmpc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_link_libraries(rumex_nmpc PUBLIC rumex::nlp rumex::dubins)
 add_library(rumex::nmpc ALIAS rumex_nmpc)
 
-# Closed-loop simulation of a tour.
+# What the controller believes: a Kalman filter over the generated model's ODE.
+add_library(rumex_estimation STATIC estimation/src/state_estimator.cpp)
+target_include_directories(rumex_estimation PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/estimation/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
+  $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/rumex/generated>)
+target_link_libraries(rumex_estimation PUBLIC Eigen3::Eigen)
+add_library(rumex::estimation ALIAS rumex_estimation)
+
+# Closed-loop simulation of a tour: plant, sensors, faults, estimator, follower.
 add_library(rumex_sim STATIC sim/src/closed_loop.cpp)
 target_include_directories(rumex_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(rumex_sim PUBLIC rumex::nmpc)
+target_link_libraries(rumex_sim PUBLIC rumex::nmpc rumex::estimation)
 add_library(rumex::sim ALIAS rumex_sim)
 
 # The global planner: Dubins TSP (coupled, decoupled), Euclidean tour, bound.
@@ -121,11 +129,11 @@ target_link_libraries(rumex PRIVATE rumex_cli)
 # What `cmake --install` puts in place for robot software: the controller and
 # the planner with what they need, the generated paper model, and the tools.
 include(GNUInstallDirs)
-foreach(lib linsolve ipopt_timers nlp dubins nmpc sim dtsp)
+foreach(lib linsolve ipopt_timers nlp dubins nmpc estimation sim dtsp)
   set_target_properties(rumex_${lib} PROPERTIES EXPORT_NAME ${lib})
   install(DIRECTORY ${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
-install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_nmpc rumex_sim rumex_dtsp
+install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_nmpc rumex_estimation rumex_sim rumex_dtsp
   EXPORT rumexTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

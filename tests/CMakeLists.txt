@@ -25,7 +25,6 @@ rumex_add_test_executable(generator_tests
   LIBRARIES rumex::generator rumex_models)
 target_compile_definitions(generator_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 rumex_add_test_executable(runtime_linsolve_tests
   SOURCES runtime/linsolve/sparse_ldlt_test.cpp
   LIBRARIES rumex::linsolve Eigen3::Eigen Threads::Threads)

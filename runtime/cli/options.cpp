@@ -106,11 +106,22 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   c.add_option("--tolerance", a.tolerance_m, "A weed is reached within this distance, metres")
       ->check(kPositive)
       ->capture_default_str();
-  c.add_option("--process-noise", a.process_noise, "Process noise: standard deviation added to each state component per sample, m and rad (0: off)")
+  c.add_option("--process-noise", a.process_noise,
+               "Wheel slip: standard deviation of each state's random step per 5 cm driven, m and rad (0: off; "
+               "a robot that stands does not slip)")
       ->check(kNonNegative)
       ->capture_default_str();
-  c.add_option("--measurement-noise", a.measurement_noise, "Measurement noise: standard deviation added to the state the controller sees, m and rad (0: off)")
+  c.add_option("--measurement-noise", a.measurement_noise,
+               "Measurement noise: standard deviation added to each measured state per sample, m and rad (0: off)")
       ->check(kNonNegative)
+      ->capture_default_str();
+  c.add_option("--estimator", a.estimator,
+               "State estimate the controller sees: kalman (a Kalman filter over the model), none (the raw "
+               "measurement), auto (kalman when there is noise)")
+      ->check(CLI::IsMember({"auto", "kalman", "none"}))
+      ->capture_default_str();
+  c.add_option("--max-tries", a.max_tries, "Approaches per weed before it is reported missed")
+      ->check(CLI::Range(1, 100))
       ->capture_default_str();
   c.add_option("--noise-seed", a.noise_seed, "Seed of the noise")->capture_default_str();
   c.add_option("--max-time", a.max_time_s, "Stop the simulation after this, seconds (0: enough for the tour)")
@@ -169,6 +180,15 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
   s.simulation.plant.process_noise_std = d.process_noise;
   s.simulation.plant.measurement_noise_std = d.measurement_noise;
   s.simulation.plant.seed = d.noise_seed;
+  s.simulation.follower.turning_radius_m = p.radius_m;
+  s.simulation.follower.max_tries = d.max_tries;
+  const bool noisy = d.process_noise > 0.0 || d.measurement_noise > 0.0;
+  if (d.estimator == "kalman" || (d.estimator == "auto" && noisy)) {
+    // Tuned to the simulated noise; a filter needs some measurement noise.
+    s.simulation.estimator.kind = estimation::EstimatorKind::kKalman;
+    s.simulation.estimator.measurement_std = d.measurement_noise > 0.0 ? d.measurement_noise : 1e-3;
+    s.simulation.estimator.process_std = d.process_noise;
+  }
   s.simulation.max_time_s = d.max_time_s;
   return s;
 }

@@ -37,6 +37,8 @@ struct DriveArgs {
   double dwell_s = 1.0;
   double tolerance_m = 0.05;
   double process_noise = 0.0, measurement_noise = 0.0;
+  std::string estimator = "auto";  // auto | kalman | none
+  int max_tries = 3;
   std::uint64_t noise_seed = 1;
   double max_time_s = 0.0;
   double time_budget_s = 0.1;

@@ -36,7 +36,7 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     add_drive_files(plan, drive, args->drive, folder);
     out << summary(plan, &drive);
     out << "wrote\n" << folder.write_all(err);
-    return drive.metrics.weeds_reached == drive.metrics.weeds_total && drive.metrics.constraint_violations == 0 ? 0 : 3;
+    return exit_code(drive.metrics);
   };
 }
 

@@ -142,7 +142,7 @@ DriveStage drive_stage(const PlanStage& plan, const DriveArgs& args, const Plann
   progress.done();
   stage.limits = mission::input_limits(model, settings.tuning);
   stage.metrics = mission::measure(plan.loaded.field, plan.tours.front(), plan.reference, stage.drive, stage.limits,
-                                   args.tolerance_m);
+                                   args.tolerance_m, args.robot_radius_m);
   return stage;
 }
 
@@ -154,7 +154,8 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
                     {"lower_bound_m", m.lower_bound_m},
                     {"weeds_total", m.weeds_total},
                     {"weeds_reached", m.weeds_reached},
-                    {"max_final_error_m", m.max_final_error_m},
+                    {"weeds_missed", m.weeds_missed},
+                    {"max_final_error_m", m.max_final_error_m ? ordered_json(*m.max_final_error_m) : ordered_json()},
                     {"solve_median_ms", m.solve_median_ms},
                     {"solve_p99_ms", m.solve_p99_ms},
                     {"constraint_violations", m.constraint_violations},
@@ -164,6 +165,17 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
                     {"finished", m.finished},
                     {"geofence_breaches", m.fence_breaches},
                     {"obstacle_crossings", m.obstacle_crossings},
+                    {"samples_outside_fence", m.samples_outside_fence},
+                    {"samples_in_obstacles", m.samples_in_obstacles},
+                    {"trouble",
+                     {{"measurements_missing", m.trouble.measurements_missing},
+                      {"measurements_rejected", m.trouble.measurements_rejected},
+                      {"estimator_resets", m.trouble.estimator_resets},
+                      {"safe_stop_samples", m.trouble.safe_stop_samples},
+                      {"solves_failed", m.trouble.solves_failed},
+                      {"solves_cut_by_budget", m.trouble.solves_cut},
+                      {"retries", m.trouble.retries},
+                      {"rejoins", m.trouble.rejoins}}},
                     {"model", args.model},
                     {"linear_solver", args.linear_solver},
                     {"position_tolerance_m", args.tolerance_m}};
@@ -173,7 +185,9 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
                       {"weed", stage.drive.weed_of_segment[v.segment]},
                       {"reached_at_s", v.reached_at_s},
                       {"treated_at_s", v.treated_at_s},
-                      {"final_error_m", v.final_error_m}});
+                      {"final_error_m", v.final_error_m},
+                      {"tries", v.tries},
+                      {"missed", v.missed}});
   json["visits"] = visits;
   out.add("metrics.json", json.dump(2) + "\n");
   out.add("log.csv", io::log_csv(stage.drive.result));
@@ -184,7 +198,7 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
                                         fmt::format("{} tour {:.2f} m and the NMPC closed loop: {}/{} weeds, max error "
                                                     "{:.3f} m",
                                                     mission::to_string(main.method), main.tour.length_m,
-                                                    m.weeds_reached, m.weeds_total, m.max_final_error_m)));
+                                                    m.weeds_reached, m.weeds_total, m.max_final_error_m.value_or(0.0))));
   out.add("timeseries.svg", report::timeseries_figure(stage.drive.result, stage.limits));
 }
 
@@ -215,9 +229,20 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
                                                              main.through_obstacles.size()));
   if (drive) {
     const mission::Metrics& m = drive->metrics;
-    t += fmt::format("closed loop     {}/{} weeds reached, max final error {:.3f} m, driven {:.1f} m in {:.1f} s{}\n",
-                     m.weeds_reached, m.weeds_total, m.max_final_error_m, m.driven_length_m, m.sim_time_s,
-                     m.finished ? "" : " (stopped at the time limit)");
+    t += fmt::format("closed loop     {}/{} weeds reached{}, {}, driven {:.1f} m in {:.1f} s{}\n", m.weeds_reached,
+                     m.weeds_total, m.weeds_missed ? fmt::format(" ({} missed)", m.weeds_missed) : std::string(),
+                     m.max_final_error_m ? fmt::format("max final error {:.3f} m", *m.max_final_error_m)
+                                         : std::string("no weed treated"),
+                     m.driven_length_m, m.sim_time_s, m.finished ? "" : " (stopped at the time limit)");
+    const sim::TroubleCounts& c = m.trouble;
+    if (c.retries + c.rejoins + c.measurements_missing + c.measurements_rejected + c.safe_stop_samples + c.solves_cut > 0)
+      t += fmt::format("recovered       {} retries, {} rejoins, {} measurements missing, {} rejected, {} estimator "
+                       "resets, {} samples braking blind, {} solves cut by the budget\n",
+                       c.retries, c.rejoins, c.measurements_missing, c.measurements_rejected, c.estimator_resets,
+                       c.safe_stop_samples, c.solves_cut);
+    if (!plan.loaded.field.boundary.empty() || !plan.loaded.field.obstacles.empty())
+      t += fmt::format("driven path     {} samples outside the fence, {} within an obstacle's clearance\n",
+                       m.samples_outside_fence, m.samples_in_obstacles);
     t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed\n", m.solve_median_ms, m.solve_p99_ms,
                      m.solver_failures);
     t += fmt::format("constraints     {}\n", m.constraint_violations == 0
@@ -225,6 +250,12 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
                                                  : fmt::format("violated at {} samples", m.constraint_violations));
   }
   return t;
+}
+
+int exit_code(const mission::Metrics& m) {
+  const bool clean = m.weeds_reached == m.weeds_total && m.constraint_violations == 0 && m.samples_outside_fence == 0 &&
+                     m.samples_in_obstacles == 0;
+  return clean ? 0 : 3;
 }
 
 }  // namespace rumex::cli

@@ -42,4 +42,8 @@ void add_drive_files(const PlanStage& plan, const DriveStage& drive, const Drive
 
 std::string summary(const PlanStage& plan, const DriveStage* drive);
 
+// 0 for a run that treated every weed within tolerance, broke no limit and
+// stayed inside the fence and out of the obstacles; 3 otherwise.
+int exit_code(const mission::Metrics& metrics);
+
 }  // namespace rumex::cli

@@ -89,14 +89,17 @@ std::string log_csv(const sim::SimulationResult& run) {
   out += ",v,omega";
   const std::size_t nu = run.log.empty() ? 2 : run.log.front().input.size();
   for (std::size_t i = 2; i < nu; ++i) out += fmt::format(",input{}", i);
-  out += ",s,segment,phase,solve_ms,iterations,status,fallback\n";
+  out += ",s,segment,phase,solve_ms,iterations,status,fallback,est_x,est_y,est_heading,measurement,event\n";
   for (const auto& row : run.log) {
     out += fmt::format("{:.2f}", row.t_s);
     for (double v : row.state) out += fmt::format(",{:.6f}", v);
     for (double v : row.input) out += fmt::format(",{:.6f}", v);
-    out += fmt::format(",{:.6f},{},{},{:.3f},{},{},{}\n", row.s, row.segment, phase_name(row.phase),
+    out += fmt::format(",{:.6f},{},{},{:.3f},{},{},{}", row.s, row.segment, phase_name(row.phase),
                        row.solve_time_s * 1e3, row.iterations, row.status.empty() ? "-" : row.status,
                        row.fallback ? 1 : 0);
+    for (std::size_t i = 0; i < 3; ++i) out += fmt::format(",{:.6f}", i < row.estimate.size() ? row.estimate[i] : 0.0);
+    const char* event = nmpc::to_string(row.event);
+    out += fmt::format(",{},{}\n", sim::to_string(row.measurement), *event ? event : "-");
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "rumex/mission/geometry.hpp"
 #include "rumex/nmpc/ocp_layout.hpp"
 
 namespace rumex::mission {
@@ -58,7 +59,7 @@ int constraint_violations(const sim::SimulationResult& run, const InputLimits& l
 }
 
 Metrics measure(const Field& field, const PlannedTour& planned, const FieldReference& reference, const Drive& drive,
-                const InputLimits& limits, double position_tolerance_m) {
+                const InputLimits& limits, double position_tolerance_m, double robot_radius_m) {
   Metrics m;
   m.tour_length_m = planned.tour.length_m;
   for (const auto& s : drive.segments) m.drive_length_m += s.length_m();
@@ -67,8 +68,21 @@ Metrics measure(const Field& field, const PlannedTour& planned, const FieldRefer
   m.weeds_total = static_cast<int>(field.weeds.size());
   std::set<int> reached;
   for (const auto& v : drive.result.visits) {
-    m.max_final_error_m = std::max(m.max_final_error_m, v.final_error_m);
+    if (v.missed) continue;
+    m.max_final_error_m = std::max(m.max_final_error_m.value_or(0.0), v.final_error_m);
     if (v.final_error_m <= position_tolerance_m) reached.insert(drive.weed_of_segment[v.segment]);
+  }
+  m.weeds_missed = drive.result.trouble.weeds_missed;
+  m.trouble = drive.result.trouble;
+  for (const auto& row : drive.result.log) {
+    const Point at{row.state[0], row.state[1]};
+    if (!field.boundary.empty() && !inside_polygon(at, field.boundary)) ++m.samples_outside_fence;
+    for (const Obstacle& o : field.obstacles) {
+      if (std::hypot(at.x_m - o.center.x_m, at.y_m - o.center.y_m) < o.radius_m + robot_radius_m) {
+        ++m.samples_in_obstacles;
+        break;
+      }
+    }
   }
   m.weeds_reached = static_cast<int>(reached.size());
   std::vector<double> ms;

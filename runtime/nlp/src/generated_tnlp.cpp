@@ -108,9 +108,14 @@ bool GeneratedTnlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index ite
                                           Ipopt::IpoptCalculatedQuantities*) {
   state_.iterations = iter;
   if (state_.time_budget_s > 0.0) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - state_.solve_start).count();
-    if (elapsed > state_.time_budget_s) {
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - state_.solve_start).count();
+    // Iteration 0 ends Ipopt's initialisation, which is no iteration's length.
+    if (iter > 0)
+      state_.longest_iteration_s = std::max(state_.longest_iteration_s,
+                                            std::chrono::duration<double>(now - state_.last_iteration_end).count());
+    state_.last_iteration_end = now;
+    if (elapsed + state_.longest_iteration_s > state_.time_budget_s) {
       state_.budget_exceeded = true;
       return false;  // Ipopt stops with User_Requested_Stop
     }

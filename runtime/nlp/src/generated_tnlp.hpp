@@ -22,6 +22,10 @@ struct TnlpState {
   // Filled during a solve.
   std::chrono::steady_clock::time_point solve_start;
   bool budget_exceeded = false;
+  // The longest iteration of this solve so far: the budget stops a solve
+  // whose next iteration would likely end past it, not only one already past.
+  std::chrono::steady_clock::time_point last_iteration_end;
+  double longest_iteration_s = 0.0;
   int iterations = 0;
   double eval_time_s = 0.0;
   SolveResult* result = nullptr;

@@ -184,6 +184,7 @@ SolveResult IpoptSolver::solve() {
   s.iterations = 0;
   s.eval_time_s = 0.0;
   s.budget_exceeded = false;
+  s.longest_iteration_s = 0.0;
   s.solve_start = std::chrono::steady_clock::now();
   const double linear_solver_before = suitesparse_seconds_on_this_thread();
 

@@ -17,11 +17,11 @@ void require_finite(std::span<const double> values, const char* what) {
     if (!std::isfinite(v)) throw std::invalid_argument(std::string("NMPC: ") + what + " is not finite");
 }
 
-// Moves blocks of `stride` one stage earlier: stage k takes stage k+1, the
-// last stage keeps its values; elements after the last stage stay.
-void shift_stages(std::vector<double>& v, int first, int stride, int stages) {
-  for (int k = 0; k + 1 < stages; ++k)
-    std::copy_n(v.begin() + first + (k + 1) * stride, stride, v.begin() + first + k * stride);
+// Moves blocks of `stride` `by` stages earlier: stage k takes stage k + by,
+// the last stages keep the last one's values; elements after them stay.
+void shift_stages(std::vector<double>& v, int first, int stride, int stages, int by) {
+  for (int k = 0; k < stages; ++k)
+    std::copy_n(v.begin() + first + std::min(k + by, stages - 1) * stride, stride, v.begin() + first + k * stride);
 }
 
 }  // namespace
@@ -45,6 +45,8 @@ NmpcController::NmpcController(const rumex_nlp& model, const NmpcSettings& setti
       solver_(model, settings.ipopt),
       p_(model.p_default, model.p_default + model.np),
       last_input_(static_cast<std::size_t>(layout_.nu), 0.0),
+      time_budget_s_(settings.time_budget_s),
+      max_iterations_(settings.ipopt.max_iter),
       warm_start_mu_init_(settings.warm_start_mu_init),
       warm_start_duals_(settings.warm_start_duals),
       cold_start_mu_init_(settings.ipopt.numeric_options.count("mu_init") ? settings.ipopt.numeric_options.at("mu_init")
@@ -72,6 +74,7 @@ void NmpcController::set_segment(const dubins::Path& segment, double robot_headi
       kTwoPi * std::round((robot_heading_rad - segment.start.heading_rad) / kTwoPi);
   write_block(layout_.segment, segment_parameters(segment_), "segment");
   warm_valid_ = false;
+  last_cut_.reset();
 }
 
 void NmpcController::set_obstacles(std::span<const Circle> obstacles) {
@@ -123,12 +126,12 @@ void NmpcController::set_last_input(std::span<const double> input) {
   last_input_.assign(input.begin(), input.end());
 }
 
-void NmpcController::shift_into_warm_start() {
-  const nlp::PrimalDual& prev = *last_good_;
-  warm_ = prev;
+void NmpcController::shift_into_warm_start(const nlp::PrimalDual& from, int stages) {
+  warm_ = from;
   const OcpLayout& l = layout_;
-  for (auto* v : {&warm_.x, &warm_.z_lower, &warm_.z_upper}) shift_stages(*v, l.u0.offset, l.stage_size, l.horizon);
-  shift_stages(warm_.lambda_g, 0, l.stage_rows, l.horizon);
+  for (auto* v : {&warm_.x, &warm_.z_lower, &warm_.z_upper})
+    shift_stages(*v, l.u0.offset, l.stage_size, l.horizon, stages);
+  shift_stages(warm_.lambda_g, 0, l.stage_rows, l.horizon, stages);
 }
 
 // Primal start without duals: the robot held where it is, inputs as last
@@ -146,12 +149,25 @@ void NmpcController::prepare_start(std::span<const double> state) {
   solver_.set_initial_point(x);
 }
 
+std::vector<double> NmpcController::braked_input() const {
+  // The largest reduction every rate limit allows: c u with (1 - c)|u_i| <= du_i.
+  double keep = 0.0;
+  if (layout_.du_max.present())
+    for (int i = 0; i < layout_.nu; ++i)
+      if (last_input_[i] != 0.0)
+        keep = std::max(keep, 1.0 - p_[layout_.du_max.offset + i] / std::fabs(last_input_[i]));
+  std::vector<double> input = last_input_;
+  for (double& u : input) u *= keep;
+  return input;
+}
+
 void NmpcController::replay_last_prediction(std::span<const double> state, StepResult& out) const {
   const OcpLayout& l = layout_;
-  out.input.assign(static_cast<std::size_t>(l.nu), 0.0);
   out.predicted_states.assign(1, std::vector<double>(state.begin(), state.end()));
   const int k = steps_since_good_;
-  // After a segment change the old prediction leads elsewhere: stand still.
+  // After a segment change the old prediction leads elsewhere, and past its
+  // end there is none: brake.
+  out.input = braked_input();
   if (!last_good_ || !warm_valid_ || k >= l.horizon) return;
   std::copy_n(last_good_->x.begin() + l.u(k), l.nu, out.input.begin());
   out.s = last_good_->x[l.s.offset];
@@ -181,6 +197,44 @@ StepResult NmpcController::hold(std::span<const double> state) {
   return out;
 }
 
+StepResult NmpcController::brake(std::span<const double> state) {
+  StepResult out;
+  out.status = nlp::SolveStatus::kSolved;
+  out.ipopt_status = "brake";
+  out.s = last_good_ && warm_valid_ ? last_good_->x[layout_.s.offset] : 0.0;
+  out.input = braked_input();
+  out.predicted_states.assign(1, std::vector<double>(state.begin(), state.end()));
+  ++steps_since_good_;
+  last_input_ = out.input;
+  return out;
+}
+
+double NmpcController::deviation_from_prediction(std::span<const double> state) const {
+  if (!last_good_ || !warm_valid_) return INFINITY;
+  const int k = std::min(steps_since_good_ + 1, layout_.horizon);
+  const double* predicted = last_good_->x.data() + layout_.x(k);
+  return std::hypot(state[0] - predicted[0], state[1] - predicted[1]);
+}
+
+double NmpcController::ground_speed_mps(std::span<const double> state, std::span<const double> input) const {
+  std::vector<double> rate(static_cast<std::size_t>(layout_.nx));
+  std::vector<double> work(static_cast<std::size_t>(std::max(model_.work_size, 1)));
+  model_.ode(state.data(), input.data(), rate.data(), work.data());
+  return std::hypot(rate[0], rate[1]);
+}
+
+void NmpcController::set_time_budget(double seconds) {
+  if (std::isnan(seconds)) throw std::invalid_argument("NMPC: the time budget is not a number");
+  time_budget_s_ = seconds;
+  solver_.set_time_budget(seconds);
+}
+
+void NmpcController::set_max_iterations(int iterations) {
+  if (iterations < 0) throw std::invalid_argument("NMPC: the iteration limit must be >= 0");
+  max_iterations_ = iterations;
+  solver_.set_option("max_iter", iterations);
+}
+
 StepResult NmpcController::step(std::span<const double> state) {
   const OcpLayout& l = layout_;
   if (static_cast<int>(state.size()) != l.nx) throw std::invalid_argument("NMPC: state has the wrong size");
@@ -189,8 +243,13 @@ StepResult NmpcController::step(std::span<const double> state) {
   std::copy(last_input_.begin(), last_input_.end(), p_.begin() + l.u_prev.offset);
   solver_.set_parameters(p_);
 
-  if (warm_valid_ && steps_since_good_ == 0) {
-    shift_into_warm_start();
+  // The freshest iterate of this segment: the last solve's, if it succeeded
+  // or was only cut short by the budget; else a cold start.
+  const nlp::PrimalDual* previous = warm_valid_ && steps_since_good_ == 0 ? &*last_good_
+                                    : last_cut_                          ? &*last_cut_
+                                                                         : nullptr;
+  if (previous) {
+    shift_into_warm_start(*previous, 1);
     if (warm_start_duals_) {
       solver_.set_warm_start(warm_);
       solver_.set_option("mu_init", warm_start_mu_init_);
@@ -217,10 +276,13 @@ StepResult NmpcController::step(std::span<const double> state) {
     last_good_ends_at_rest_ = ends_at_rest(*last_good_);
     steps_since_good_ = 0;
     warm_valid_ = true;
+    last_cut_.reset();
   } else {
     ++failed_solves_;
     out.fallback = true;
     ++steps_since_good_;
+    if (r.status == nlp::SolveStatus::kTimeBudgetExceeded) last_cut_ = r.solution;
+    else last_cut_.reset();
   }
   replay_last_prediction(state, out);
   last_input_ = out.input;

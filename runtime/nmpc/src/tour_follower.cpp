@@ -1,10 +1,59 @@
-// The segment state machine: driving, stopping on the weed, dwelling, next.
+// The segment state machine: driving, stopping on the weed, dwelling, next;
+// and the bounded ways out when an approach goes wrong.
 #include "rumex/nmpc/tour_follower.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace rumex::nmpc {
+namespace {
+
+// An approach that ended off the weed is judged after this many samples at
+// rest (0.5 s): one sample can be a pause of the prediction, not a miss.
+constexpr int kRestingSamplesForMiss = 5;
+// Reached with s this close to 1 counts as "at the end of the reference".
+constexpr double kEndOfReference = 0.01;
+// A segment is re-planned from the robot when it stands this far from the
+// segment's start in heading (or two tolerances in position): after a miss,
+// or a retry that reached the weed at another heading.
+constexpr double kStartHeadingSlack_rad = 0.1;
+// A retry may reach the weed at any of this many headings: only its position
+// matters, and the heading the plan chose is often what made the first
+// approach infeasible (a few centimetres of lateral offset at the end).
+constexpr int kRetryHeadings = 16;
+
+dubins::Pose pose_of(std::span<const double> state) { return {state[0], state[1], state[2]}; }
+
+// The headings at which a turn of radius rho, then a straight line, reach
+// `point` from `robot` (left turn first, then right; none where the point
+// lies inside the turning circle). Each straight leaves its circle at a
+// tangent: centre-to-point = rho u(phi) + l u(phi +- pi/2), l^2 = d^2 - rho^2.
+std::vector<double> turn_then_straight_headings(const dubins::Pose& robot, double px, double py, double rho) {
+  std::vector<double> headings;
+  for (const double side : {1.0, -1.0}) {  // +1: left (counter-clockwise)
+    const double cx = robot.x_m - side * rho * std::sin(robot.heading_rad);
+    const double cy = robot.y_m + side * rho * std::cos(robot.heading_rad);
+    const double d = std::hypot(px - cx, py - cy);
+    if (d < rho) continue;
+    const double phi = std::atan2(py - cy, px - cx) - side * std::atan2(std::sqrt(d * d - rho * rho), rho);
+    headings.push_back(phi + side * std::numbers::pi / 2);
+  }
+  return headings;
+}
+
+}  // namespace
+
+const char* to_string(Event event) {
+  switch (event) {
+    case Event::kNone: return "";
+    case Event::kRetry: return "retry";
+    case Event::kRejoin: return "rejoin";
+    case Event::kMissed: return "missed";
+    case Event::kSafeStop: return "safe_stop";
+  }
+  return "";
+}
 
 TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path> tour,
                            const FollowerSettings& settings, std::vector<bool> ends_on_weed)
@@ -13,71 +62,204 @@ TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path>
   if (ends_on_weed_.empty()) ends_on_weed_.assign(tour_.size(), true);
   if (ends_on_weed_.size() != tour_.size())
     throw std::invalid_argument("tour follower: one ends-on-weed flag per segment, please");
+  if (settings_.max_tries < 1 || settings_.max_rejoins < 0)
+    throw std::invalid_argument("tour follower: max_tries must be >= 1 and max_rejoins >= 0");
+  if (!(settings_.turning_radius_m > 0.0) || !(settings_.crawl_speed_mps > 0.0) ||
+      !(settings_.position_tolerance_m > 0.0) || !(settings_.dwell_s >= 0.0))
+    throw std::invalid_argument("tour follower: radius, crawl speed and tolerance must be positive, dwell >= 0");
+  path_ = tour_[0];
 }
 
-TourFollower::Output TourFollower::update(std::span<const double> state, double t_s) {
+double TourFollower::allowance_s() const {
+  return path_.length_m() / settings_.crawl_speed_mps + settings_.approach_slack_s;
+}
+
+void TourFollower::start_path(const dubins::Path& path, double t_s, double heading_rad) {
+  path_ = path;
+  controller_.set_segment(path_, heading_rad);
+  path_start_s_ = t_s;
+  resting_samples_ = 0;
+  failures_in_a_row_ = 0;
+  last_s_ = 0.0;
+  phase_ = Phase::kDriving;
+}
+
+void TourFollower::next_segment(std::span<const double> state, double t_s) {
+  const bool from_via_point = !ends_on_weed_[segment_];
+  if (ends_on_weed_[segment_]) {
+    current_.segment = segment_;
+    current_.tries = tries_;
+    visits_.push_back(current_);
+  }
+  if (segment_ + 1 == static_cast<int>(tour_.size())) {
+    phase_ = Phase::kDone;
+    return;
+  }
+  ++segment_;
+  tries_ = 1;
+  rejoins_ = 0;
+  current_ = {};
+  const dubins::Path& planned = tour_[segment_];
+  // After a miss, or a retry at another heading, the robot is not where the
+  // planned segment starts. (Via points are passed in motion, up to
+  // via_tolerance_m off: there the planned detour stands.)
+  const dubins::Pose start = planned.pose_at(0.0), robot = pose_of(state);
+  const double heading_off = std::fabs(std::remainder(robot.heading_rad - start.heading_rad, 2 * std::numbers::pi));
+  const bool off_start = std::hypot(robot.x_m - start.x_m, robot.y_m - start.y_m) > 2 * settings_.position_tolerance_m ||
+                         heading_off > kStartHeadingSlack_rad;
+  start_path(!from_via_point && off_start ? dubins::shortest_path(robot, planned.end(), settings_.turning_radius_m)
+                                          : planned,
+             t_s, state[2]);
+}
+
+dubins::Path TourFollower::retry_path(std::span<const double> state) const {
+  const dubins::Pose robot = pose_of(state);
+  dubins::Pose weed = tour_[segment_].end();
+  const double rho = settings_.turning_radius_m;
+  std::vector<double> headings = turn_then_straight_headings(robot, weed.x_m, weed.y_m, rho);
+  for (int k = 0; k < kRetryHeadings; ++k) headings.push_back(weed.heading_rad + 2 * std::numbers::pi * k / kRetryHeadings);
+  dubins::Path best;
+  double best_m = INFINITY;
+  for (const double heading : headings) {
+    weed.heading_rad = heading;
+    dubins::Path candidate = dubins::shortest_path(robot, weed, rho);
+    if (candidate.length_m() < best_m) best_m = candidate.length_m(), best = std::move(candidate);
+  }
+  return best;
+}
+
+Event TourFollower::replan(std::span<const double> state, double t_s, bool as_retry) {
+  const bool out_of_bounds = as_retry ? ++tries_ > settings_.max_tries : ++rejoins_ > settings_.max_rejoins;
+  if (out_of_bounds) {
+    tries_ = std::min(tries_, settings_.max_tries);
+    current_.missed = true;
+    next_segment(state, t_s);
+    return Event::kMissed;
+  }
+  start_path(as_retry ? retry_path(state)
+                      : dubins::shortest_path(pose_of(state), tour_[segment_].end(), settings_.turning_radius_m),
+             t_s, state[2]);
+  return as_retry ? Event::kRetry : Event::kRejoin;
+}
+
+// At the end of the reference and off the weed: the weed lies behind a robot
+// that only drives forward, or the robot has come to rest beside it.
+bool TourFollower::approach_failed(std::span<const double> state, double s) const {
+  if (s < 1.0 - kEndOfReference) return false;
+  const dubins::Pose end = path_.end();
+  const double dx = end.x_m - state[0], dy = end.y_m - state[1];
+  const double tolerance = ends_on_weed_[segment_] ? settings_.position_tolerance_m : settings_.via_tolerance_m;
+  if (std::hypot(dx, dy) <= tolerance) return false;
+  const double ahead_m = dx * std::cos(state[2]) + dy * std::sin(state[2]);
+  return ahead_m < -tolerance || resting_samples_ >= kRestingSamplesForMiss;
+}
+
+TourFollower::Output TourFollower::update(std::span<const double> state, double t_s, bool trusted) {
   Output out;
   if (!started_) {
-    controller_.set_segment(tour_[0], state[2]);
+    start_path(tour_[0], t_s, state[2]);
+    phase_start_s_ = t_s;
     started_ = true;
   }
-  if (phase_ == Phase::kDone) {
-    out.phase = phase_;
-    out.segment = segment_;
+  const auto stand_still = [&] {
     out.step.input.assign(static_cast<std::size_t>(controller_.layout().nu), 0.0);
     controller_.set_last_input(out.step.input);
+  };
+  if (phase_ == Phase::kDone) {
+    stand_still();
+    out.phase = phase_;
+    out.segment = segment_;
+    return out;
+  }
+  if (!trusted) {
+    // Nothing is decided on a state nobody trusts, and the clocks of the
+    // approach and the stop do not run while the robot waits.
+    const double dt = controller_.layout().dt_s;
+    path_start_s_ += dt;
+    phase_start_s_ += dt;
+    out.step = controller_.brake(state);
+    out.event = Event::kSafeStop;
+    out.phase = phase_;
+    out.segment = segment_;
     return out;
   }
 
-  const dubins::Pose weed = tour_[segment_].end();
-  const double error = std::hypot(state[0] - weed.x_m, state[1] - weed.y_m);
-  const double dt = t_s - last_t_s_;
-  const double speed = (!last_state_.empty() && dt > 0.0)
-                           ? std::hypot(state[0] - last_state_[0], state[1] - last_state_[1]) / dt
-                           : 0.0;
-  last_state_.assign(state.begin(), state.end());
-  last_t_s_ = t_s;
+  const dubins::Pose end = path_.end();
+  const double error = std::hypot(state[0] - end.x_m, state[1] - end.y_m);
+  const double speed = controller_.ground_speed_mps(state, controller_.last_input());
+  const double tolerance = settings_.position_tolerance_m;
 
-  if (phase_ == Phase::kStopping && speed < settings_.stop_speed_mps && error <= settings_.position_tolerance_m) {
-    phase_ = Phase::kDwelling;
-    dwell_start_s_ = t_s;
-  }
-  if (phase_ == Phase::kDwelling && t_s - dwell_start_s_ >= settings_.dwell_s) {
-    visits_.back().treated_at_s = t_s;
-    visits_.back().final_error_m = error;
-    if (segment_ + 1 == static_cast<int>(tour_.size())) {
-      phase_ = Phase::kDone;
-      return update(state, t_s);
+  // Decisions on what the last sample left.
+  if (phase_ == Phase::kStopping && speed < settings_.stop_speed_mps) {
+    if (error <= tolerance) {
+      phase_ = Phase::kDwelling;
+      phase_start_s_ = t_s;
+    } else {
+      out.event = replan(state, t_s, true);
     }
-    ++segment_;
-    controller_.set_segment(tour_[segment_], state[2]);
-    phase_ = Phase::kDriving;
+  } else if (phase_ == Phase::kStopping && t_s - phase_start_s_ > settings_.stopping_timeout_s) {
+    out.event = replan(state, t_s, true);
+  }
+  if (phase_ == Phase::kDwelling) {
+    if (error > 2 * tolerance) {  // pushed off while standing (noise alone stays within)
+      out.event = replan(state, t_s, true);
+    } else if (t_s - phase_start_s_ >= settings_.dwell_s) {
+      current_.treated_at_s = t_s;
+      current_.final_error_m = error;
+      next_segment(state, t_s);
+    }
+  }
+  if (phase_ == Phase::kDriving && out.event == Event::kNone) {
+    const double deviation = controller_.deviation_from_prediction(state);
+    const bool pushed_off = std::isfinite(deviation) && deviation > settings_.rejoin_distance_m;
+    const bool solver_gave_up = failures_in_a_row_ >= settings_.rejoin_after_failures;
+    if (pushed_off || solver_gave_up) {
+      out.event = replan(state, t_s, false);
+    } else if (approach_failed(state, last_s_) || t_s - path_start_s_ > allowance_s()) {
+      if (ends_on_weed_[segment_]) out.event = replan(state, t_s, true);
+      else next_segment(state, t_s);  // a via point missed: on to what it led to
+    }
+  }
+  if (phase_ == Phase::kDone) {
+    stand_still();
+    out.phase = phase_;
+    out.segment = segment_;
+    return out;
   }
 
-  // Once the weed is reached, the prediction that reached it ends on p(s)
-  // within every limit, nearly at rest: replay it. Solving on would chase the
-  // exact terminal heading at walking pace on the turning limit, which is
-  // where the solves of 60 to 200 iterations (and all failures measured on
-  // the bundled fields) were. A model that zero input does not stop (the
-  // acceleration model keeps its speed) is brought to rest by solving on.
-  // (Past its end the replay gives zero input, which is rest for the others.)
-  const bool replay =
-      phase_ == Phase::kDwelling || (phase_ == Phase::kStopping && controller_.prediction_ends_at_rest());
-  out.step = replay ? controller_.hold(state) : controller_.step(state);
+  // Control. Once the weed is reached, the prediction that reached it ends on
+  // p(s) within every limit, nearly at rest: replay it while the robot stays
+  // on it, and brake where it does not (slip, or an estimate that moved).
+  // Solving on would chase the exact terminal heading at walking pace on the
+  // turning limit, where solves take 60 to 200 iterations, and never stop:
+  // the weed is reached, only stopping is left. A model that zero input does
+  // not stop (the acceleration model keeps its speed) is brought to rest by
+  // solving on.
+  const bool stop_without_solving = phase_ == Phase::kStopping && controller_.prediction_ends_at_rest();
+  if (phase_ == Phase::kDwelling)
+    out.step = controller_.hold(state);
+  else if (stop_without_solving)
+    out.step = controller_.deviation_from_prediction(state) <= settings_.replay_deviation_m ? controller_.hold(state)
+                                                                                           : controller_.brake(state);
+  else
+    out.step = controller_.step(state);
   out.segment = segment_;
+  last_s_ = out.step.s;
+  failures_in_a_row_ = out.step.fallback ? failures_in_a_row_ + 1 : 0;
+
+  if (phase_ == Phase::kDriving) {
+    const bool resting = speed < settings_.stop_speed_mps && out.step.s >= 1.0 - kEndOfReference;
+    resting_samples_ = resting ? resting_samples_ + 1 : 0;
+  }
   const bool last = segment_ + 1 == static_cast<int>(tour_.size());
   if (phase_ == Phase::kDriving && !ends_on_weed_[segment_] && !last && error <= settings_.via_tolerance_m &&
       out.step.s >= 1.0 - settings_.via_s_epsilon) {
-    // Past a via point: straight on to the next segment, no stop.
-    ++segment_;
-    controller_.set_segment(tour_[segment_], state[2]);
-    out.phase = phase_;
-    return out;
-  }
-  if (phase_ == Phase::kDriving && ends_on_weed_[segment_] && error <= settings_.position_tolerance_m &&
-      out.step.s >= 1.0 - settings_.s_epsilon) {
+    next_segment(state, t_s);  // past a via point: straight on, no stop
+  } else if (phase_ == Phase::kDriving && ends_on_weed_[segment_] && error <= tolerance &&
+             out.step.s >= 1.0 - settings_.s_epsilon) {
     phase_ = Phase::kStopping;
-    visits_.push_back({segment_, t_s, 0.0, error});
+    phase_start_s_ = t_s;
+    current_.reached_at_s = t_s;
   }
   out.phase = phase_;
   return out;

@@ -32,7 +32,7 @@ TEST_CASE("an obstacle on the path: a detour beside it, clearance kept, every we
   CHECK(std::count(drive.weed_of_segment.begin(), drive.weed_of_segment.end(), -1) == 1);  // one via point
   REQUIRE(drive.result.finished);
   const auto metrics = mission::measure(field, planned, mission::reference_lengths(field), drive,
-                                        mission::input_limits(unicycle_nlp, settings.tuning), 0.05);
+                                        mission::input_limits(unicycle_nlp, settings.tuning), 0.05, 0.3);
   CHECK(metrics.weeds_reached == 3);
   CHECK(metrics.constraint_violations == 0);
   CHECK(metrics.solver_failures == 0);
@@ -71,9 +71,10 @@ TEST_CASE("the ten-weed test tour with a circle obstacle on its first straight: 
   mission::PlannedTour planned;
   planned.tour = tour;
   const auto metrics = mission::measure(field, planned, mission::reference_lengths(field), drive,
-                                        mission::input_limits(unicycle_nlp, settings.tuning), 0.05);
+                                        mission::input_limits(unicycle_nlp, settings.tuning), 0.05, 0.3);
   CHECK(metrics.weeds_reached == 10);
-  CHECK(metrics.max_final_error_m <= 0.05);
+  REQUIRE(metrics.max_final_error_m.has_value());
+  CHECK(*metrics.max_final_error_m <= 0.05);
   CHECK(metrics.constraint_violations == 0);
   CHECK(metrics.solver_failures == 0);
   double closest = INFINITY;

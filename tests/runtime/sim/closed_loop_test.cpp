@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "../../support/applied_inputs.hpp"
 #include "../../support/fixed_tour.hpp"
 #include "rumex/sim/closed_loop.hpp"
 #include "unicycle_accel_nlp.h"
@@ -21,21 +22,7 @@ constexpr double kRadius = rumex::test::kTourRadius;
 
 bool is_ccc(dubins::Word w) { return w == dubins::Word::kLRL || w == dubins::Word::kRLR; }
 
-// Box, rate and turning-radius limits of the applied inputs, as the model states them.
-void check_applied_inputs(const sim::SimulationResult& r) {
-  const double v_max = 0.5, w_max = 1.9, r_min = 0.5, dv = 0.05, dw = 0.19, tol = 1e-6;
-  std::vector<double> before{0.0, 0.0};
-  for (const auto& row : r.log) {
-    INFO("t = " << row.t_s << " s, v = " << row.input[0] << ", omega = " << row.input[1]);
-    CHECK(row.input[0] <= v_max + tol);
-    CHECK(row.input[0] >= -tol);
-    CHECK(std::fabs(row.input[1]) <= w_max + tol);
-    CHECK(row.input[0] >= r_min * std::fabs(row.input[1]) - tol);
-    CHECK(std::fabs(row.input[0] - before[0]) <= dv + tol);
-    CHECK(std::fabs(row.input[1] - before[1]) <= dw + tol);
-    before = row.input;
-  }
-}
+using rumex::test::check_applied_inputs;
 
 // Solves are checked for convergence, not for wall time: timing belongs to
 // nmpc_bench, and a budget would make the test depend on the machine's speed.

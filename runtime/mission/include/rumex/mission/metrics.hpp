@@ -2,6 +2,7 @@
 // solve times, and whether any applied input broke a limit of the model.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,9 @@ struct Metrics {
   double euclidean_tour_m = 0.0;
   double lower_bound_m = 0.0;
   int weeds_total = 0;
-  int weeds_reached = 0;        // distinct weeds treated within tolerance
-  double max_final_error_m = 0.0;
+  int weeds_reached = 0;        // distinct weeds treated within tolerance of their true position
+  int weeds_missed = 0;         // given up by the follower after its tries
+  std::optional<double> max_final_error_m;  // over treated weeds; none treated: empty
   double solve_median_ms = 0.0;
   double solve_p99_ms = 0.0;
   int constraint_violations = 0;
@@ -42,9 +44,14 @@ struct Metrics {
   bool finished = false;
   int fence_breaches = 0;        // stretches of the plan outside the boundary
   int obstacle_crossings = 0;    // stretches of the plan within an obstacle's clearance
+  // The closed loop's true trajectory, sample by sample: outside the
+  // boundary, or closer to an obstacle than the robot's radius.
+  int samples_outside_fence = 0;
+  int samples_in_obstacles = 0;
+  sim::TroubleCounts trouble;
 };
 
 Metrics measure(const Field& field, const PlannedTour& planned, const FieldReference& reference, const Drive& drive,
-                const InputLimits& limits, double position_tolerance_m);
+                const InputLimits& limits, double position_tolerance_m, double robot_radius_m);
 
 }  // namespace rumex::mission

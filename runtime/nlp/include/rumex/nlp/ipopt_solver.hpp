@@ -89,8 +89,11 @@ class IpoptSolver {
   void set_warm_start(const PrimalDual& start);
   void clear_warm_start();
 
-  // Stop a solve after this much wall time (checked once per iteration; Ipopt
-  // 3.11 has no time limit of its own). 0 or less: no budget.
+  // Stop a solve within this much wall time: checked after every iteration,
+  // it stops the solve once the next iteration, as long as the longest one so
+  // far, would end past the budget (Ipopt 3.11 has no time limit of its own).
+  // Overshoot is then Ipopt's start-up plus one unusually long iteration.
+  // 0 or less: no budget.
   void set_time_budget(double seconds);
 
   // Changes an Ipopt option between solves.

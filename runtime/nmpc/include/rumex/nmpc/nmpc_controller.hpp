@@ -6,7 +6,8 @@
 // in the constructor. Each step warm-starts from the previous solution shifted
 // by one stage (primal and dual). A failed solve never yields garbage: the
 // controller applies the next input of the last good prediction, which
-// satisfies every constraint, and after N failures in a row it applies zero.
+// satisfies every constraint, and after N failures in a row it brakes within
+// the rate limits.
 #pragma once
 
 #include <optional>
@@ -102,15 +103,40 @@ class NmpcController {
   // acceleration model's keeps its velocity states). Uses the model's ODE.
   bool prediction_ends_at_rest() const;
 
+  // Brake without solving: the last applied input scaled toward zero as
+  // fast as the rate limits allow (a scaled input keeps the box, which holds
+  // zero, and v >= r_min |omega|, which is homogeneous). For a model that
+  // zero input stops (the unicycle); used when the robot must stop and no
+  // solve can be trusted, e.g. localisation lost.
+  StepResult brake(std::span<const double> state);
+
+  // How far (m) `state` is from where the last good prediction put the robot
+  // at this sample: large when the robot was pushed off it. Infinite when no
+  // prediction of this segment is at hand.
+  double deviation_from_prediction(std::span<const double> state) const;
+  // The ground speed (m/s) the model gives `state` [nx] under `input` [nu]:
+  // "stopped" from what the robot commands, not from noisy positions.
+  double ground_speed_mps(std::span<const double> state, std::span<const double> input) const;
+  std::span<const double> last_input() const { return last_input_; }
+
+  // Runtime knobs (also how faults are injected in simulation): the wall-time
+  // budget per solve (<= 0: none) and Ipopt's iteration limit.
+  void set_time_budget(double seconds);
+  void set_max_iterations(int iterations);
+  double time_budget_s() const { return time_budget_s_; }
+  int max_iterations() const { return max_iterations_; }
+
   int failed_solves() const { return failed_solves_; }
 
  private:
   void write_block(const BlockRef& block, std::span<const double> values, const char* what);
   void prepare_start(std::span<const double> state);
-  void shift_into_warm_start();
+  void shift_into_warm_start(const nlp::PrimalDual& from, int stages);
   bool ends_at_rest(const nlp::PrimalDual& prediction) const;
+  // The last input scaled toward zero as fast as the rate limits allow.
+  std::vector<double> braked_input() const;
   // Fills out.input and out.predicted_states from the last good prediction,
-  // `steps_since_good_` samples after it was made (zero input once used up).
+  // `steps_since_good_` samples after it was made (braking once used up).
   void replay_last_prediction(std::span<const double> state, StepResult& out) const;
 
   const rumex_nlp& model_;
@@ -122,10 +148,15 @@ class NmpcController {
 
   nlp::PrimalDual warm_;                  // scratch for the shifted start
   std::optional<nlp::PrimalDual> last_good_;
+  // A solve cut by the time budget stops near the optimum: its iterate is the
+  // next sample's warm start (never applied: only last_good_ is).
+  std::optional<nlp::PrimalDual> last_cut_;
   bool last_good_ends_at_rest_ = false;   // decided once per good solve
   int steps_since_good_ = 0;
   bool warm_valid_ = false;               // last_good_ belongs to the current segment
   int failed_solves_ = 0;
+  double time_budget_s_;
+  int max_iterations_;
   double warm_start_mu_init_;
   bool warm_start_duals_;
   double cold_start_mu_init_;

@@ -2,6 +2,16 @@
 // algorithm): the controller works on one Dubins segment until the robot is
 // on its end within a tolerance with s near 1, then stops there for a dwell
 // time (the weed is removed) and moves on to the next segment.
+//
+// Beyond the paper, for a robot that slips and is localised with noise:
+// "stopped" is judged from the commanded motion (the model's speed under the
+// applied input), never from two noisy positions; the prediction is replayed
+// while stopping only as long as the robot stays on it, else it brakes; an
+// approach that misses (the weed passed, or the robot at rest beside it) is
+// retried along the shortest Dubins path from where the robot is to the weed
+// at any heading (a short arc, or the loop a forward-only robot needs);
+// and every weed has a bounded number of tries and of time, after which it is
+// reported missed and the robot goes on. Nothing waits for ever.
 #pragma once
 
 #include <span>
@@ -15,29 +25,62 @@ namespace rumex::nmpc {
 struct FollowerSettings {
   double position_tolerance_m = 0.05;  // the paper's figure
   double s_epsilon = 1e-3;             // reached needs s >= 1 - s_epsilon
-  double stop_speed_mps = 0.01;        // "stopped" below this speed
+  double stop_speed_mps = 0.01;        // "stopped" below this commanded speed
   double dwell_s = 1.0;                // time standing on each weed
   // A via point (a segment that ends on no weed, e.g. a detour around an
   // obstacle) is passed, not stopped on: the next segment starts once the
   // robot is this close to it with s >= 1 - via_s_epsilon.
   double via_tolerance_m = 0.3;
   double via_s_epsilon = 0.05;
+
+  // Radius of the paths the follower plans itself (retries, rejoining after
+  // a push): the plan's radius, above the controller's r_min.
+  double turning_radius_m = 0.55;
+  // Approaches per weed, the first included; then the weed is missed.
+  int max_tries = 3;
+  // Paths re-planned from the robot's pose per weed after it was pushed off
+  // its prediction (or the solver gave up on it); then the weed is missed.
+  int max_rejoins = 5;
+  // Pushed off: the robot is this far from where the last prediction put it,
+  // or the solver failed this many samples in a row.
+  double rejoin_distance_m = 0.25;
+  int rejoin_after_failures = 10;
+  // Stopping replays the last prediction while the robot stays this close to
+  // it; farther off, it brakes within the rate limits.
+  double replay_deviation_m = 0.01;
+  // Time allowed for one approach: its path at this crawl, plus the slack.
+  double crawl_speed_mps = 0.1;
+  double approach_slack_s = 10.0;
+  // A stop that has not come to rest on the weed after this long is retried.
+  double stopping_timeout_s = 5.0;
 };
 
 enum class Phase { kDriving, kStopping, kDwelling, kDone };
 
+// What the follower decided at a sample, beside the input (for logs and counts).
+enum class Event {
+  kNone,
+  kRetry,      // the approach missed: a new path to the same weed
+  kRejoin,     // pushed off the prediction: the path re-planned from the robot
+  kMissed,     // out of tries or time: the weed is given up, on to the next
+  kSafeStop,   // no trusted state (localisation lost): braking, no solve
+};
+const char* to_string(Event event);
+
 struct WeedVisit {
   int segment = 0;              // the weed ends this segment
-  double reached_at_s = 0.0;    // first within tolerance
+  double reached_at_s = 0.0;    // first within tolerance (of the try that succeeded)
   double treated_at_s = 0.0;    // end of the dwell
-  double final_error_m = 0.0;   // distance to the weed at the end of the dwell
+  double final_error_m = 0.0;   // distance to the weed at the end of the dwell (as the follower saw it)
+  int tries = 1;                // approaches it took
+  bool missed = false;          // given up: never treated
 };
 
 class TourFollower {
  public:
   // `tour[i]` ends on weed i, unless ends_on_weed[i] is false (a via point;
   // empty: every segment ends on a weed). Throws std::invalid_argument for an
-  // empty tour or a mask of the wrong size.
+  // empty tour, a mask of the wrong size, or settings out of range.
   TourFollower(NmpcController& controller, std::vector<dubins::Path> tour, const FollowerSettings& settings = {},
                std::vector<bool> ends_on_weed = {});
 
@@ -45,26 +88,50 @@ class TourFollower {
     StepResult step;
     int segment = 0;
     Phase phase = Phase::kDriving;
+    Event event = Event::kNone;
   };
 
-  // One sample at time t_s with the measured state; returns the input to apply.
-  Output update(std::span<const double> state, double t_s);
+  // One sample at time t_s with the robot's state as best known (a filtered
+  // estimate, or the measurement); returns the input to apply. `trusted`
+  // false (e.g. no localisation for too long): brake, and decide nothing.
+  Output update(std::span<const double> state, double t_s, bool trusted = true);
 
   bool done() const { return phase_ == Phase::kDone; }
+  // One entry per weed segment finished so far, treated or missed.
   const std::vector<WeedVisit>& visits() const { return visits_; }
   int segment() const { return segment_; }
+  // The path being driven now: the planned segment, or the follower's own
+  // retry or rejoin path to the same end.
+  const dubins::Path& current_path() const { return path_; }
 
  private:
+  void start_path(const dubins::Path& path, double t_s, double heading_rad);
+  // Toward the same end from the robot's pose, as a retry (counts a try) or
+  // a rejoin; past the bounds, the weed is missed and the robot goes on.
+  Event replan(std::span<const double> state, double t_s, bool as_retry);
+  // Finishes the current segment (treated or missed) and starts the next.
+  void next_segment(std::span<const double> state, double t_s);
+  // The shortest path from the robot to the weed's position, at any heading.
+  dubins::Path retry_path(std::span<const double> state) const;
+  bool approach_failed(std::span<const double> state, double s) const;
+  double allowance_s() const;
+
   NmpcController& controller_;
   std::vector<dubins::Path> tour_;
   FollowerSettings settings_;
   std::vector<bool> ends_on_weed_;
   int segment_ = 0;
+  dubins::Path path_;
   Phase phase_ = Phase::kDriving;
   bool started_ = false;
-  double dwell_start_s_ = 0.0;
-  std::vector<double> last_state_;
-  double last_t_s_ = 0.0;
+  double path_start_s_ = 0.0;
+  double phase_start_s_ = 0.0;
+  int tries_ = 1;
+  int rejoins_ = 0;
+  int resting_samples_ = 0;  // in a row, driving, at the end of s, off the weed
+  double last_s_ = 0.0;      // s of the last step's prediction
+  int failures_in_a_row_ = 0;  // failed solves on the current path
+  WeedVisit current_;
   std::vector<WeedVisit> visits_;
 };
 
