@@ -45,8 +45,12 @@ rumex_add_test_executable(runtime_nmpc_tests
     runtime/nmpc/generated_reentrancy_test.cpp
   LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle Threads::Threads)
 
+rumex_add_test_executable(runtime_estimation_tests
+  SOURCES runtime/estimation/state_estimator_test.cpp
+  LIBRARIES rumex::estimation rumex::sim rumex_generated_unicycle)
+
 rumex_add_test_executable(runtime_sim_tests
-  SOURCES runtime/sim/closed_loop_test.cpp
+  SOURCES runtime/sim/closed_loop_test.cpp runtime/sim/faults_test.cpp
   LIBRARIES rumex::sim rumex_generated_unicycle rumex_generated_unicycle_accel)
 
 rumex_add_test_executable(runtime_dtsp_tests
