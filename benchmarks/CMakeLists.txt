@@ -11,3 +11,7 @@ target_link_libraries(dtsp_bench PRIVATE rumex::dtsp fmt::fmt)
 
 add_executable(dtsp_exact_bench dtsp_exact_bench.cpp)
 target_link_libraries(dtsp_exact_bench PRIVATE rumex::dtsp fmt::fmt)
+
+# The closed loop under slip and localisation noise, as `rumex run` sets it up.
+add_executable(noise_sweep noise_sweep.cpp)
+target_link_libraries(noise_sweep PRIVATE rumex_cli Threads::Threads)

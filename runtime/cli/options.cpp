@@ -177,6 +177,7 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
   s.tuning.terminal_tolerance = d.terminal_tolerance;
   s.simulation.follower.dwell_s = d.dwell_s;
   s.simulation.follower.position_tolerance_m = d.tolerance_m;
+  s.simulation.follower.aim_tolerance_m = d.tolerance_m / 2;
   s.simulation.plant.process_noise_std = d.process_noise;
   s.simulation.plant.measurement_noise_std = d.measurement_noise;
   s.simulation.plant.seed = d.noise_seed;

@@ -96,6 +96,13 @@ void StateEstimator::predict(std::span<const double> input) {
   state_ = next;
 }
 
+double StateEstimator::position_std_m() const {
+  if (settings_.kind == EstimatorKind::kPassThrough || nz_ < 2) return settings_.measurement_std;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(covariance_.topLeftCorner<2, 2>(),
+                                                                  Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(position.eigenvalues()[1], 0.0));
+}
+
 void StateEstimator::restart_on(const Eigen::VectorXd& measurement) {
   state_.head(nz_) = measurement;
   covariance_.topRows(nz_).setZero();

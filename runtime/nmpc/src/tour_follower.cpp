@@ -9,8 +9,8 @@
 namespace rumex::nmpc {
 namespace {
 
-// An approach that ended off the weed is judged after this many samples at
-// rest (0.5 s): one sample can be a pause of the prediction, not a miss.
+// An approach that came to rest is judged after this many samples (0.5 s):
+// one sample can be a pause of the prediction, not the end of the approach.
 constexpr int kRestingSamplesForMiss = 5;
 // Reached with s this close to 1 counts as "at the end of the reference".
 constexpr double kEndOfReference = 0.01;
@@ -67,6 +67,8 @@ TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path>
   if (!(settings_.turning_radius_m > 0.0) || !(settings_.crawl_speed_mps > 0.0) ||
       !(settings_.position_tolerance_m > 0.0) || !(settings_.dwell_s >= 0.0))
     throw std::invalid_argument("tour follower: radius, crawl speed and tolerance must be positive, dwell >= 0");
+  if (!(settings_.aim_tolerance_m > 0.0 && settings_.aim_tolerance_m <= settings_.position_tolerance_m))
+    throw std::invalid_argument("tour follower: aim_tolerance_m must be in (0, position_tolerance_m]");
   path_ = tour_[0];
 }
 
@@ -80,6 +82,7 @@ void TourFollower::start_path(const dubins::Path& path, double t_s, double headi
   path_start_s_ = t_s;
   resting_samples_ = 0;
   failures_in_a_row_ = 0;
+  braking_ = false;
   last_s_ = 0.0;
   phase_ = Phase::kDriving;
 }
@@ -154,7 +157,8 @@ bool TourFollower::approach_failed(std::span<const double> state, double s) cons
   return ahead_m < -tolerance || resting_samples_ >= kRestingSamplesForMiss;
 }
 
-TourFollower::Output TourFollower::update(std::span<const double> state, double t_s, bool trusted) {
+TourFollower::Output TourFollower::update(std::span<const double> state, double t_s, bool trusted,
+                                          double position_std_m) {
   Output out;
   if (!started_) {
     start_path(tour_[0], t_s, state[2]);
@@ -204,9 +208,15 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     if (error > 2 * tolerance) {  // pushed off while standing (noise alone stays within)
       out.event = replan(state, t_s, true);
     } else if (t_s - phase_start_s_ >= settings_.dwell_s) {
-      current_.treated_at_s = t_s;
-      current_.final_error_m = error;
-      next_segment(state, t_s);
+      // Judged at the end of the dwell, when the standing robot's fixes have
+      // been averaged: the best the estimate will be.
+      if (error + 2 * position_std_m <= tolerance) {
+        current_.treated_at_s = t_s;
+        current_.final_error_m = error;
+        next_segment(state, t_s);
+      } else {
+        out.event = replan(state, t_s, true);
+      }
     }
   }
   if (phase_ == Phase::kDriving && out.event == Event::kNone) {
@@ -236,11 +246,12 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
   // not stop (the acceleration model keeps its speed) is brought to rest by
   // solving on.
   const bool stop_without_solving = phase_ == Phase::kStopping && controller_.prediction_ends_at_rest();
-  if (phase_ == Phase::kDwelling)
-    out.step = controller_.hold(state);
-  else if (stop_without_solving)
-    out.step = controller_.deviation_from_prediction(state) <= settings_.replay_deviation_m ? controller_.hold(state)
-                                                                                           : controller_.brake(state);
+  // Once braking, the rest of the stop brakes too: the replayed prediction's
+  // inputs are no longer within a rate limit of the braked ones.
+  if (stop_without_solving && !braking_ && controller_.deviation_from_prediction(state) > settings_.replay_deviation_m)
+    braking_ = true;
+  if (phase_ == Phase::kDwelling || stop_without_solving)
+    out.step = braking_ ? controller_.brake(state) : controller_.hold(state);
   else
     out.step = controller_.step(state);
   out.segment = segment_;
@@ -255,8 +266,9 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
   if (phase_ == Phase::kDriving && !ends_on_weed_[segment_] && !last && error <= settings_.via_tolerance_m &&
       out.step.s >= 1.0 - settings_.via_s_epsilon) {
     next_segment(state, t_s);  // past a via point: straight on, no stop
-  } else if (phase_ == Phase::kDriving && ends_on_weed_[segment_] && error <= tolerance &&
-             out.step.s >= 1.0 - settings_.s_epsilon) {
+  } else if (phase_ == Phase::kDriving && ends_on_weed_[segment_] &&
+             ((error <= settings_.aim_tolerance_m && out.step.s >= 1.0 - settings_.s_epsilon) ||
+              (error <= tolerance && resting_samples_ >= kRestingSamplesForMiss))) {
     phase_ = Phase::kStopping;
     phase_start_s_ = t_s;
     current_.reached_at_s = t_s;

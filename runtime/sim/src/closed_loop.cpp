@@ -3,6 +3,7 @@
 #include "rumex/sim/closed_loop.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -158,13 +159,18 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
         measured[1] += f.jump_m * std::sin(f.jump_direction_rad);
       }
     }
+    const auto step_start = std::chrono::steady_clock::now();
     const estimation::MeasurementUse use = estimator.correct(measured);
     const std::vector<double> estimate(estimator.state().begin(), estimator.state().end());
     const bool trusted = estimator.seconds_since_measurement() <= settings.max_dead_reckoning_s + 1e-9;
 
     solver_faults.apply(settings.faults, t);
     if (settings.before_step) settings.before_step(estimate);
-    const auto out = follower.update(estimate, t, trusted);
+    const auto out = follower.update(estimate, t, trusted,
+                                     settings.estimator.kind == estimation::EstimatorKind::kKalman
+                                         ? estimator.position_std_m()
+                                         : 0.0);
+    const double step_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
     count(out, use, result.trouble);
 
     LogRow row;
@@ -175,6 +181,7 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
     row.s = out.step.s;
     row.segment = out.segment;
     row.phase = out.phase;
+    row.step_time_s = step_s;
     row.solve_time_s = out.step.solve_time_s;
     row.eval_time_s = out.step.eval_time_s;
     row.linear_solver_time_s = out.step.linear_solver_time_s;

@@ -161,6 +161,7 @@ TEST_CASE("a weed no approach can reach is reported missed after the tries, and 
   tour.resize(2);
   sim::SimulationSettings settings;
   settings.follower.position_tolerance_m = 1e-5;
+  settings.follower.aim_tolerance_m = 1e-5;
   settings.follower.max_tries = 2;
   const auto r = run(settings, tour);
   REQUIRE(r.finished);

@@ -67,6 +67,9 @@ class StateEstimator {
 
   std::span<const double> state() const { return {state_.data(), static_cast<std::size_t>(state_.size())}; }
   const Eigen::MatrixXd& covariance() const { return covariance_; }
+  // The standard deviation (m) of the position along its least certain
+  // direction; for pass-through, the measurement's own (settings).
+  double position_std_m() const;
   // Time since the last fused (or reset-on) measurement.
   double seconds_since_measurement() const { return seconds_since_measurement_; }
   const EstimatorSettings& settings() const { return settings_; }

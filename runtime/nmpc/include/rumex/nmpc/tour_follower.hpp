@@ -24,6 +24,10 @@ namespace rumex::nmpc {
 
 struct FollowerSettings {
   double position_tolerance_m = 0.05;  // the paper's figure
+  // Stopping begins this close to the weed (or within the tolerance once the
+  // approach has come to rest): half the tolerance, a margin for the slip
+  // while braking and for the estimate's own error.
+  double aim_tolerance_m = 0.025;
   double s_epsilon = 1e-3;             // reached needs s >= 1 - s_epsilon
   double stop_speed_mps = 0.01;        // "stopped" below this commanded speed
   double dwell_s = 1.0;                // time standing on each weed
@@ -94,7 +98,10 @@ class TourFollower {
   // One sample at time t_s with the robot's state as best known (a filtered
   // estimate, or the measurement); returns the input to apply. `trusted`
   // false (e.g. no localisation for too long): brake, and decide nothing.
-  Output update(std::span<const double> state, double t_s, bool trusted = true);
+  // `position_std_m`, the estimate's uncertainty: a weed counts as treated
+  // only if the estimate is within the tolerance less twice that, so that
+  // the truth is too.
+  Output update(std::span<const double> state, double t_s, bool trusted = true, double position_std_m = 0.0);
 
   bool done() const { return phase_ == Phase::kDone; }
   // One entry per weed segment finished so far, treated or missed.
@@ -131,6 +138,7 @@ class TourFollower {
   int resting_samples_ = 0;  // in a row, driving, at the end of s, off the weed
   double last_s_ = 0.0;      // s of the last step's prediction
   int failures_in_a_row_ = 0;  // failed solves on the current path
+  bool braking_ = false;       // this stop brakes instead of replaying
   WeedVisit current_;
   std::vector<WeedVisit> visits_;
 };

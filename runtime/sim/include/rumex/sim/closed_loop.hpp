@@ -61,6 +61,7 @@ struct LogRow {
   double s = 0.0;
   int segment = 0;
   nmpc::Phase phase = nmpc::Phase::kDriving;
+  double step_time_s = 0.0;   // wall time of the whole control step (estimate to input)
   double solve_time_s = 0.0;
   double eval_time_s = 0.0;
   double linear_solver_time_s = 0.0;
