@@ -6,7 +6,12 @@
 //   nmpc_bench [--json FILE] [--cpu K] [--linear-solver suitesparse|mumps|both]
 //              [--processes 2 | --threads 2] [--ipopt-clock wallclock|stock]
 //              [--warm-mu X] [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]
+//              [--tour tour.csv [--radius M]]
 //
+// --tour drives the stops of a tour.csv (as `rumex plan` writes it) instead
+// of the ten-weed tour, from its first stop, with Dubins segments of --radius
+// (0.55 m). With --budget, the deadline figures: the wall time of every
+// whole control step (estimate to input, solve or not), its p99 and p100.
 // --linear-solver both runs MUMPS and ours one after the other in this
 // process, so that they are compared on the same machine state.
 // --processes 2: two processes, one per core, each its own tour (the only
@@ -37,6 +42,7 @@ namespace {
 
 struct Options {
   std::string json_path;
+  std::vector<dubins::Path> tour = test::fixed_tour();
   int cpu = -1;
   int processes = 1;
   int threads = 1;
@@ -82,19 +88,42 @@ struct Run {
   std::vector<double> applied;       // every applied input, in order, to compare runs
 };
 
-Run run_tour(nmpc::NmpcSettings settings, const std::string& linear_solver) {
+// The stops of a tour.csv (index,x,y,heading), joined by Dubins segments.
+std::vector<dubins::Path> read_tour(const std::string& path, double radius_m) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read " + path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<dubins::Pose> stops;
+  while (std::getline(in, line)) {
+    double index, x, y, heading;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &index, &x, &y, &heading) != 4)
+      throw std::invalid_argument(path + ": not index,x,y,heading: " + line.substr(0, 40));
+    stops.push_back({x, y, heading});
+  }
+  if (stops.size() < 2) throw std::invalid_argument(path + ": fewer than two stops");
+  std::vector<dubins::Path> tour;
+  for (std::size_t i = 1; i < stops.size(); ++i) tour.push_back(dubins::shortest_path(stops[i - 1], stops[i], radius_m));
+  return tour;
+}
+
+Run run_tour(nmpc::NmpcSettings settings, const std::string& linear_solver, const std::vector<dubins::Path>& tour) {
   settings.ipopt.linear_solver = linear_solver;
   nmpc::NmpcController controller(unicycle_nlp, settings);
   const auto start = std::chrono::steady_clock::now();
-  const auto r = sim::simulate(controller, test::fixed_tour(), {0.0, 0.0, 0.0});
+  sim::SimulationSettings sim_settings;
+  sim_settings.max_time_s = 36000.0;
+  const auto r = sim::simulate(controller, tour, {tour[0].start.x_m, tour[0].start.y_m, tour[0].start.heading_rad},
+                               sim_settings);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   Run run;
-  std::vector<double> ms, iterations;
+  std::vector<double> ms, iterations, step_ms;
   double solve_s = 0.0, eval_s = 0.0, linear_s = 0.0, total_iterations = 0.0;
   int overruns = 0;
   for (const auto& row : r.log) {
     run.applied.insert(run.applied.end(), row.input.begin(), row.input.end());
+    step_ms.push_back(row.step_time_s * 1e3);
     if (row.iterations == 0 && row.solve_time_s == 0.0) continue;  // the final, idle sample
     ms.push_back(row.solve_time_s * 1e3);
     iterations.push_back(row.iterations);
@@ -105,19 +134,24 @@ Run run_tour(nmpc::NmpcSettings settings, const std::string& linear_solver) {
     overruns += row.status == "User_Requested_Stop";
   }
   double max_error = 0.0;
-  for (const auto& v : r.visits) max_error = std::max(max_error, v.final_error_m);
+  int treated = 0;
+  for (const auto& v : r.visits) {
+    max_error = std::max(max_error, v.final_error_m);
+    treated += !v.missed && v.final_error_m <= 0.05;
+  }
   run.json = fmt::format(
       "{{\"linear_solver\": \"{}\", \"ipopt_clock\": \"{}\", \"steps\": {}, \"min_ms\": {:.3f}, "
       "\"median_ms\": {:.3f}, \"p95_ms\": {:.3f}, \"p99_ms\": {:.3f}, \"max_ms\": {:.3f}, "
       "\"iterations_median\": {}, \"iterations_total\": {}, \"per_iteration_ms\": {:.4f}, \"eval_share\": {:.4f}, "
       "\"linear_solver_share\": {:.4f}, \"failures\": {}, "
       "\"budget_overruns\": {}, \"weeds_reached\": {}, \"weeds_total\": {}, \"max_final_error_m\": {:.4f}, "
-      "\"wall_s\": {:.3f}}}",
+      "\"budget_s\": {}, \"step_p99_ms\": {:.3f}, \"step_max_ms\": {:.3f}, \"samples\": {}, \"wall_s\": {:.3f}}}",
       linear_solver, settings.ipopt.clock == nlp::IpoptClock::kStock ? "stock" : "wallclock", ms.size(),
       percentile(ms, 0.0), percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 0.99), percentile(ms, 1.0),
       percentile(iterations, 0.5), total_iterations, solve_s * 1e3 / total_iterations, eval_s / solve_s,
       linear_solver == "mumps" ? -1.0 : linear_s / solve_s, r.solver_failures, overruns,
-      r.visits.size(), r.weeds_total, max_error, wall_s);
+      treated, r.weeds_total, max_error, settings.time_budget_s, percentile(step_ms, 0.99),
+      percentile(step_ms, 1.0), step_ms.size(), wall_s);
   return run;
 }
 
@@ -135,7 +169,7 @@ std::string two_processes(const Options& o) {
     const pid_t pid = fork();
     if (pid == 0) {
       pin_to(p);
-      std::ofstream(files.back()) << run_tour(o.settings, o.linear_solvers.front()).json;
+      std::ofstream(files.back()) << run_tour(o.settings, o.linear_solvers.front(), o.tour).json;
       _exit(0);
     }
     children.push_back(pid);
@@ -155,7 +189,7 @@ std::string two_processes(const Options& o) {
 std::string two_threads(const Options& o) {
   const std::string& solver = o.linear_solvers.front();
   auto start = std::chrono::steady_clock::now();
-  const Run alone = run_tour(o.settings, solver);
+  const Run alone = run_tour(o.settings, solver, o.tour);
   const double alone_s = seconds_since(start);
 
   std::vector<Run> runs(2);
@@ -164,7 +198,7 @@ std::string two_threads(const Options& o) {
   for (int t = 0; t < 2; ++t)
     workers.emplace_back([&, t] {
       pin_to(t);
-      runs[t] = run_tour(o.settings, solver);
+      runs[t] = run_tour(o.settings, solver, o.tour);
     });
   for (auto& w : workers) w.join();
   const double both_s = seconds_since(start);
@@ -180,6 +214,8 @@ std::string two_threads(const Options& o) {
 int main(int argc, char** argv) {
   Options o;
   o.settings.time_budget_s = 0.0;  // measure whole solves unless --budget says otherwise
+  std::string tour_path;
+  double radius_m = test::kTourRadius;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -203,6 +239,8 @@ int main(int argc, char** argv) {
       } else if (arg == "--warm-mu") o.settings.warm_start_mu_init = std::stod(value());
       else if (arg == "--primal-warm-start") o.settings.warm_start_duals = false;
       else if (arg == "--budget") o.settings.time_budget_s = std::stod(value());
+      else if (arg == "--tour") tour_path = value();
+      else if (arg == "--radius") radius_m = std::stod(value());
       else if (arg == "--ipopt") {
         const std::string kv = value();
         const auto eq = kv.find('=');
@@ -213,6 +251,12 @@ int main(int argc, char** argv) {
       std::cerr << "nmpc_bench: " << e.what() << "\n";
       return 2;
     }
+  }
+  try {
+    if (!tour_path.empty()) o.tour = read_tour(tour_path, radius_m);
+  } catch (const std::exception& e) {
+    std::cerr << "nmpc_bench: " << e.what() << "\n";
+    return 2;
   }
   const bool parallel = o.processes == 2 || o.threads == 2;
   if (o.processes < 1 || o.processes > 2 || o.threads < 1 || o.threads > 2 || (o.processes == 2 && o.threads == 2)) {
@@ -236,7 +280,7 @@ int main(int argc, char** argv) {
   } else {
     pin_to(o.cpu < 0 ? 0 : o.cpu);
     for (std::size_t k = 0; k < o.linear_solvers.size(); ++k)
-      json += (k ? ",\n " : "") + run_tour(o.settings, o.linear_solvers[k]).json;
+      json += (k ? ",\n " : "") + run_tour(o.settings, o.linear_solvers[k], o.tour).json;
     if (o.linear_solvers.size() > 1) json = "[" + json + "]";
   }
   std::cout << json << "\n";

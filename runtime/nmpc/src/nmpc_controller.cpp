@@ -235,6 +235,18 @@ void NmpcController::set_max_iterations(int iterations) {
   solver_.set_option("max_iter", iterations);
 }
 
+bool NmpcController::satisfies_constraints(const nlp::SolveResult& r) const {
+  constexpr double kTolerance = 1e-6;  // rows are metres, radians or scaled to 1
+  if (r.solution.x.size() != static_cast<std::size_t>(model_.n) || r.g.size() != static_cast<std::size_t>(model_.m))
+    return false;
+  for (int i = 0; i < model_.n; ++i)
+    if (!(r.solution.x[i] >= model_.x_lower[i] - kTolerance && r.solution.x[i] <= model_.x_upper[i] + kTolerance))
+      return false;
+  for (int j = 0; j < model_.m; ++j)
+    if (!(r.g[j] >= model_.g_lower[j] - kTolerance && r.g[j] <= model_.g_upper[j] + kTolerance)) return false;
+  return true;
+}
+
 StepResult NmpcController::step(std::span<const double> state) {
   const OcpLayout& l = layout_;
   if (static_cast<int>(state.size()) != l.nx) throw std::invalid_argument("NMPC: state has the wrong size");
@@ -271,7 +283,11 @@ StepResult NmpcController::step(std::span<const double> state) {
   out.eval_time_s = r.eval_time_s;
   out.linear_solver_time_s = r.linear_solver_time_s;
 
-  if (r.success()) {
+  // Anytime: a solve cut by the deadline whose iterate already satisfies
+  // every constraint is a feasible, if not optimal, prediction, as safe to
+  // apply as a converged one and fresher than the last.
+  const bool usable = r.success() || (r.status == nlp::SolveStatus::kTimeBudgetExceeded && satisfies_constraints(r));
+  if (usable) {
     last_good_ = r.solution;
     last_good_ends_at_rest_ = ends_at_rest(*last_good_);
     steps_since_good_ = 0;

@@ -188,8 +188,8 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     return out;
   }
 
-  const dubins::Pose end = path_.end();
-  const double error = std::hypot(state[0] - end.x_m, state[1] - end.y_m);
+  const auto distance_to_end = [&] { return std::hypot(state[0] - path_.end().x_m, state[1] - path_.end().y_m); };
+  double error = distance_to_end();
   const double speed = controller_.ground_speed_mps(state, controller_.last_input());
   const double tolerance = settings_.position_tolerance_m;
 
@@ -236,6 +236,9 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     out.segment = segment_;
     return out;
   }
+
+  // The decisions may have moved on to another path.
+  error = distance_to_end();
 
   // Control. Once the weed is reached, the prediction that reached it ends on
   // p(s) within every limit, nearly at rest: replay it while the robot stays

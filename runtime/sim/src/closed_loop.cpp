@@ -62,10 +62,8 @@ void count(const nmpc::TourFollower::Output& out, estimation::MeasurementUse use
   c.retries += out.event == nmpc::Event::kRetry;
   c.rejoins += out.event == nmpc::Event::kRejoin;
   c.weeds_missed += out.event == nmpc::Event::kMissed;
-  if (out.step.fallback) {
-    if (out.step.status == nlp::SolveStatus::kTimeBudgetExceeded) ++c.solves_cut;
-    else ++c.solves_failed;
-  }
+  if (out.step.status == nlp::SolveStatus::kTimeBudgetExceeded) ++c.solves_cut;
+  else if (out.step.fallback) ++c.solves_failed;
 }
 
 }  // namespace

@@ -4,7 +4,9 @@
 //
 // Built once: the Ipopt application, its options and every buffer are created
 // in the constructor. Each step warm-starts from the previous solution shifted
-// by one stage (primal and dual). A failed solve never yields garbage: the
+// by one stage (primal and dual). Anytime: a solve cut by its time budget is
+// applied when its iterate satisfies every constraint, and otherwise it warm-
+// starts the next sample. A failed solve never yields garbage: the
 // controller applies the next input of the last good prediction, which
 // satisfies every constraint, and after N failures in a row it brakes within
 // the rate limits.
@@ -133,6 +135,8 @@ class NmpcController {
   void prepare_start(std::span<const double> state);
   void shift_into_warm_start(const nlp::PrimalDual& from, int stages);
   bool ends_at_rest(const nlp::PrimalDual& prediction) const;
+  // Every bound and row of the OCP holds at the solve's last iterate.
+  bool satisfies_constraints(const nlp::SolveResult& r) const;
   // The last input scaled toward zero as fast as the rate limits allow.
   std::vector<double> braked_input() const;
   // Fills out.input and out.predicted_states from the last good prediction,

@@ -80,7 +80,7 @@ struct TroubleCounts {
   int estimator_resets = 0;       // gave in to a run of rejected measurements
   int safe_stop_samples = 0;      // braking without a trusted state
   int solves_failed = 0;          // Ipopt failed (not the deadline)
-  int solves_cut = 0;             // stopped by the time budget
+  int solves_cut = 0;             // stopped by the time budget (applied if feasible, else the last prediction)
   int retries = 0;                // approaches repeated
   int rejoins = 0;                // paths re-planned after a push or the solver giving up
   int weeds_missed = 0;           // given up after the tries
