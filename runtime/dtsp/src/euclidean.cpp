@@ -27,10 +27,16 @@ std::vector<int> nearest_neighbour(const std::vector<Weed>& w) {
   std::vector<char> used(w.size(), 0);
   used[0] = 1;
   while (order.size() < w.size()) {
+    // The first unused weed is taken before any comparison: a distance that
+    // is infinite or NaN then still leaves a valid choice (comparing against
+    // an infinite start value chose none and wrote used[-1]).
     int best = -1;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < static_cast<int>(w.size()); ++j)
-      if (!used[j] && distance(w[order.back()], w[j]) < best_d) best_d = distance(w[order.back()], w[best = j]);
+    double best_d = 0.0;
+    for (int j = 0; j < static_cast<int>(w.size()); ++j) {
+      if (used[j]) continue;
+      const double d = distance(w[order.back()], w[j]);
+      if (best < 0 || d < best_d) best = j, best_d = d;
+    }
     used[best] = 1;
     order.push_back(best);
   }

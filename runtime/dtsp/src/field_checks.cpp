@@ -12,6 +12,8 @@ void check_field(const std::vector<Weed>& weeds) {
   for (std::size_t i = 0; i < weeds.size(); ++i)
     if (!std::isfinite(weeds[i].x_m) || !std::isfinite(weeds[i].y_m))
       throw std::invalid_argument("planner: weed " + std::to_string(i) + " has a non-finite coordinate");
+    else if (std::fabs(weeds[i].x_m) > kMaxCoordinate_m || std::fabs(weeds[i].y_m) > kMaxCoordinate_m)
+      throw std::invalid_argument("planner: weed " + std::to_string(i) + " lies beyond 1e7 m of the origin");
   std::vector<std::size_t> index(weeds.size());
   for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
   std::sort(index.begin(), index.end(), [&](std::size_t a, std::size_t b) {

@@ -108,6 +108,15 @@ TEST_CASE("the planners refuse bad fields and options", "[dtsp][errors]") {
   CHECK_THROWS_WITH(plan_coupled({{0, 0}, {1, 1}}, o), Catch::Contains("removal rounds"));
 }
 
+TEST_CASE("coordinates beyond 1e7 m are refused, not planned with infinite distances", "[dtsp][errors]") {
+  // Above about 1.3e154 m a squared distance overflows to infinity; the
+  // nearest-neighbour start then found no neighbour and wrote out of bounds.
+  const std::vector<Weed> far{{0, 0}, {1e155, 0}, {0, 1e155}};
+  CHECK_THROWS_WITH(euclidean_tour(far), Catch::Contains("weed 1") && Catch::Contains("beyond 1e7 m"));
+  CHECK_THROWS_WITH(plan_coupled({{0, 0}, {1, 1}, {1e150, 0}}, PlanOptions{}), Catch::Contains("weed 2"));
+  CHECK_NOTHROW(euclidean_tour({{0, 0}, {1, 1}, {-1e7, 1e7}}));  // the bound itself is allowed
+}
+
 TEST_CASE("refining the headings on a finer set never lengthens the plan and usually shortens it", "[dtsp][refine]") {
   const auto w = uniform_field(30, 5.0, 7.0, 11);
   PlanOptions o;

@@ -75,8 +75,15 @@ double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>
 double dubins_path_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
                           const std::vector<double>& headings_rad, double turning_radius_m, const OpenEnds& ends);
 
+// The largest coordinate magnitude a field may have, metres. A local frame
+// of a field on Earth needs less: it admits raw UTM eastings and northings
+// (at most 10 000 km), while squared distances stay far from overflow and a
+// double still resolves 2 nm at this magnitude.
+inline constexpr double kMaxCoordinate_m = 1e7;
+
 // Throws std::invalid_argument for fewer than 2 weeds, non-finite
-// coordinates, duplicate weeds, a non-positive radius or K < 1.
+// coordinates or beyond kMaxCoordinate_m, duplicate weeds, a non-positive
+// radius or K < 1.
 Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options);
 Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options);
 // The Euclidean tour with each heading along the edge leaving the weed: the
