@@ -19,6 +19,22 @@ struct LocalFrame::Proj {
   }
 };
 
+double unwrapped_longitude(double lon_deg, double near_deg) {
+  return near_deg + std::remainder(lon_deg - near_deg, 360.0);
+}
+
+LonLat centre_of(const std::vector<LonLat>& positions) {
+  if (positions.empty()) throw std::invalid_argument("the centre of no positions");
+  const double first = positions.front().lon_deg;
+  LonLat mean{0.0, 0.0};
+  for (const LonLat& p : positions) mean.lon_deg += unwrapped_longitude(p.lon_deg, first), mean.lat_deg += p.lat_deg;
+  const double n = static_cast<double>(positions.size());
+  mean.lat_deg /= n;
+  mean.lon_deg = unwrapped_longitude(mean.lon_deg / n, 0.0);
+  if (mean.lon_deg >= 180.0) mean.lon_deg -= 360.0;
+  return mean;
+}
+
 LocalFrame::LocalFrame(const LonLat& origin) : proj_(std::make_unique<Proj>()) {
   if (!std::isfinite(origin.lon_deg) || !std::isfinite(origin.lat_deg) || origin.lat_deg > 84.0 ||
       origin.lat_deg < -80.0 || std::fabs(origin.lon_deg) > 180.0)

@@ -44,3 +44,24 @@ TEST_CASE("positions UTM does not cover are refused", "[geo]") {
   CHECK_THROWS_AS(LocalFrame({10.0, -81.0}), std::invalid_argument);
   CHECK_THROWS_AS(LocalFrame({std::nan(""), 50.0}), std::invalid_argument);
 }
+
+TEST_CASE("a field across the antimeridian is centred on it, in the zone beside it", "[geo][antimeridian]") {
+  // 0.02 degrees either side of 180: the plain mean of the longitudes is 0,
+  // the zone of Greenwich, 120 degrees and more from the field.
+  const auto centre = rumex::geo::centre_of({{179.99, -16.5}, {-179.99, -16.5}, {179.995, -16.49}, {-179.995, -16.49}});
+  CHECK(std::fabs(std::fabs(centre.lon_deg) - 180.0) < 1e-9);
+  CHECK(centre.lat_deg == Approx(-16.495));
+  const LocalFrame frame(rumex::geo::centre_of({{179.97, -16.5}, {-179.99, -16.5}}));  // mean 179.99
+  CHECK(frame.crs() == "EPSG:32760");                                                  // zone 60 south
+  // The two weeds 0.04 degrees of longitude apart: about 4.27 km at 16.5 S, not thousands.
+  const auto a = frame.to_local({179.97, -16.5}), b = frame.to_local({-179.99, -16.5});
+  CHECK(std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) == Approx(0.04 * 111.32e3 * std::cos(16.5 * M_PI / 180)).epsilon(2e-3));
+}
+
+TEST_CASE("the centre of fields away from the antimeridian is the plain mean", "[geo]") {
+  const auto centre = rumex::geo::centre_of({{10.0, 54.0}, {10.2, 54.2}});
+  CHECK(centre.lon_deg == Approx(10.1));
+  CHECK(centre.lat_deg == Approx(54.1));
+  CHECK(rumex::geo::centre_of({{-179.0, 0.0}, {-178.0, 0.0}}).lon_deg == Approx(-178.5));
+  CHECK_THROWS_AS(rumex::geo::centre_of({}), std::invalid_argument);
+}

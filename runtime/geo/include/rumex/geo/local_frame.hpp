@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace rumex::geo {
 
@@ -18,6 +19,16 @@ struct Metric {
   double x_m = 0.0;
   double y_m = 0.0;
 };
+
+// The mean position of a field, longitudes averaged across the antimeridian:
+// each is taken relative to the first (within 180 degrees of it), so 179.9 E
+// and 179.9 W average to 180, not to 0 (which chose a UTM zone half a world
+// away). The result's longitude is in [-180, 180). Needs at least one
+// position (throws std::invalid_argument otherwise).
+LonLat centre_of(const std::vector<LonLat>& positions);
+
+// Longitude `lon_deg` moved by whole turns to within 180 degrees of `near_deg`.
+double unwrapped_longitude(double lon_deg, double near_deg);
 
 class LocalFrame {
  public:
