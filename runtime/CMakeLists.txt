@@ -95,6 +95,9 @@ add_library(rumex_io STATIC
   io/src/csv_table.cpp
   io/src/field_csv.cpp
   io/src/field_geojson.cpp
+  io/src/field_file.cpp
+  io/src/json_error_position.cpp
+  io/src/polygon_checks.cpp
   io/src/outputs.cpp
   io/src/atomic_file.cpp)
 target_include_directories(rumex_io PUBLIC io/include)

@@ -64,6 +64,12 @@ rumex_add_test_executable(runtime_geo_tests
   SOURCES runtime/geo/local_frame_test.cpp
   LIBRARIES rumex::geo)
 
+rumex_add_test_executable(runtime_io_tests
+  SOURCES runtime/io/field_file_test.cpp
+  LIBRARIES rumex::io)
+# The polygon checks are tested on their own, through the library's internal header.
+target_include_directories(runtime_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/io/src)
+
 rumex_add_test_executable(runtime_cli_tests
   SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp
   LIBRARIES rumex_cli rumex::geo)

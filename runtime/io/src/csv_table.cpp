@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "excerpt.hpp"
 #include "rumex/io/field_csv.hpp"
 
 namespace rumex::io::detail {
@@ -37,6 +38,8 @@ CsvTable::CsvTable(const std::filesystem::path& path) : file_(path.string()) {
     ++line_number;
     if (trim(line).empty()) continue;
     if (!have_header) {
+      // Spreadsheets on Windows start UTF-8 files with a byte-order mark.
+      if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
       header_ = split(line);
       header_line_ = line_number;
       have_header = true;
@@ -63,8 +66,8 @@ double CsvTable::number(const CsvRow& row, int column) const {
   double value = 0.0;
   const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
   if (error != std::errc() || end != cell.data() + cell.size() || cell.empty())
-    throw InputError(where(row) + ": " + header_[column] + " = '" + cell + "' is not a number");
-  if (!std::isfinite(value)) throw InputError(where(row) + ": " + header_[column] + " is not finite");
+    throw InputError(where(row) + ": " + excerpt(header_[column]) + " = '" + excerpt(cell) + "' is not a number");
+  if (!std::isfinite(value)) throw InputError(where(row) + ": " + excerpt(header_[column]) + " is not finite");
   return value;
 }
 

@@ -12,6 +12,8 @@
 namespace rumex::io {
 namespace {
 
+constexpr double kTwoPi = 6.283185307179586;
+
 const char* phase_name(nmpc::Phase p) {
   switch (p) {
     case nmpc::Phase::kDriving: return "driving";
@@ -61,8 +63,12 @@ TourStops read_tour_csv(const std::filesystem::path& path, const mission::Field&
     if (std::hypot(x - field.weeds[i].x_m, y - field.weeds[i].y_m) > 1e-6)
       throw InputError(fmt::format("{}: weed {} is at ({}, {}) in the field, not at ({}, {})", table.where(row), i,
                                    field.weeds[i].x_m, field.weeds[i].y_m, x, y));
+    const double heading = table.number(row, ch);
+    // rumex writes headings in [0, 2 pi); beyond a turn either way is degrees, or garbage.
+    if (std::fabs(heading) > kTwoPi + 1e-9)
+      throw InputError(fmt::format("{}: heading {} rad is beyond one turn (|heading| <= 2 pi)", table.where(row), heading));
     t.order.push_back(i);
-    t.stops.push_back({x, y, table.number(row, ch)});
+    t.stops.push_back({x, y, heading});
   }
   if (t.order.size() < 2) throw InputError(table.file() + ": a tour needs at least 2 weeds");
   return t;

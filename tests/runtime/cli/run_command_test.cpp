@@ -194,13 +194,14 @@ TEST_CASE("GeoJSON in, GeoJSON out: weeds come back where they were, in the fiel
 
 TEST_CASE("the geofence check reports a path that leaves the boundary", "[cli][geojson][geofence]") {
   const fs::path dir = fresh_folder();
-  // The same weeds with a boundary that cuts through them.
+  // The same weeds in a boundary about 1 m around them: they are inside it,
+  // but the turns of a 3 m radius plan swing out of it.
   std::string text = small_geojson();
   const std::string wide = "[[[10.04980, 54.29990], [10.05020, 54.29990], [10.05020, 54.30015], [10.04980, 54.30015], [10.04980, 54.29990]]]";
-  const std::string tight = "[[[10.04980, 54.29990], [10.05020, 54.29990], [10.05020, 54.30003], [10.04980, 54.30003], [10.04980, 54.29990]]]";
+  const std::string tight = "[[[10.04994, 54.29999], [10.05007, 54.29999], [10.05007, 54.30005], [10.04994, 54.30005], [10.04994, 54.29999]]]";
   text.replace(text.find(wide), wide.size(), tight);
   const auto field = write(dir, "field.geojson", text);
-  const CommandRun r = run_rumex_command({"plan", field.string(), "--out", (dir / "out").string()});
+  const CommandRun r = run_rumex_command({"plan", field.string(), "--radius", "3", "--out", (dir / "out").string()});
   INFO(r.out << r.err);
   REQUIRE(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("leaves the boundary"));

@@ -18,8 +18,10 @@ class InputError : public std::runtime_error {
 };
 
 // Throws InputError for a missing file, a missing or wrong header, a line
-// that is not two numbers, NaN or infinite values, duplicate weeds, or a
-// field with fewer than 2 weeds.
-std::vector<dtsp::Weed> read_field_csv(const std::filesystem::path& path);
+// that is not two numbers, NaN or infinite values, a coordinate beyond
+// dtsp::kMaxCoordinate_m, duplicate weeds, or a field with fewer than 2
+// weeds. A UTF-8 byte-order mark before the header is skipped. lines, if
+// given, receives each weed's line number (1-based) for later messages.
+std::vector<dtsp::Weed> read_field_csv(const std::filesystem::path& path, std::vector<int>* lines = nullptr);
 
 }  // namespace rumex::io

@@ -5,9 +5,15 @@
 //     one Polygon with "role": "boundary" is the geofence;
 //     Points with "role": "obstacle" and a "radius" property in metres, and
 //     Polygons with "role": "obstacle", are obstacles.
-//     Positions are projected to the field's UTM zone, shifted to an origin
-//     near the weeds (geo::LocalFrame), and outputs are projected back.
+//     Positions are projected to the UTM zone of the weeds' centre (taken
+//     across the antimeridian, geo::centre_of), shifted to an origin near
+//     the weeds (geo::LocalFrame), and outputs are projected back; every
+//     position must lie within 3 degrees of longitude of that centre.
 // Every problem is an InputError naming the file and the line or feature.
+// Besides the format, a field is checked for sense: coordinates within
+// dtsp::kMaxCoordinate_m; polygons (fence and obstacles) simple, without
+// holes, with 3 distinct corners and an area; the weeds within
+// kMaxFieldExtent_m on a side and inside the fence.
 #pragma once
 
 #include <filesystem>
@@ -19,13 +25,27 @@
 
 namespace rumex::io {
 
+// One mission's field: the robot drives it at weeding pace (0.5 m/s) from
+// one start, so a wider one is a survey mistake or several fields.
+inline constexpr double kMaxFieldExtent_m = 10e3;
+
 struct LoadedField {
   mission::Field field;
   std::optional<geo::LocalFrame> frame;  // set for GeoJSON input
+  std::string file;  // as given, for messages
+  // Where in the file each weed came from, for messages: "line 3" or
+  // "feature 2 (a)"; weed_where[i] is field.weeds[i]'s.
+  std::vector<std::string> weed_where;
 };
 
 LoadedField read_field(const std::filesystem::path& path);
 
 LoadedField read_field_geojson(const std::filesystem::path& path);
+
+// Throws InputError naming the weeds (input index and where, at most a few)
+// that lie within an obstacle's clearance: a circle's radius plus
+// robot_radius_m, or a polygon grown by robot_radius_m. The robot could not
+// stand on them without touching the obstacle.
+void check_weeds_clear_of_obstacles(const LoadedField& loaded, double robot_radius_m);
 
 }  // namespace rumex::io
