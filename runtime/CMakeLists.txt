@@ -110,6 +110,8 @@ add_library(rumex_cli STATIC
   cli/options.cpp
   cli/progress.cpp
   cli/output_folder.cpp
+  cli/external_tool.cpp
+  cli/start_pose.cpp
   cli/stages.cpp
   cli/plan_command.cpp
   cli/simulate_command.cpp

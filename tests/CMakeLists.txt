@@ -71,7 +71,8 @@ rumex_add_test_executable(runtime_io_tests
 target_include_directories(runtime_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/io/src)
 
 rumex_add_test_executable(runtime_cli_tests
-  SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp
+  SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp runtime/cli/bad_input_test.cpp
+    runtime/cli/output_folder_test.cpp
   LIBRARIES rumex_cli rumex::geo)
 target_compile_definitions(runtime_cli_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "rumex/dtsp/planner.hpp"
+
 #include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
 
@@ -12,29 +14,57 @@ namespace rumex::cli {
 
 namespace {
 
-CLI::Validator number_check(bool allow_zero) {
+// A number's text within [lo, hi] (units in the message and in --help); also
+// for integer options, whose text is converted after this check, so that
+// 1e300 is refused here rather than overflowing the conversion.
+CLI::Validator within(double lo, double hi, const std::string& unit) {
+  const std::string range = fmt::format("[{:g}, {:g}]{}{}", lo, hi, unit.empty() ? "" : " ", unit);
   return CLI::Validator(
-      [allow_zero](std::string& text) -> std::string {
+      [lo, hi, range](std::string& text) -> std::string {
         double value = 0.0;
+        const std::string shown = text.size() > 40 ? text.substr(0, 40) + "..." : text;
         try {
           std::size_t used = 0;
           value = std::stod(text, &used);
-          if (used != text.size()) return "'" + text + "' is not a number";
+          if (used != text.size()) return "'" + shown + "' is not a number";
+        } catch (const std::out_of_range&) {
+          return "must be within " + range + ", got " + shown;
         } catch (const std::exception&) {
-          return "'" + text + "' is not a number";
+          return "'" + shown + "' is not a number";
         }
-        if (!std::isfinite(value)) return "must be finite, got " + text;
-        if (allow_zero ? value < 0.0 : value <= 0.0)
-          return std::string(allow_zero ? "must not be negative" : "must be positive") + ", got " + text;
+        if (!std::isfinite(value)) return "must be finite, got " + shown;
+        if (!(value >= lo && value <= hi)) return "must be within " + range + ", got " + shown;
         return {};
       },
-      allow_zero ? "NONNEGATIVE" : "POSITIVE");
+      "in " + range);
 }
+
+constexpr double kTwoPi = 6.283185307179586;
 
 }  // namespace
 
-const CLI::Validator kPositive = number_check(false);
-const CLI::Validator kNonNegative = number_check(true);
+// The sane range of every numeric option: what a field robot could need, with
+// room to spare. Beyond it a value is a typo or a unit mistake (degrees for
+// radians, millimetres for metres), and some would overflow a conversion or
+// make a run that never ends.
+const CLI::Validator kRadius = within(0.01, 100.0, "m");
+const CLI::Validator kHeadings = within(1, 360, "headings");
+const CLI::Validator kRounds = within(0, 1e7, "rounds");
+const CLI::Validator kRemovalRounds = within(-1, 1e9, "rounds");
+const CLI::Validator kTimeLimit = within(0.001, 3600.0, "s");
+const CLI::Validator kRefine = within(0, 720, "headings");
+const CLI::Validator kStartPosition = within(-dtsp::kMaxCoordinate_m, dtsp::kMaxCoordinate_m, "m");
+const CLI::Validator kHeading = within(-kTwoPi, kTwoPi, "rad");
+const CLI::Validator kWeight = within(0.0, 1e6, "");
+const CLI::Validator kOffsetWeight = within(0.0, 1e9, "");
+const CLI::Validator kInputChange = within(1e-6, 10.0, "per sample (m/s, rad/s)");
+const CLI::Validator kTerminalTolerance = within(1e-6, 1.0, "m, rad");
+const CLI::Validator kRobotRadius = within(0.0, 10.0, "m");
+const CLI::Validator kDwell = within(0.0, 3600.0, "s");
+const CLI::Validator kReachTolerance = within(1e-4, 1.0, "m");
+const CLI::Validator kNoise = within(0.0, 0.5, "m, rad");
+const CLI::Validator kMaxTime = within(0.0, 1e6, "s");
+const CLI::Validator kTimeBudget = within(0.0, 10.0, "s");
 
 void add_planner_options(CLI::App& c, PlannerArgs& a) {
   c.add_option("--method", a.method,
@@ -46,25 +76,25 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
   c.add_option("--radius", a.radius_m,
                "Turning radius of the plan, metres; at least --r-min, and best 10 % above it so the controller "
                "can recover from shortcuts")
-      ->check(kPositive)
+      ->check(kRadius)
       ->capture_default_str();
   c.add_option("--headings", a.headings, "Candidate headings per weed (K) of the coupled search")
-      ->check(CLI::Range(1, 360))
+      ->check(kHeadings)
       ->capture_default_str();
   c.add_option("--seed", a.seed, "Seed of the coupled search (same seed, same tour)")->capture_default_str();
   c.add_option("--rounds", a.rounds, "Double-bridge rounds (kicks of the whole tour) of the coupled search")
-      ->check(kNonNegative)
+      ->check(kRounds)
       ->capture_default_str();
   c.add_option("--removal-rounds", a.removal_rounds,
                "Remove-and-reinsert rounds of the coupled search, before the kicks (-1: 100 per weed, at least 10000)")
-      ->check(CLI::Range(-1, std::numeric_limits<int>::max()))
+      ->check(kRemovalRounds)
       ->capture_default_str();
   c.add_option("--time-limit", a.time_limit_s,
                "Stop the coupled search's phases after this, seconds (set-up and a last re-ordering pass come on top)")
-      ->check(kPositive)
+      ->check(kTimeLimit)
       ->capture_default_str();
   c.add_option("--refine", a.refine, "Re-choose the coupled (or exact) plan's headings from this many per weed (0: off)")
-      ->check(kNonNegative)
+      ->check(kRefine)
       ->capture_default_str();
   add_start_option(c, a.start);
   c.add_flag("--open", a.open,
@@ -73,10 +103,13 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
 
 void add_start_option(CLI::App& c, std::vector<double>& start) {
   c.add_option("--start", start,
-               "Robot's start pose X,Y,HEADING (metres, metres, radians, in the field's frame); default: on the "
-               "tour's first weed")
+               "Robot's start pose X,Y,HEADING (metres, metres, radians, in the field's frame): within 200 m of the "
+               "weeds and inside the fence, HEADING in [-2 pi, 2 pi]; default: on the tour's first weed")
       ->delimiter(',')
-      ->expected(3);
+      ->expected(3)
+      ->check(kStartPosition.application_index(0).description(""))
+      ->check(kStartPosition.application_index(1).description(""))
+      ->check(kHeading.application_index(2).description(""));
 }
 
 void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
@@ -86,38 +119,42 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   if (with_start) add_start_option(c, a.start);
   c.add_flag("--closed", a.closed, "Drive the closing segment back to the first weed too");
   c.add_option("--r-min", a.r_min_m, "Minimum turning radius of the robot, metres")
-      ->check(kPositive)
+      ->check(kRadius)
       ->capture_default_str();
   c.add_option("--Q", a.Q, "State weights Q (x, y, heading), e.g. 0.1,0.1,0.01 (default: the paper's)")
-      ->delimiter(',');
-  c.add_option("--R", a.R, "Input weights R (v, omega), e.g. 0.1,1.0 (default: the paper's)")->delimiter(',');
-  c.add_option("--q-s", a.q_s, "Weight of the offset cost q_s (1 - s)^2 (default: the paper's 1e4)");
-  c.add_option("--du-max", a.du_max, "Largest input change per sample, e.g. 0.05,0.19 (m/s, rad/s)")->delimiter(',');
+      ->delimiter(',')
+      ->check(kWeight);
+  c.add_option("--R", a.R, "Input weights R (v, omega), e.g. 0.1,1.0 (default: the paper's)")->delimiter(',')->check(kWeight);
+  c.add_option("--q-s", a.q_s, "Weight of the offset cost q_s (1 - s)^2 (default: the paper's 1e4)")->check(kOffsetWeight);
+  c.add_option("--du-max", a.du_max, "Largest input change per sample, e.g. 0.05,0.19 (m/s, rad/s)")
+      ->delimiter(',')
+      ->check(kInputChange);
   c.add_option("--terminal-tolerance", a.terminal_tolerance,
                "How closely the prediction must end on the reference: METRES,RADIANS (default 0.001,0.001)")
       ->delimiter(',')
-      ->expected(2);
+      ->expected(2)
+      ->check(kTerminalTolerance);
   c.add_option("--robot-radius", a.robot_radius_m, "Robot radius for obstacle clearance, metres")
-      ->check(kNonNegative)
+      ->check(kRobotRadius)
       ->capture_default_str();
   c.add_option("--dwell", a.dwell_s, "Time standing on each weed, seconds")
-      ->check(kNonNegative)
+      ->check(kDwell)
       ->capture_default_str();
   c.add_option("--tolerance", a.tolerance_m, "A weed is reached within this distance, metres")
-      ->check(kPositive)
+      ->check(kReachTolerance)
       ->capture_default_str();
   c.add_option("--process-noise", a.process_noise, "Process noise: standard deviation added to each state component per sample, m and rad (0: off)")
-      ->check(kNonNegative)
+      ->check(kNoise)
       ->capture_default_str();
   c.add_option("--measurement-noise", a.measurement_noise, "Measurement noise: standard deviation added to the state the controller sees, m and rad (0: off)")
-      ->check(kNonNegative)
+      ->check(kNoise)
       ->capture_default_str();
   c.add_option("--noise-seed", a.noise_seed, "Seed of the noise")->capture_default_str();
   c.add_option("--max-time", a.max_time_s, "Stop the simulation after this, seconds (0: enough for the tour)")
-      ->check(kNonNegative)
+      ->check(kMaxTime)
       ->capture_default_str();
   c.add_option("--time-budget", a.time_budget_s, "Wall-time budget per NMPC solve, seconds (0: none)")
-      ->check(kNonNegative)
+      ->check(kTimeBudget)
       ->capture_default_str();
   c.add_option("--linear-solver", a.linear_solver, "Linear solver inside Ipopt: suitesparse (rumex's) or mumps")
       ->check(CLI::IsMember({"suitesparse", "mumps"}))
@@ -125,7 +162,8 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
 }
 
 void add_common_options(CLI::App& c, CommonArgs& a) {
-  c.add_option("--out", a.out_dir, "Output folder (created; files in it are replaced)")->required();
+  c.add_option("--out", a.out_dir, "Output folder: created, or replaced whole if empty or written by rumex (it holds .rumex-output); any other "
+                 "folder is refused")->required();
   c.add_flag("--quiet", a.quiet, "No progress on stderr (it is off anyway when stderr is not a terminal)");
 }
 

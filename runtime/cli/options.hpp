@@ -48,10 +48,11 @@ struct CommonArgs {
   bool quiet = false;
 };
 
-// Validators with messages a user can read (CLI11's PositiveNumber prints
-// the largest double as the upper end of the range).
-extern const CLI::Validator kPositive;
-extern const CLI::Validator kNonNegative;
+// The range of each numeric option, checked on its text (finite, within
+// bounds, the option named in the message) and shown in --help.
+extern const CLI::Validator kRadius, kHeadings, kRounds, kRemovalRounds, kTimeLimit, kRefine, kStartPosition,
+    kHeading, kWeight, kOffsetWeight, kInputChange, kTerminalTolerance, kRobotRadius, kDwell, kReachTolerance, kNoise,
+    kMaxTime, kTimeBudget;
 
 void add_planner_options(CLI::App& command, PlannerArgs& args);
 // with_start: also register --start (simulate; plan and run have the planner's).

@@ -1,64 +1,129 @@
 #include "output_folder.hpp"
 
+#include <fmt/format.h>
+#include <stdio.h>  // renameat2 (glibc 2.28)
+#include <fcntl.h>  // AT_FDCWD
 #include <unistd.h>
 
-#include <cstdlib>
-#include <sys/wait.h>
+#include <cerrno>
+#include <set>
+#include <system_error>
 
+#include "external_tool.hpp"
 #include "rumex/io/atomic_file.hpp"
+#include "rumex/io/field_csv.hpp"
 
 namespace rumex::cli {
+namespace fs = std::filesystem;
 namespace {
 
-bool on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::string dirs(path);
-  std::size_t start = 0;
-  while (start <= dirs.size()) {
-    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
-    const std::filesystem::path candidate = std::filesystem::path(dirs.substr(start, end - start)) / program;
-    if (access(candidate.c_str(), X_OK) == 0) return true;
-    start = end + 1;
-  }
-  return false;
+// The files rumex has written into output folders, marker or not.
+bool written_by_rumex(const std::string& name) {
+  static const std::set<std::string> names{
+      kOutputMarker, "tour.csv",   "plan.json",   "path.csv",       "plan.geojson",   "drive_path.csv",
+      "log.csv",     "metrics.json", "map.svg",   "map.png",        "planners.svg",   "planners.png",
+      "timeseries.svg", "timeseries.png", "trajectory.geojson"};
+  if (names.count(name)) return true;
+  const bool other_tour = name.rfind("tour_", 0) == 0 && name.size() > 9 && name.substr(name.size() - 4) == ".csv";
+  return other_tour;
 }
 
-// rsvg-convert into a temporary file, renamed into place when it succeeded.
-bool render_png(const std::filesystem::path& svg, const std::filesystem::path& png) {
-  const std::filesystem::path tmp = png.string() + ".tmp";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execlp("rsvg-convert", "rsvg-convert", "-o", tmp.c_str(), svg.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
+// Swaps two paths in one step where the file system can (Linux renameat2);
+// otherwise moves `to` aside first, which leaves a moment without it.
+void swap_into_place(const fs::path& from, const fs::path& to, const fs::path& aside) {
+  if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(from);  // now the previous folder
+    return;
   }
-  int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    return false;
+  if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
+    throw std::system_error(errno, std::generic_category(), to.string() + ": cannot replace the folder");
+  fs::rename(to, aside);
+  fs::rename(from, to);
+  fs::remove_all(aside);
+}
+
+void write_png(const fs::path& folder, const std::string& svg_name, double timeout_s, std::string& written,
+               std::ostream& warnings, const fs::path& final_dir) {
+  fs::path png_name = svg_name;
+  png_name.replace_extension(".png");
+  const fs::path tmp = folder / (png_name.string() + ".tmp");
+  const ToolOutcome outcome =
+      run_with_timeout({"rsvg-convert", "-o", tmp.string(), (folder / svg_name).string()}, timeout_s);
+  std::error_code ignored;
+  if (outcome == ToolOutcome::kSucceeded) {
+    fs::rename(tmp, folder / png_name);
+    written += (final_dir / png_name).string() + "\n";
+    return;
   }
-  std::filesystem::rename(tmp, png);
-  return true;
+  fs::remove(tmp, ignored);
+  warnings << "rumex: warning: rsvg-convert "
+           << (outcome == ToolOutcome::kTimedOut ? fmt::format("took longer than {:g} s and was stopped", timeout_s)
+                                                 : std::string("failed"))
+           << " on " << (final_dir / svg_name).string() << ": no PNG\n";
 }
 
 }  // namespace
 
-std::string OutputFolder::write_all(std::ostream& warnings) const {
-  std::filesystem::create_directories(dir_);
-  std::string written;
-  for (const auto& [name, text] : files_) {
-    io::write_file_atomically(dir_ / name, text);
-    written += (dir_ / name).string() + "\n";
+OutputFolder::OutputFolder(fs::path dir, double render_timeout_s) : render_timeout_s_(render_timeout_s) {
+  dir = dir.lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // "out/" is "out"
+  dir_ = dir;
+}
+
+fs::path OutputFolder::sibling(const std::string& tag) const {
+  const fs::path parent = dir_.has_parent_path() ? dir_.parent_path() : fs::path(".");
+  return parent / fmt::format(".{}.rumex-{}-{}", dir_.filename().string(), tag, getpid());
+}
+
+void OutputFolder::check_replaceable() const {
+  const std::string dir = dir_.string();
+  if (dir_.empty()) throw io::InputError("--out: an output folder is needed");
+  const fs::file_status status = fs::symlink_status(dir_);
+  if (!fs::exists(status)) return;
+  if (fs::is_symlink(status))
+    throw io::InputError(dir + ": --out is a symbolic link; give the folder itself (rumex replaces it whole)");
+  if (!fs::is_directory(status)) throw io::InputError(dir + ": --out exists and is not a folder");
+  if (fs::exists(dir_ / kOutputMarker)) return;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir_)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file() || entry.is_symlink() || !written_by_rumex(name))
+      throw io::InputError(fmt::format("{}: --out is not a rumex output folder (no {}, and it holds '{}', which rumex "
+                                       "does not write); rumex replaces its output folder whole, so give a new or "
+                                       "empty one",
+                                       dir, kOutputMarker, name.size() > 40 ? name.substr(0, 40) + "..." : name));
   }
-  const bool can_render = on_path("rsvg-convert");
-  for (const auto& [name, text] : files_) {
-    const std::filesystem::path file = dir_ / name;
-    if (file.extension() != ".svg" || !can_render) continue;
-    std::filesystem::path png = file;
-    png.replace_extension(".png");
-    if (render_png(file, png)) written += png.string() + "\n";
-    else warnings << "rumex: warning: rsvg-convert could not render " << file.string() << "\n";
+}
+
+std::string OutputFolder::write_all(std::ostream& warnings) const {
+  check_replaceable();
+  const fs::path fresh = sibling("new");
+  std::string written;
+  try {
+    if (dir_.has_parent_path()) fs::create_directories(dir_.parent_path());
+    fs::remove_all(fresh);  // a leftover of a killed process with our pid
+    fs::create_directory(fresh);
+    io::write_file_atomically(fresh / kOutputMarker,
+                              "This folder was written by rumex, which replaces it whole on its next run into it.\n");
+    for (const auto& [name, text] : files_) {
+      try {
+        io::write_file_atomically(fresh / name, text);
+      } catch (const std::exception&) {  // its message names the temporary folder
+        throw std::runtime_error((dir_ / name).string() + ": cannot write the file; " + dir_.string() +
+                                 " is left as it was");
+      }
+      written += (dir_ / name).string() + "\n";
+    }
+    if (on_path("rsvg-convert"))
+      for (const auto& [name, text] : files_)
+        if (fs::path(name).extension() == ".svg") write_png(fresh, name, render_timeout_s_, written, warnings, dir_);
+    if (fs::exists(fs::symlink_status(dir_)))
+      swap_into_place(fresh, dir_, sibling("old"));
+    else
+      fs::rename(fresh, dir_);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(fresh, ignored);
+    throw;
   }
   return written;
 }

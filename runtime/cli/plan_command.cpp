@@ -20,14 +20,15 @@ Action add_plan_command(CLI::App& app, std::ostream& out, std::ostream& err) {
       ->check(CLI::ExistingFile);
   add_planner_options(*c, args->planner);
   c->add_option("--robot-radius", args->robot_radius_m, "Robot radius for the obstacle check, metres")
-      ->check(kNonNegative)
+      ->check(kRobotRadius)
       ->capture_default_str();
   add_common_options(*c, args->common);
   return [c, args, &out, &err]() {
     if (!c->parsed()) return -1;
+    OutputFolder folder(args->common.out_dir);
+    folder.check_replaceable();  // before the work, not after it
     Progress progress(err, args->common.quiet);
     const PlanStage stage = plan_stage(args->field, args->planner, args->robot_radius_m, progress);
-    OutputFolder folder(args->common.out_dir);
     add_plan_files(stage, args->planner, folder);
     out << summary(stage, nullptr);
     out << "wrote\n" << folder.write_all(err);

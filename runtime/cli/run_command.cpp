@@ -26,12 +26,13 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     if (!c->parsed()) return -1;
     if (args->planner.method == "euclidean")
       throw std::invalid_argument("--method euclidean plans only; run drives coupled, decoupled or exact tours");
-    // Settings problems (radius below r_min) before any planning.
+    // Settings and folder problems (radius below r_min) before any planning.
     (void)drive_settings(args->drive, args->planner);
+    OutputFolder folder(args->common.out_dir);
+    folder.check_replaceable();
     Progress progress(err, args->common.quiet);
     const PlanStage plan = plan_stage(args->field, args->planner, args->drive.robot_radius_m, progress);
     const DriveStage drive = drive_stage(plan, args->drive, args->planner, progress);
-    OutputFolder folder(args->common.out_dir);
     add_plan_files(plan, args->planner, folder);
     add_drive_files(plan, drive, args->drive, folder);
     out << summary(plan, &drive);

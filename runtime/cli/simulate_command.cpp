@@ -22,18 +22,19 @@ Action add_simulate_command(CLI::App& app, std::ostream& out, std::ostream& err)
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("--radius", args->planner.radius_m, "Turning radius the tour was planned with, metres")
-      ->check(kPositive)
+      ->check(kRadius)
       ->capture_default_str();
   add_drive_options(*c, args->drive, true);
   c->add_flag("--open", args->planner.open, "The tour is an open path from --start (planned with --open)");
   add_common_options(*c, args->common);
   return [c, args, &out, &err]() {
     if (!c->parsed()) return -1;
+    OutputFolder folder(args->common.out_dir);
+    folder.check_replaceable();  // before the work, not after it
     Progress progress(err, args->common.quiet);
     if (args->planner.open) args->planner.start = args->drive.start;
     const PlanStage plan = read_tour_stage(args->tour, args->field, args->planner, args->drive.robot_radius_m);
     const DriveStage drive = drive_stage(plan, args->drive, args->planner, progress);
-    OutputFolder folder(args->common.out_dir);
     add_drive_files(plan, drive, args->drive, folder);
     out << summary(plan, &drive);
     out << "wrote\n" << folder.write_all(err);

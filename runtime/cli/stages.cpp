@@ -7,6 +7,7 @@
 
 #include "rumex/io/outputs.hpp"
 #include "rumex/report/figures.hpp"
+#include "start_pose.hpp"
 
 namespace rumex::cli {
 namespace {
@@ -54,6 +55,8 @@ PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, dou
   PlanStage stage;
   stage.field_path = field_path;
   stage.loaded = io::read_field(field_path);
+  io::check_weeds_clear_of_obstacles(stage.loaded, robot_radius_m);
+  check_start_pose(args.start, stage.loaded);
   mission::PlanSettings settings = plan_settings(args);
   // The reference first: its Euclidean tour is every planner's start.
   progress.show("planning: Euclidean tour and lower bound", true);
@@ -75,6 +78,8 @@ PlanStage read_tour_stage(const std::string& tour_path, const std::string& field
   PlanStage stage;
   stage.field_path = field_path;
   stage.loaded = io::read_field(field_path);
+  io::check_weeds_clear_of_obstacles(stage.loaded, robot_radius_m);
+  check_start_pose(args.start, stage.loaded);
   const io::TourStops stops = io::read_tour_csv(tour_path, stage.loaded.field);
   if (stops.order.size() != stage.loaded.field.weeds.size())
     throw io::InputError(fmt::format("{}: the tour visits {} weeds, the field {} has {}", tour_path, stops.order.size(),
@@ -131,6 +136,7 @@ void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolde
 }
 
 DriveStage drive_stage(const PlanStage& plan, const DriveArgs& args, const PlannerArgs& planner, Progress& progress) {
+  check_start_pose(!planner.start.empty() ? planner.start : args.start, plan.loaded);
   mission::DriveSettings settings = drive_settings(args, planner);
   settings.progress = [&progress](const mission::DriveProgress& p) {
     progress.show(fmt::format("driving: {}/{} weeds, t = {:.1f} s simulated, mean solve {:.2f} ms", p.weeds_treated,

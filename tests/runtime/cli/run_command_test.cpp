@@ -236,7 +236,7 @@ TEST_CASE("bad fields and options: one line naming what is wrong, non-zero exit,
       {"unknown extension", "f.txt", "x,y\n0,0\n1,1\n", {}, "unknown field format '.txt'"},
       {"CSV with NaN", "f.csv", "x,y\n0,0\n1,nan\n", {}, "f.csv:3: y is not finite"},
       {"radius below r_min", "f.csv", "x,y\n0,0\n3,1\n", {"--radius", "0.4"}, "--radius 0.4 m is tighter than the robot's --r-min 0.5 m"},
-      {"non-positive radius", "f.csv", "x,y\n0,0\n3,1\n", {"--radius", "-1"}, "--radius: must be positive, got -1"},
+      {"non-positive radius", "f.csv", "x,y\n0,0\n3,1\n", {"--radius", "-1"}, "--radius: must be within [0.01, 100] m, got -1"},
       {"K below 1", "f.csv", "x,y\n0,0\n3,1\n", {"--headings", "0"}, "--headings"},
       {"unknown option", "f.csv", "x,y\n0,0\n3,1\n", {"--warp-drive"}, "warp-drive"},
   };
