@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "rumex/dtsp/planner.hpp"
+#include "rumex/nmpc/ocp_layout.hpp"
 
 #include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
@@ -183,7 +184,24 @@ mission::PlanSettings plan_settings(const PlannerArgs& a) {
   return s;
 }
 
+namespace {
+
+// A list option's count against the model's block, so that the message names
+// the option (the controller, later, knows only the block).
+void check_count(const std::vector<double>& values, const nmpc::BlockRef& block, const char* option,
+                 const std::string& model) {
+  if (!values.empty() && static_cast<int>(values.size()) != block.size)
+    throw std::invalid_argument(fmt::format("{}: model {} takes {} value{}, got {}", option, model, block.size,
+                                            block.size == 1 ? "" : "s", values.size()));
+}
+
+}  // namespace
+
 mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) {
+  const nmpc::OcpLayout layout = nmpc::resolve_layout(model_named(d.model));
+  check_count(d.Q, layout.Q, "--Q", d.model);
+  check_count(d.R, layout.R, "--R", d.model);
+  check_count(d.du_max, layout.du_max, "--du-max", d.model);
   if (p.radius_m < d.r_min_m)
     throw std::invalid_argument(fmt::format("--radius {} m is tighter than the robot's --r-min {} m: the controller "
                                             "could not follow the plan",

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <stdio.h>  // renameat2 (glibc 2.28)
 #include <fcntl.h>  // AT_FDCWD
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -62,6 +63,26 @@ void write_png(const fs::path& folder, const std::string& svg_name, double timeo
            << " on " << (final_dir / svg_name).string() << ": no PNG\n";
 }
 
+// The temporary folders of earlier rumex processes that were killed before
+// their swap: ".NAME.rumex-new-PID" (or -old-) beside `dir`, PID not running.
+void remove_stale_siblings(const fs::path& dir) {
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(parent, error)) {
+    const std::string name = entry.path().filename().string();
+    for (const char* tag : {".rumex-new-", ".rumex-old-"}) {
+      std::string prefix = ".";  // appended, not "." + ...: g++ 12 warns falsely (-Wrestrict) on that
+      prefix += dir.filename().string();
+      prefix += tag;
+      if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size()) continue;
+      const std::string pid_text = name.substr(prefix.size());
+      if (pid_text.find_first_not_of("0123456789") != std::string::npos || pid_text.size() > 9) continue;
+      const long pid = std::stol(pid_text);
+      if (kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path(), error);
+    }
+  }
+}
+
 }  // namespace
 
 OutputFolder::OutputFolder(fs::path dir, double render_timeout_s) : render_timeout_s_(render_timeout_s) {
@@ -100,6 +121,7 @@ std::string OutputFolder::write_all(std::ostream& warnings) const {
   std::string written;
   try {
     if (dir_.has_parent_path()) fs::create_directories(dir_.parent_path());
+    remove_stale_siblings(dir_);
     fs::remove_all(fresh);  // a leftover of a killed process with our pid
     fs::create_directory(fresh);
     io::write_file_atomically(fresh / kOutputMarker,

@@ -4,7 +4,9 @@
 // the previous run's files or every file of this run, never a mix, and a
 // failure at any point leaves DIR as it was and no temporary behind. SVG
 // figures are also rendered to PNG when rsvg-convert is on the PATH; one that
-// takes longer than the timeout is killed (a warning, no PNG).
+// takes longer than the timeout is killed (a warning, no PNG). A rumex killed
+// before the swap leaves its hidden temporary folder behind; the next run
+// into the same DIR removes it.
 //
 // Which folders rumex replaces: DIR may be absent (it is created), empty, or
 // a rumex output folder: one holding the marker file `.rumex-output` (written

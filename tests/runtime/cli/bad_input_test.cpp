@@ -160,6 +160,8 @@ const std::vector<Case> kCases = {
     {"--dwell 1e300", "f.csv", kCsv, {"run", "FILE", "--dwell", "1e300"}, "--dwell: must be within [0, 3600] s"},
     {"--r-min 0", "f.csv", kCsv, {"run", "FILE", "--r-min", "0"}, "--r-min: must be within [0.01, 100] m"},
     {"--Q 1e300,1,1", "f.csv", kCsv, {"run", "FILE", "--Q", "1e300,1,1"}, "--Q: must be within [0, 1e+06]"},
+    {"--Q with two values", "f.csv", kCsv, {"run", "FILE", "--Q", "1,1"}, "--Q: model unicycle takes 3 values, got 2"},
+    {"--du-max with one value", "f.csv", kCsv, {"run", "FILE", "--du-max", "0.05"}, "--du-max: model unicycle takes 2 values"},
     {"--R -1,1", "f.csv", kCsv, {"run", "FILE", "--R", "-1,1"}, "--R: must be within"},
     {"--q-s 1e300", "f.csv", kCsv, {"run", "FILE", "--q-s", "1e300"}, "--q-s: must be within [0, 1e+09]"},
     {"--du-max 0,0.1", "f.csv", kCsv, {"run", "FILE", "--du-max", "0,0.1"}, "--du-max: must be within"},

@@ -145,3 +145,20 @@ TEST_CASE("a failing rsvg-convert costs the PNG only", "[cli][output][render]") 
   CHECK(contents(dir / "out").size() == 2);
   fs::remove_all(dir);
 }
+
+TEST_CASE("the temporary folder of a rumex killed before its swap is removed by the next run", "[cli][output]") {
+  const fs::path dir = fresh_folder();
+  // PIDs stay below 2^22 on Linux: this one is no running process.
+  const fs::path stale = dir / ".out.rumex-new-99999999";
+  fs::create_directories(stale);
+  write(stale, "plan.json", "half\n");
+  fs::create_directories(dir / ".other.rumex-new-99999999");  // another folder's: not ours to judge
+  OutputFolder folder(dir / "out");
+  folder.add("plan.json", "{}\n");
+  std::ostringstream warnings;
+  folder.write_all(warnings);
+  CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(dir / ".other.rumex-new-99999999"));
+  CHECK(fs::exists(dir / "out" / "plan.json"));
+  fs::remove_all(dir);
+}
