@@ -1,6 +1,7 @@
 #include "external_tool.hpp"
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,6 +34,9 @@ ToolOutcome run_with_timeout(const std::vector<std::string>& argv, double timeou
   if (pid < 0) return ToolOutcome::kFailed;
   if (pid == 0) {
     setpgid(0, 0);  // its own group, so that a kill reaches what it started too
+    // Out of the terminal's group it misses a Ctrl-C: it dies with rumex instead.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() == 1) _exit(127);  // rumex died before prctl
     execvp(args[0], args.data());
     _exit(127);
   }
