@@ -103,6 +103,9 @@ add_library(rumex_io STATIC
   io/src/csv_table.cpp
   io/src/field_csv.cpp
   io/src/field_geojson.cpp
+  io/src/field_file.cpp
+  io/src/json_error_position.cpp
+  io/src/polygon_checks.cpp
   io/src/outputs.cpp
   io/src/atomic_file.cpp)
 target_include_directories(rumex_io PUBLIC io/include)
@@ -115,6 +118,8 @@ add_library(rumex_cli STATIC
   cli/options.cpp
   cli/progress.cpp
   cli/output_folder.cpp
+  cli/external_tool.cpp
+  cli/start_pose.cpp
   cli/stages.cpp
   cli/plan_command.cpp
   cli/simulate_command.cpp

@@ -67,8 +67,15 @@ rumex_add_test_executable(runtime_geo_tests
   SOURCES runtime/geo/local_frame_test.cpp
   LIBRARIES rumex::geo)
 
+rumex_add_test_executable(runtime_io_tests
+  SOURCES runtime/io/field_file_test.cpp
+  LIBRARIES rumex::io)
+# The polygon checks are tested on their own, through the library's internal header.
+target_include_directories(runtime_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/io/src)
+
 rumex_add_test_executable(runtime_cli_tests
-  SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp
+  SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp runtime/cli/bad_input_test.cpp
+    runtime/cli/output_folder_test.cpp
   LIBRARIES rumex_cli rumex::geo)
 target_compile_definitions(runtime_cli_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
