@@ -249,11 +249,14 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
   // not stop (the acceleration model keeps its speed) is brought to rest by
   // solving on.
   const bool stop_without_solving = phase_ == Phase::kStopping && controller_.prediction_ends_at_rest();
-  // Once braking, the rest of the stop brakes too: the replayed prediction's
-  // inputs are no longer within a rate limit of the braked ones.
-  if (stop_without_solving && !braking_ && controller_.deviation_from_prediction(state) > settings_.replay_deviation_m)
-    braking_ = true;
-  if (phase_ == Phase::kDwelling || stop_without_solving)
+  // Off the prediction farther than aim_tolerance_m from the weed, the
+  // controller solves on toward it; closer, it brakes. Once braking, the rest
+  // of the stop brakes too: the replayed prediction's inputs are no longer
+  // within a rate limit of the braked ones.
+  const bool off_prediction =
+      stop_without_solving && !braking_ && controller_.deviation_from_prediction(state) > settings_.replay_deviation_m;
+  if (off_prediction && error <= settings_.aim_tolerance_m) braking_ = true;
+  if (phase_ == Phase::kDwelling || (stop_without_solving && !off_prediction) || braking_)
     out.step = braking_ ? controller_.brake(state) : controller_.hold(state);
   else
     out.step = controller_.step(state);
@@ -269,9 +272,8 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
   if (phase_ == Phase::kDriving && !ends_on_weed_[segment_] && !last && error <= settings_.via_tolerance_m &&
       out.step.s >= 1.0 - settings_.via_s_epsilon) {
     next_segment(state, t_s);  // past a via point: straight on, no stop
-  } else if (phase_ == Phase::kDriving && ends_on_weed_[segment_] &&
-             ((error <= settings_.aim_tolerance_m && out.step.s >= 1.0 - settings_.s_epsilon) ||
-              (error <= tolerance && resting_samples_ >= kRestingSamplesForMiss))) {
+  } else if (phase_ == Phase::kDriving && ends_on_weed_[segment_] && error <= tolerance &&
+             (out.step.s >= 1.0 - settings_.s_epsilon || resting_samples_ >= kRestingSamplesForMiss)) {
     phase_ = Phase::kStopping;
     phase_start_s_ = t_s;
     current_.reached_at_s = t_s;

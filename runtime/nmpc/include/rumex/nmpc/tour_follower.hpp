@@ -24,9 +24,10 @@ namespace rumex::nmpc {
 
 struct FollowerSettings {
   double position_tolerance_m = 0.05;  // the paper's figure
-  // Stopping begins this close to the weed (or within the tolerance once the
-  // approach has come to rest): half the tolerance, a margin for the slip
-  // while braking and for the estimate's own error.
+  // A stop that leaves its prediction (slip, or an estimate that moved)
+  // brakes once this close to the weed, and solves on toward it farther out:
+  // half the tolerance, a margin for the slip while braking and for the
+  // estimate's own error.
   double aim_tolerance_m = 0.025;
   double s_epsilon = 1e-3;             // reached needs s >= 1 - s_epsilon
   double stop_speed_mps = 0.01;        // "stopped" below this commanded speed
@@ -50,7 +51,7 @@ struct FollowerSettings {
   double rejoin_distance_m = 0.25;
   int rejoin_after_failures = 10;
   // Stopping replays the last prediction while the robot stays this close to
-  // it; farther off, it brakes within the rate limits.
+  // it; farther off, see aim_tolerance_m.
   double replay_deviation_m = 0.01;
   // Time allowed for one approach: its path at this crawl, plus the slack.
   double crawl_speed_mps = 0.1;
