@@ -116,6 +116,7 @@ add_library(rumex::io ALIAS rumex_io)
 add_library(rumex_cli STATIC
   cli/rumex_cli.cpp
   cli/options.cpp
+  cli/fault_option.cpp
   cli/progress.cpp
   cli/output_folder.cpp
   cli/external_tool.cpp

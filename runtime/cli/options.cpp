@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fault_option.hpp"
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/nmpc/ocp_layout.hpp"
 
@@ -162,6 +163,9 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   c.add_option("--max-tries", a.max_tries, "Approaches per weed before it is reported missed")
       ->check(kTries)
       ->capture_default_str();
+  c.add_option("--fault", a.faults,
+               "A fault to drive through, KIND:FROM_S[:DURATION_S[:JUMP_M]] (dropout, non_finite, measurement_jump, "
+               "pose_jump, solver_failure, solver_overrun; default 1 s, 0.5 m), repeatable");
   c.add_option("--noise-seed", a.noise_seed, "Seed of the noise")->capture_default_str();
   c.add_option("--max-time", a.max_time_s, "Stop the simulation after this, seconds (0: enough for the tour)")
       ->check(kMaxTime)
@@ -240,6 +244,7 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
   s.simulation.plant.seed = d.noise_seed;
   s.simulation.follower.turning_radius_m = p.radius_m;
   s.simulation.follower.max_tries = d.max_tries;
+  for (const std::string& fault : d.faults) s.simulation.faults.push_back(parse_fault(fault));
   const bool noisy = d.process_noise > 0.0 || d.measurement_noise > 0.0;
   if (d.estimator == "kalman" || (d.estimator == "auto" && noisy)) {
     // Tuned to the simulated noise; a filter needs some measurement noise.

@@ -39,6 +39,7 @@ struct DriveArgs {
   double process_noise = 0.0, measurement_noise = 0.0;
   std::string estimator = "auto";  // auto | kalman | none
   int max_tries = 3;
+  std::vector<std::string> faults;  // --fault, see fault_option.hpp
   std::uint64_t noise_seed = 1;
   double max_time_s = 0.0;
   double time_budget_s = 0.1;
