@@ -165,10 +165,9 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     phase_start_s_ = t_s;
     started_ = true;
   }
-  const auto stand_still = [&] {
-    out.step.input.assign(static_cast<std::size_t>(controller_.layout().nu), 0.0);
-    controller_.set_last_input(out.step.input);
-  };
+  // Done: stand, braking within the rate limits if the last weed was given
+  // up in motion (a treated one is left at rest, where this is zero).
+  const auto stand_still = [&] { out.step = controller_.brake(state); };
   if (phase_ == Phase::kDone) {
     stand_still();
     out.phase = phase_;
