@@ -66,6 +66,10 @@ TEST_CASE("closed loop over ten weeds: every weed within 5 cm, every constraint,
   }
   CHECK(result.solver_failures == 0);
   for (const auto& row : result.log) CHECK_FALSE(row.fallback);
+  // Without noise nothing needs recovering.
+  CHECK(result.trouble.retries == 0);
+  CHECK(result.trouble.rejoins == 0);
+  CHECK(result.trouble.weeds_missed == 0);
   check_applied_inputs(result);
 }
 
