@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 namespace rumex::nmpc {
@@ -18,10 +19,14 @@ constexpr double kEndOfReference = 0.01;
 // segment's start in heading (or two tolerances in position): after a miss,
 // or a retry that reached the weed at another heading.
 constexpr double kStartHeadingSlack_rad = 0.1;
-// A retry may reach the weed at any of this many headings: only its position
-// matters, and the heading the plan chose is often what made the first
-// approach infeasible (a few centimetres of lateral offset at the end).
+// A retry may reach the weed at any heading: only its position matters, and
+// the heading the plan chose is often what made the first approach
+// infeasible (a few centimetres of lateral offset at the end). Where a turn
+// and a straight line do not reach it, or the path is blocked, one of this
+// many headings.
 constexpr int kRetryHeadings = 16;
+// The follower's own paths are checked against keep_clear this finely.
+constexpr double kClearanceStep_m = 0.05;
 
 dubins::Pose pose_of(std::span<const double> state) { return {state[0], state[1], state[2]}; }
 
@@ -110,25 +115,41 @@ void TourFollower::next_segment(std::span<const double> state, double t_s) {
   const double heading_off = std::fabs(std::remainder(robot.heading_rad - start.heading_rad, 2 * std::numbers::pi));
   const bool off_start = std::hypot(robot.x_m - start.x_m, robot.y_m - start.y_m) > 2 * settings_.position_tolerance_m ||
                          heading_off > kStartHeadingSlack_rad;
-  start_path(!from_via_point && off_start ? dubins::shortest_path(robot, planned.end(), settings_.turning_radius_m)
-                                          : planned,
-             t_s, state[2]);
+  start_path(!from_via_point && off_start ? path_from_robot(state, false) : planned, t_s, state[2]);
 }
 
-dubins::Path TourFollower::retry_path(std::span<const double> state) const {
+bool TourFollower::keeps_clear(const dubins::Path& path) const {
+  if (settings_.keep_clear.empty()) return true;
+  for (const dubins::Pose& p : dubins::sample(path, kClearanceStep_m))
+    for (const Circle& c : settings_.keep_clear)
+      if (std::hypot(p.x_m - c.x_m, p.y_m - c.y_m) < c.radius_m) return false;
+  return true;
+}
+
+dubins::Path TourFollower::path_from_robot(std::span<const double> state, bool any_heading) const {
   const dubins::Pose robot = pose_of(state);
-  dubins::Pose weed = tour_[segment_].end();
+  dubins::Pose end = tour_[segment_].end();
   const double rho = settings_.turning_radius_m;
-  std::vector<double> headings = turn_then_straight_headings(robot, weed.x_m, weed.y_m, rho);
-  for (int k = 0; k < kRetryHeadings; ++k) headings.push_back(weed.heading_rad + 2 * std::numbers::pi * k / kRetryHeadings);
-  dubins::Path best;
-  double best_m = INFINITY;
-  for (const double heading : headings) {
-    weed.heading_rad = heading;
-    dubins::Path candidate = dubins::shortest_path(robot, weed, rho);
-    if (candidate.length_m() < best_m) best_m = candidate.length_m(), best = std::move(candidate);
+  std::vector<double> headings{end.heading_rad};
+  if (any_heading) {
+    const std::vector<double> direct = turn_then_straight_headings(robot, end.x_m, end.y_m, rho);
+    headings.insert(headings.begin(), direct.begin(), direct.end());
   }
-  return best;
+  const auto shortest = [&](bool must_keep_clear) {
+    std::optional<dubins::Path> best;
+    for (const double heading : headings) {
+      end.heading_rad = heading;
+      dubins::Path candidate = dubins::shortest_path(robot, end, rho);
+      if ((!best || candidate.length_m() < best->length_m()) && (!must_keep_clear || keeps_clear(candidate)))
+        best = std::move(candidate);
+    }
+    return best;
+  };
+  if (auto clear = shortest(true)) return *clear;
+  // Blocked at the planned heading: any heading that keeps clear will do.
+  for (int k = 1; k < kRetryHeadings; ++k) headings.push_back(tour_[segment_].end().heading_rad + 2 * std::numbers::pi * k / kRetryHeadings);
+  if (auto clear = shortest(true)) return *clear;
+  return *shortest(false);  // nothing keeps clear: the controller's constraints still do
 }
 
 Event TourFollower::replan(std::span<const double> state, double t_s, bool as_retry) {
@@ -139,9 +160,7 @@ Event TourFollower::replan(std::span<const double> state, double t_s, bool as_re
     next_segment(state, t_s);
     return Event::kMissed;
   }
-  start_path(as_retry ? retry_path(state)
-                      : dubins::shortest_path(pose_of(state), tour_[segment_].end(), settings_.turning_radius_m),
-             t_s, state[2]);
+  start_path(path_from_robot(state, as_retry), t_s, state[2]);
   return as_retry ? Event::kRetry : Event::kRejoin;
 }
 

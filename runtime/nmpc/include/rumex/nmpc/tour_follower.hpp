@@ -58,6 +58,11 @@ struct FollowerSettings {
   double approach_slack_s = 10.0;
   // A stop that has not come to rest on the weed after this long is retried.
   double stopping_timeout_s = 5.0;
+  // Circles the follower's own paths (retries, rejoins) keep out of, radii
+  // grown by the robot's and a margin: the field's obstacles. A path through
+  // one would drive the robot onto the controller's obstacle constraint,
+  // where a robot that only drives forward can be trapped facing into it.
+  std::vector<Circle> keep_clear;
 };
 
 enum class Phase { kDriving, kStopping, kDwelling, kDone };
@@ -119,8 +124,11 @@ class TourFollower {
   Event replan(std::span<const double> state, double t_s, bool as_retry);
   // Finishes the current segment (treated or missed) and starts the next.
   void next_segment(std::span<const double> state, double t_s);
-  // The shortest path from the robot to the weed's position, at any heading.
-  dubins::Path retry_path(std::span<const double> state) const;
+  // The shortest path from the robot to the current segment's end that
+  // keeps clear of keep_clear: at the planned heading if it can, or at any
+  // heading (any_heading: a retry, where only the position matters).
+  dubins::Path path_from_robot(std::span<const double> state, bool any_heading) const;
+  bool keeps_clear(const dubins::Path& path) const;
   bool approach_failed(std::span<const double> state, double s) const;
   double allowance_s() const;
 
