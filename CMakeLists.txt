@@ -23,6 +23,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Wall;-Wextra;-Wpedantic>")
 
+include(cmake/sanitize.cmake)
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(fmt 9 REQUIRED)
@@ -44,6 +46,9 @@ function(rumex_add_generated_module target stem)
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
                                               $<INSTALL_INTERFACE:include/rumex/generated>)
   target_compile_options(${target} PRIVATE ${RUMEX_GENERATED_C_FLAGS})
+  if(RUMEX_SANITIZE AND NOT RUMEX_SANITIZE_GENERATED)
+    target_compile_options(${target} PRIVATE -fno-sanitize=all)  # see cmake/sanitize.cmake
+  endif()
   target_link_libraries(${target} PUBLIC m)
 endfunction()
 
@@ -81,7 +86,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rumexConfig.cmake ${CMAKE_CURRENT_BINA
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rumex)
 
 include(CTest)
-if(BUILD_TESTING)
+if(RUMEX_SANITIZE STREQUAL "fuzzer")
+  add_subdirectory(tests/fuzz)  # the fuzz build runs only the fuzzers (the ASan build runs the suite)
+elseif(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
-add_subdirectory(benchmarks)
+# Benchmarks measure speed, which an instrumented build does not have.
+if(NOT RUMEX_SANITIZE)
+  add_subdirectory(benchmarks)
+endif()

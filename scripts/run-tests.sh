@@ -1,8 +1,48 @@
 #!/usr/bin/env bash
-# The README's test command: install what is missing, build, run every test.
+# The README's test command: install what is missing, then build and run the
+# tests, each step through ctest:
+#   release  build/       Release, the whole suite
+#   asan     build-asan/  AddressSanitizer + UBSan (g++), the whole suite
+#   tsan     build-tsan/  ThreadSanitizer (g++), every test that runs threads
+#   fuzz     build-fuzz/  libFuzzer harnesses (clang-14), a short run of each
+# `bash scripts/run-tests.sh asan fuzz` runs only those steps. Every step runs
+# even when one before it failed; the exit code is non-zero if any failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j 2
-cd build && ctest --output-on-failure -j 2
+
+steps=("$@")
+((${#steps[@]})) || steps=(release asan tsan fuzz)
+
+# build_and_test DIR TARGET CMAKE_ARGS...: configure, build TARGET, run ctest.
+build_and_test() {
+  local dir=$1 target=$2
+  shift 2
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" &&
+    cmake --build "$dir" -j 2 --target "$target" &&
+    (cd "$dir" && ctest --output-on-failure -j 2)
+}
+
+failed=()
+for step in "${steps[@]}"; do
+  start=$SECONDS
+  echo "=== run-tests: $step" >&2
+  case $step in
+    release) build_and_test build all ;;
+    asan) build_and_test build-asan all -DRUMEX_SANITIZE=address ;;
+    tsan) build_and_test build-tsan all -DRUMEX_SANITIZE=thread ;;
+    fuzz)
+      # clang and its runtime (libFuzzer) only for this step.
+      bash scripts/setup-debian.sh clang-14 libclang-rt-14-dev &&
+        build_and_test build-fuzz rumex_fuzzers -DRUMEX_SANITIZE=fuzzer \
+          -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 ;;
+    *) echo "run-tests: unknown step '$step' (release, asan, tsan, fuzz)" >&2; false ;;
+  esac || failed+=("$step")
+  echo "=== run-tests: $step took $((SECONDS - start)) s" >&2
+done
+
+if ((${#failed[@]})); then
+  echo "run-tests: FAILED: ${failed[*]}" >&2
+  exit 1
+fi
+echo "run-tests: all passed (${steps[*]})" >&2

@@ -7,11 +7,29 @@ add_library(rumex_catch_main OBJECT catch_main.cpp)
 target_link_libraries(rumex_catch_main PUBLIC Catch2::Catch2)
 
 # One test executable per area; every TEST_CASE becomes its own ctest test.
+# THREADS names the tests that run threads, for the ThreadSanitizer build
+# (RUMEX_SANITIZE=thread), which runs exactly those: a Catch test spec such
+# as "[threads]", or "*" when every test may (each coupled plan searches on
+# two threads). An executable without THREADS is single-threaded throughout.
 function(rumex_add_test_executable name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(arg "" "THREADS" "SOURCES;LIBRARIES" ${ARGN})
+  set(spec "")
+  if(RUMEX_SANITIZE STREQUAL "thread")
+    if(NOT arg_THREADS)
+      message(STATUS "rumex: ${name} runs no threads: not in the ThreadSanitizer build")
+      return()
+    endif()
+    if(NOT arg_THREADS STREQUAL "*")
+      set(spec TEST_SPEC ${arg_THREADS})
+    endif()
+    message(STATUS "rumex: ThreadSanitizer runs ${name} tests matching ${arg_THREADS}")
+  endif()
   add_executable(${name} ${arg_SOURCES} $<TARGET_OBJECTS:rumex_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${arg_LIBRARIES})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  # Catch discovers and ctest runs the tests through this prefix: in a
+  # sanitizer build it sets the sanitizers' options (cmake/sanitize.cmake).
+  set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${RUMEX_SANITIZER_LAUNCHER}")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " ${spec})
 endfunction()
 
 rumex_add_test_executable(generator_tests
@@ -28,10 +46,12 @@ target_compile_definitions(generator_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 rumex_add_test_executable(runtime_linsolve_tests
   SOURCES runtime/linsolve/sparse_ldlt_test.cpp
+  THREADS "[threads]"
   LIBRARIES rumex::linsolve Eigen3::Eigen Threads::Threads)
 
 rumex_add_test_executable(runtime_nlp_tests
   SOURCES runtime/nlp/ipopt_solver_test.cpp runtime/nlp/linear_solver_test.cpp
+  THREADS "[threads]"
   LIBRARIES rumex::nlp rumex_generated_hs071 Threads::Threads)
 
 rumex_add_test_executable(runtime_dubins_tests
@@ -44,6 +64,7 @@ rumex_add_test_executable(runtime_nmpc_tests
     runtime/nmpc/dubins_reference_test.cpp
     runtime/nmpc/unicycle_ocp_test.cpp
     runtime/nmpc/generated_reentrancy_test.cpp
+  THREADS "[threads]"
   LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle Threads::Threads)
 
 rumex_add_test_executable(runtime_sim_tests
@@ -52,12 +73,14 @@ rumex_add_test_executable(runtime_sim_tests
 
 rumex_add_test_executable(runtime_dtsp_tests
   SOURCES runtime/dtsp/planner_test.cpp runtime/dtsp/search_parts_test.cpp runtime/dtsp/exact_test.cpp
+  THREADS "*"
   LIBRARIES rumex::dtsp)
 # The search parts are tested on their own, through the library's internal headers.
 target_include_directories(runtime_dtsp_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/dtsp/src)
 
 rumex_add_test_executable(runtime_mission_tests
   SOURCES runtime/mission/drive_test.cpp runtime/mission/plan_test.cpp
+  THREADS "*"
   LIBRARIES rumex::mission rumex_generated_unicycle)
 
 rumex_add_test_executable(runtime_geo_tests
@@ -66,15 +89,25 @@ rumex_add_test_executable(runtime_geo_tests
 
 rumex_add_test_executable(runtime_cli_tests
   SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp
+  THREADS "*"
   LIBRARIES rumex_cli rumex::geo)
 target_compile_definitions(runtime_cli_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
+# The two tests below run no threads of their own (TSan builds skip them); in
+# the ASan build they run through the sanitizer launcher, and the embedding
+# project links with the same sanitizer flags as the installed libraries.
+if(RUMEX_SANITIZE STREQUAL "thread")
+  return()
+endif()
+
 # data/ must be what scripts/make_bundled_fields writes, byte for byte.
 add_test(NAME "bundled data: data/ equals what scripts/make_bundled_fields writes"
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:make_bundled_fields> -DDATA=${PROJECT_SOURCE_DIR}/data
+  COMMAND ${RUMEX_SANITIZER_LAUNCHER} ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:make_bundled_fields> -DDATA=${PROJECT_SOURCE_DIR}/data
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bundled_data -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bundled_data.cmake)
 
 # Embedding: install, find_package(rumex) from a separate project, run its robot loop.
+list(JOIN RUMEX_SANITIZER_FLAGS " " embedding_flags)
 add_test(NAME "embedding: a separate CMake project finds the installed rumex and drives a robot loop"
-  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedding/robot_loop
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/embedding -P ${CMAKE_CURRENT_SOURCE_DIR}/embedding/check_embedding.cmake)
+  COMMAND ${RUMEX_SANITIZER_LAUNCHER} ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedding/robot_loop
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/embedding "-DFLAGS=${embedding_flags}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embedding/check_embedding.cmake)

@@ -275,7 +275,7 @@ TEST_CASE("one factor array reused across values and structures, as Ipopt reuses
   CHECK(factor_and_solve(first, true) < 1e-14);      // and back
 }
 
-TEST_CASE("two threads factorize and solve different matrices at once, results unchanged") {
+TEST_CASE("two threads factorize and solve different matrices at once, results unchanged", "[threads]") {
   struct Case {
     Triplets t;
     std::vector<double> b, x_alone;

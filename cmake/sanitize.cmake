@@ -1,0 +1,57 @@
+# Sanitizer builds: -DRUMEX_SANITIZE=address (ASan + UBSan), thread (TSan) or
+# fuzzer (clang only: ASan + UBSan + libFuzzer's coverage, for tests/fuzz/).
+# Each is a build directory of its own; scripts/run-tests.sh builds all three
+# after the Release suite. Every target of the tree is instrumented, except what
+# RUMEX_SANITIZE_GENERATED leaves out; Ipopt, MUMPS and the other system
+# libraries are not (Debian ships them uninstrumented), which
+# tests/sanitizer_suppressions/ accounts for, entry by entry.
+set(RUMEX_SANITIZE "" CACHE STRING "Sanitizer build: empty (none), address (ASan + UBSan), thread (TSan) or fuzzer")
+set_property(CACHE RUMEX_SANITIZE PROPERTY STRINGS "" address thread fuzzer)
+option(RUMEX_SANITIZE_GENERATED
+  "Instrument generated/*.c too (13-16k lines each: slow to compile instrumented, and they only do arithmetic on caller-sized arrays)"
+  OFF)
+
+# The environment every test of a sanitizer build runs with (NAME=VALUE
+# items): stop at the first finding, with a stack, and read the suppressions
+# of the uninstrumented libraries. RUMEX_SANITIZER_LAUNCHER is the command
+# prefix that sets it (`cmake -E env ...`), empty in a normal build.
+set(RUMEX_SANITIZER_ENVIRONMENT "")
+set(RUMEX_SANITIZER_LAUNCHER "")
+
+if(RUMEX_SANITIZE STREQUAL "")
+  return()
+endif()
+
+set(suppressions ${PROJECT_SOURCE_DIR}/tests/sanitizer_suppressions)
+set(address_environment
+  "ASAN_OPTIONS=detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
+  "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+  "LSAN_OPTIONS=suppressions=${suppressions}/lsan.supp:print_suppressions=0")
+if(RUMEX_SANITIZE STREQUAL "address")
+  # float-cast-overflow is not part of gcc's "undefined" group; a double too
+  # large for an int is exactly the bug class of user-given seconds and counts.
+  set(RUMEX_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  set(RUMEX_SANITIZER_ENVIRONMENT ${address_environment})
+elseif(RUMEX_SANITIZE STREQUAL "thread")
+  set(RUMEX_SANITIZER_FLAGS -fsanitize=thread)
+  set(RUMEX_SANITIZER_ENVIRONMENT
+    "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${suppressions}/tsan.supp:print_suppressions=0")
+elseif(RUMEX_SANITIZE STREQUAL "fuzzer")
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RUMEX_SANITIZE=fuzzer needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
+  endif()
+  # The libraries get coverage hooks (fuzzer-no-link); only the harnesses
+  # link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  set(RUMEX_SANITIZER_FLAGS -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  set(RUMEX_SANITIZER_ENVIRONMENT ${address_environment})
+else()
+  message(FATAL_ERROR "RUMEX_SANITIZE must be empty, address, thread or fuzzer, not '${RUMEX_SANITIZE}'")
+endif()
+
+# -O1 -g after the build type's -O3: a readable stack for every finding, and
+# instrumented code that compiles and runs several times faster than at -O0.
+list(APPEND RUMEX_SANITIZER_FLAGS -O1 -g -fno-omit-frame-pointer)
+set(RUMEX_SANITIZER_LAUNCHER ${CMAKE_COMMAND} -E env ${RUMEX_SANITIZER_ENVIRONMENT})
+add_compile_options(${RUMEX_SANITIZER_FLAGS})
+add_link_options(${RUMEX_SANITIZER_FLAGS})
+message(STATUS "rumex: sanitizer build (${RUMEX_SANITIZE}), generated modules instrumented: ${RUMEX_SANITIZE_GENERATED}")
