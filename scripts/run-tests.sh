@@ -30,7 +30,7 @@ for step in "${steps[@]}"; do
   case $step in
     release) build_and_test build all ;;
     asan) build_and_test build-asan all -DRUMEX_SANITIZE=address ;;
-    tsan) build_and_test build-tsan all -DRUMEX_SANITIZE=thread ;;
+    tsan) build_and_test build-tsan rumex_test_executables -DRUMEX_SANITIZE=thread ;;
     fuzz)
       # clang and its runtime (libFuzzer) only for this step.
       bash scripts/setup-debian.sh clang-14 libclang-rt-14-dev &&

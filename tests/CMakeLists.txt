@@ -6,13 +6,17 @@ include(Catch)
 add_library(rumex_catch_main OBJECT catch_main.cpp)
 target_link_libraries(rumex_catch_main PUBLIC Catch2::Catch2)
 
+# Every test executable, so a build can ask for just them (the TSan step of
+# scripts/run-tests.sh, which needs none of the tools).
+add_custom_target(rumex_test_executables)
+
 # One test executable per area; every TEST_CASE becomes its own ctest test.
 # THREADS names the tests that run threads, for the ThreadSanitizer build
 # (RUMEX_SANITIZE=thread), which runs exactly those: a Catch test spec such
 # as "[threads]", or "*" when every test may (each coupled plan searches on
 # two threads). An executable without THREADS is single-threaded throughout.
 function(rumex_add_test_executable name)
-  cmake_parse_arguments(arg "" "THREADS" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(arg "" "THREADS" "SOURCES;LIBRARIES;DEFINITIONS;INCLUDE_DIRECTORIES" ${ARGN})
   set(spec "")
   if(RUMEX_SANITIZE STREQUAL "thread")
     if(NOT arg_THREADS)
@@ -26,6 +30,9 @@ function(rumex_add_test_executable name)
   endif()
   add_executable(${name} ${arg_SOURCES} $<TARGET_OBJECTS:rumex_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${arg_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE ${arg_DEFINITIONS})
+  target_include_directories(${name} PRIVATE ${arg_INCLUDE_DIRECTORIES})
+  add_dependencies(rumex_test_executables ${name})
   # Catch discovers and ctest runs the tests through this prefix: in a
   # sanitizer build it sets the sanitizers' options (cmake/sanitize.cmake).
   set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${RUMEX_SANITIZER_LAUNCHER}")
@@ -40,8 +47,8 @@ rumex_add_test_executable(generator_tests
     generator/generated_files_test.cpp
     generator/generator_cli_test.cpp
     generator/nlp_problem_test.cpp
-  LIBRARIES rumex::generator rumex_models)
-target_compile_definitions(generator_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  LIBRARIES rumex::generator rumex_models
+  DEFINITIONS "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 rumex_add_test_executable(runtime_linsolve_tests
@@ -56,8 +63,8 @@ rumex_add_test_executable(runtime_nlp_tests
 
 rumex_add_test_executable(runtime_dubins_tests
   SOURCES runtime/dubins/dubins_test.cpp
-  LIBRARIES rumex::dubins)
-target_compile_definitions(runtime_dubins_tests PRIVATE "RUMEX_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
+  LIBRARIES rumex::dubins
+  DEFINITIONS "RUMEX_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
 
 rumex_add_test_executable(runtime_nmpc_tests
   SOURCES
@@ -74,9 +81,9 @@ rumex_add_test_executable(runtime_sim_tests
 rumex_add_test_executable(runtime_dtsp_tests
   SOURCES runtime/dtsp/planner_test.cpp runtime/dtsp/search_parts_test.cpp runtime/dtsp/exact_test.cpp
   THREADS "*"
-  LIBRARIES rumex::dtsp)
-# The search parts are tested on their own, through the library's internal headers.
-target_include_directories(runtime_dtsp_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/dtsp/src)
+  LIBRARIES rumex::dtsp
+  # The search parts are tested on their own, through the library's internal headers.
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/dtsp/src)
 
 rumex_add_test_executable(runtime_mission_tests
   SOURCES runtime/mission/drive_test.cpp runtime/mission/plan_test.cpp
@@ -90,8 +97,8 @@ rumex_add_test_executable(runtime_geo_tests
 rumex_add_test_executable(runtime_cli_tests
   SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp
   THREADS "*"
-  LIBRARIES rumex_cli rumex::geo)
-target_compile_definitions(runtime_cli_tests PRIVATE "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  LIBRARIES rumex_cli rumex::geo
+  DEFINITIONS "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 # The two tests below run no threads of their own (TSan builds skip them); in
 # the ASan build they run through the sanitizer launcher, and the embedding
