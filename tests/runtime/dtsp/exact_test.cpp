@@ -9,7 +9,7 @@
 #include "rumex/dtsp/synthetic_fields.hpp"
 
 using namespace rumex::dtsp;
-using rumex::test::brute_force;
+using rumex::test::brute_force_dubins;
 
 
 TEST_CASE("the exact plan is the optimum that enumeration finds, closed and open", "[dtsp][exact]") {
@@ -21,11 +21,9 @@ TEST_CASE("the exact plan is the optimum that enumeration finds, closed and open
     CHECK(closed.closed);
     CHECK(closed.order.front() == 0);
     CHECK(closed.length_m == Approx(dubins_tour_length(w, closed.order, closed.headings_rad, 0.5)).epsilon(1e-12));
-    CHECK(closed.length_m == Approx(brute_force(w, 4, true, [&](const std::vector<int>& order, const std::vector<double>& h) {
-                                      return dubins_tour_length(w, order, h, 0.5);
-                                    })).epsilon(1e-12));
+    CHECK(closed.length_m == Approx(brute_force_dubins(w, 4, 0.5)).epsilon(1e-12));
 
-    // Open: five weeds (six take enumeration a minute).
+    // Open: five weeds.
     const std::vector<Weed> five(w.begin(), w.begin() + 5);
     OpenEnds ends{{-1.0, -1.0, 0.4 * static_cast<double>(seed)}, std::nullopt};
     if (seed % 2 == 0) ends.end = rumex::dubins::Pose{4.0, 4.0, 1.0};
@@ -34,9 +32,7 @@ TEST_CASE("the exact plan is the optimum that enumeration finds, closed and open
     CHECK_FALSE(open.closed);
     CHECK(open.order.size() == five.size());
     CHECK(open.length_m == Approx(dubins_path_length(five, open.order, open.headings_rad, 0.5, ends)).epsilon(1e-12));
-    CHECK(open.length_m == Approx(brute_force(five, 4, false, [&](const std::vector<int>& order, const std::vector<double>& h) {
-                                    return dubins_path_length(five, order, h, 0.5, ends);
-                                  })).epsilon(1e-12));
+    CHECK(open.length_m == Approx(brute_force_dubins(five, 4, 0.5, ends)).epsilon(1e-12));
   }
 }
 

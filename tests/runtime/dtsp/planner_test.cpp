@@ -12,15 +12,9 @@
 #include "../../support/brute_force_gtsp.hpp"
 
 using namespace rumex::dtsp;
-using rumex::test::brute_force;
+using rumex::test::brute_force_dubins;
 
 namespace {
-
-double brute_force_optimum(const std::vector<Weed>& w, int k, double rho) {
-  return brute_force(w, k, true, [&](const std::vector<int>& order, const std::vector<double>& headings) {
-    return dubins_tour_length(w, order, headings, rho);
-  });
-}
 
 void check_visits_each_once(const std::vector<Weed>& w, const Plan& p) {
   std::vector<int> sorted = p.order;
@@ -37,7 +31,7 @@ TEST_CASE("the coupled planner finds the exact optimum on small instances", "[dt
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     const int n = 5 + static_cast<int>(seed % 2);  // 5 or 6 weeds
     const auto w = uniform_field(n, 3.0, 3.0, seed);
-    const double optimum = brute_force_optimum(w, 4, 0.5);
+    const double optimum = brute_force_dubins(w, 4, 0.5);
     PlanOptions o;
     o.headings = 4;
     o.seed = seed;
@@ -130,9 +124,7 @@ TEST_CASE("open paths from the robot's pose: the exact optimum on small instance
     const auto w = uniform_field(n, 3.0, 3.0, seed);
     OpenEnds ends{{-1.0, -1.0, 0.3 * static_cast<double>(seed)}, std::nullopt};
     if (seed % 2 == 0) ends.end = rumex::dubins::Pose{4.0, 4.0, 1.0};
-    const double optimum = brute_force(w, 4, false, [&](const std::vector<int>& order, const std::vector<double>& headings) {
-      return dubins_path_length(w, order, headings, 0.5, ends);
-    });
+    const double optimum = brute_force_dubins(w, 4, 0.5, ends);
     PlanOptions o;
     o.headings = 4;
     o.seed = seed;
