@@ -48,9 +48,11 @@ else()
   message(FATAL_ERROR "RUMEX_SANITIZE must be empty, address, thread or fuzzer, not '${RUMEX_SANITIZE}'")
 endif()
 
-# -O1 -g after the build type's -O3: a readable stack for every finding, and
-# instrumented code that compiles and runs several times faster than at -O0.
-list(APPEND RUMEX_SANITIZER_FLAGS -O1 -g -fno-omit-frame-pointer)
+# -O1 after the build type's -O3: instrumented code that compiles and runs
+# several times faster than at -O0. -g1 (line tables only) is all a finding's
+# stack needs, functions and file:line, and compiles faster than -g (the CLI
+# test, the heaviest file: 31 s instead of 45 s, half the object).
+list(APPEND RUMEX_SANITIZER_FLAGS -O1 -g1 -fno-omit-frame-pointer)
 set(RUMEX_SANITIZER_LAUNCHER ${CMAKE_COMMAND} -E env ${RUMEX_SANITIZER_ENVIRONMENT})
 add_compile_options(${RUMEX_SANITIZER_FLAGS})
 add_link_options(${RUMEX_SANITIZER_FLAGS})
