@@ -36,27 +36,42 @@ TEST_CASE("the exact plan is the optimum that enumeration finds, closed and open
   }
 }
 
-TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds", "[dtsp][exact][optimum]") {
-  // Measured: the optimum on 29 of these 30 instances, the other 0.04 % above
-  // it (K = 4, seed 6). The test allows one miss per K, and no plan more
-  // than 0.1 % above the optimum.
-  for (int k : {4, 10, 16}) {
-    int found = 0;
-    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-      const auto w = clustered_field_at_paper_density(12, seed);  // two patches
-      PlanOptions o;
-      o.headings = k;
-      o.time_limit_s = 60;
-      const double optimum = plan_exact(w, o).length_m;
-      const double coupled = plan_coupled(w, o).length_m;
-      INFO("K " << k << ", seed " << seed << ": coupled " << coupled << ", optimum " << optimum);
-      CHECK(coupled >= optimum - 1e-9);  // the exact plan is never beaten
-      CHECK(coupled <= optimum * 1.001);
-      found += coupled <= optimum + 1e-9;
-    }
-    INFO("K " << k);
-    CHECK(found >= 9);
+namespace {
+
+// Measured: the optimum on 29 of these 30 instances (K = 4, 10, 16), the
+// other 0.04 % above it (K = 4, seed 6). Each K allows one miss, and no plan
+// more than 0.1 % above the optimum. One test case per K, so that ctest runs
+// them side by side: under the sanitizers the K = 16 tables are minutes.
+void check_coupled_reaches_optimum(int k) {
+  int found = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const auto w = clustered_field_at_paper_density(12, seed);  // two patches
+    PlanOptions o;
+    o.headings = k;
+    o.time_limit_s = 60;
+    const double optimum = plan_exact(w, o).length_m;
+    const double coupled = plan_coupled(w, o).length_m;
+    INFO("K " << k << ", seed " << seed << ": coupled " << coupled << ", optimum " << optimum);
+    CHECK(coupled >= optimum - 1e-9);  // the exact plan is never beaten
+    CHECK(coupled <= optimum * 1.001);
+    found += coupled <= optimum + 1e-9;
   }
+  INFO("K " << k);
+  CHECK(found >= 9);
+}
+
+}  // namespace
+
+TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 4", "[dtsp][exact][optimum]") {
+  check_coupled_reaches_optimum(4);
+}
+
+TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 10", "[dtsp][exact][optimum]") {
+  check_coupled_reaches_optimum(10);
+}
+
+TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 16", "[dtsp][exact][optimum]") {
+  check_coupled_reaches_optimum(16);
 }
 
 TEST_CASE("the exact planner refuses fields beyond its table and bad input", "[dtsp][exact][errors]") {
