@@ -50,7 +50,6 @@ rumex_add_test_executable(generator_tests
   LIBRARIES rumex::generator rumex_models
   DEFINITIONS "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 rumex_add_test_executable(runtime_linsolve_tests
   SOURCES runtime/linsolve/sparse_ldlt_test.cpp
   THREADS "[threads]"
@@ -74,8 +73,12 @@ rumex_add_test_executable(runtime_nmpc_tests
   THREADS "[threads]"
   LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle Threads::Threads)
 
+rumex_add_test_executable(runtime_estimation_tests
+  SOURCES runtime/estimation/state_estimator_test.cpp
+  LIBRARIES rumex::estimation rumex::sim rumex_generated_unicycle)
+
 rumex_add_test_executable(runtime_sim_tests
-  SOURCES runtime/sim/closed_loop_test.cpp
+  SOURCES runtime/sim/closed_loop_test.cpp runtime/sim/faults_test.cpp
   LIBRARIES rumex::sim rumex_generated_unicycle rumex_generated_unicycle_accel)
 
 rumex_add_test_executable(runtime_dtsp_tests
@@ -94,8 +97,15 @@ rumex_add_test_executable(runtime_geo_tests
   SOURCES runtime/geo/local_frame_test.cpp
   LIBRARIES rumex::geo)
 
+rumex_add_test_executable(runtime_io_tests
+  SOURCES runtime/io/field_file_test.cpp
+  LIBRARIES rumex::io
+  # The polygon checks are tested on their own, through the library's internal header.
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/io/src)
+
 rumex_add_test_executable(runtime_cli_tests
-  SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp
+  SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp runtime/cli/bad_input_test.cpp
+    runtime/cli/output_folder_test.cpp
   THREADS "*"
   LIBRARIES rumex_cli rumex::geo
   DEFINITIONS "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

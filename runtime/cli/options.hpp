@@ -37,6 +37,8 @@ struct DriveArgs {
   double dwell_s = 1.0;
   double tolerance_m = 0.05;
   double process_noise = 0.0, measurement_noise = 0.0;
+  std::string estimator = "auto";  // auto | kalman | none
+  int max_tries = 3;
   std::uint64_t noise_seed = 1;
   double max_time_s = 0.0;
   double time_budget_s = 0.1;
@@ -48,10 +50,11 @@ struct CommonArgs {
   bool quiet = false;
 };
 
-// Validators with messages a user can read (CLI11's PositiveNumber prints
-// the largest double as the upper end of the range).
-extern const CLI::Validator kPositive;
-extern const CLI::Validator kNonNegative;
+// The range of each numeric option, checked on its text (finite, within
+// bounds, the option named in the message) and shown in --help.
+extern const CLI::Validator kRadius, kHeadings, kRounds, kRemovalRounds, kTimeLimit, kRefine, kStartPosition,
+    kHeading, kWeight, kOffsetWeight, kInputChange, kTerminalTolerance, kRobotRadius, kDwell, kReachTolerance, kNoise,
+    kMaxTime, kTimeBudget, kTries;
 
 void add_planner_options(CLI::App& command, PlannerArgs& args);
 // with_start: also register --start (simulate; plan and run have the planner's).

@@ -12,6 +12,8 @@
 namespace rumex::io {
 namespace {
 
+constexpr double kTwoPi = 6.283185307179586;
+
 const char* phase_name(nmpc::Phase p) {
   switch (p) {
     case nmpc::Phase::kDriving: return "driving";
@@ -61,8 +63,12 @@ TourStops read_tour_csv(const std::filesystem::path& path, const mission::Field&
     if (std::hypot(x - field.weeds[i].x_m, y - field.weeds[i].y_m) > 1e-6)
       throw InputError(fmt::format("{}: weed {} is at ({}, {}) in the field, not at ({}, {})", table.where(row), i,
                                    field.weeds[i].x_m, field.weeds[i].y_m, x, y));
+    const double heading = table.number(row, ch);
+    // rumex writes headings in [0, 2 pi); beyond a turn either way is degrees, or garbage.
+    if (std::fabs(heading) > kTwoPi + 1e-9)
+      throw InputError(fmt::format("{}: heading {} rad is beyond one turn (|heading| <= 2 pi)", table.where(row), heading));
     t.order.push_back(i);
-    t.stops.push_back({x, y, table.number(row, ch)});
+    t.stops.push_back({x, y, heading});
   }
   if (t.order.size() < 2) throw InputError(table.file() + ": a tour needs at least 2 weeds");
   return t;
@@ -89,14 +95,17 @@ std::string log_csv(const sim::SimulationResult& run) {
   out += ",v,omega";
   const std::size_t nu = run.log.empty() ? 2 : run.log.front().input.size();
   for (std::size_t i = 2; i < nu; ++i) out += fmt::format(",input{}", i);
-  out += ",s,segment,phase,solve_ms,iterations,status,fallback\n";
+  out += ",s,segment,phase,solve_ms,iterations,status,fallback,est_x,est_y,est_heading,measurement,event\n";
   for (const auto& row : run.log) {
     out += fmt::format("{:.2f}", row.t_s);
     for (double v : row.state) out += fmt::format(",{:.6f}", v);
     for (double v : row.input) out += fmt::format(",{:.6f}", v);
-    out += fmt::format(",{:.6f},{},{},{:.3f},{},{},{}\n", row.s, row.segment, phase_name(row.phase),
+    out += fmt::format(",{:.6f},{},{},{:.3f},{},{},{}", row.s, row.segment, phase_name(row.phase),
                        row.solve_time_s * 1e3, row.iterations, row.status.empty() ? "-" : row.status,
                        row.fallback ? 1 : 0);
+    for (std::size_t i = 0; i < 3; ++i) out += fmt::format(",{:.6f}", i < row.estimate.size() ? row.estimate[i] : 0.0);
+    const char* event = nmpc::to_string(row.event);
+    out += fmt::format(",{},{}\n", sim::to_string(row.measurement), *event ? event : "-");
   }
   return out;
 }
