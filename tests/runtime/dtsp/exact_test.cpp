@@ -9,7 +9,7 @@
 #include "rumex/dtsp/synthetic_fields.hpp"
 
 using namespace rumex::dtsp;
-using rumex::test::brute_force;
+using rumex::test::brute_force_dubins;
 
 
 TEST_CASE("the exact plan is the optimum that enumeration finds, closed and open", "[dtsp][exact]") {
@@ -21,11 +21,9 @@ TEST_CASE("the exact plan is the optimum that enumeration finds, closed and open
     CHECK(closed.closed);
     CHECK(closed.order.front() == 0);
     CHECK(closed.length_m == Approx(dubins_tour_length(w, closed.order, closed.headings_rad, 0.5)).epsilon(1e-12));
-    CHECK(closed.length_m == Approx(brute_force(w, 4, true, [&](const std::vector<int>& order, const std::vector<double>& h) {
-                                      return dubins_tour_length(w, order, h, 0.5);
-                                    })).epsilon(1e-12));
+    CHECK(closed.length_m == Approx(brute_force_dubins(w, 4, 0.5)).epsilon(1e-12));
 
-    // Open: five weeds (six take enumeration a minute).
+    // Open: five weeds.
     const std::vector<Weed> five(w.begin(), w.begin() + 5);
     OpenEnds ends{{-1.0, -1.0, 0.4 * static_cast<double>(seed)}, std::nullopt};
     if (seed % 2 == 0) ends.end = rumex::dubins::Pose{4.0, 4.0, 1.0};
@@ -34,33 +32,46 @@ TEST_CASE("the exact plan is the optimum that enumeration finds, closed and open
     CHECK_FALSE(open.closed);
     CHECK(open.order.size() == five.size());
     CHECK(open.length_m == Approx(dubins_path_length(five, open.order, open.headings_rad, 0.5, ends)).epsilon(1e-12));
-    CHECK(open.length_m == Approx(brute_force(five, 4, false, [&](const std::vector<int>& order, const std::vector<double>& h) {
-                                    return dubins_path_length(five, order, h, 0.5, ends);
-                                  })).epsilon(1e-12));
+    CHECK(open.length_m == Approx(brute_force_dubins(five, 4, 0.5, ends)).epsilon(1e-12));
   }
 }
 
-TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds", "[dtsp][exact][optimum]") {
-  // Measured: the optimum on 29 of these 30 instances, the other 0.04 % above
-  // it (K = 4, seed 6). The test allows one miss per K, and no plan more
-  // than 0.1 % above the optimum.
-  for (int k : {4, 10, 16}) {
-    int found = 0;
-    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-      const auto w = clustered_field_at_paper_density(12, seed);  // two patches
-      PlanOptions o;
-      o.headings = k;
-      o.time_limit_s = 60;
-      const double optimum = plan_exact(w, o).length_m;
-      const double coupled = plan_coupled(w, o).length_m;
-      INFO("K " << k << ", seed " << seed << ": coupled " << coupled << ", optimum " << optimum);
-      CHECK(coupled >= optimum - 1e-9);  // the exact plan is never beaten
-      CHECK(coupled <= optimum * 1.001);
-      found += coupled <= optimum + 1e-9;
-    }
-    INFO("K " << k);
-    CHECK(found >= 9);
+namespace {
+
+// Measured: the optimum on 29 of these 30 instances (K = 4, 10, 16), the
+// other 0.04 % above it (K = 4, seed 6). Each K allows one miss, and no plan
+// more than 0.1 % above the optimum. One test case per K, so that ctest runs
+// them side by side: under the sanitizers the K = 16 tables are minutes.
+void check_coupled_reaches_optimum(int k) {
+  int found = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const auto w = clustered_field_at_paper_density(12, seed);  // two patches
+    PlanOptions o;
+    o.headings = k;
+    o.time_limit_s = 60;
+    const double optimum = plan_exact(w, o).length_m;
+    const double coupled = plan_coupled(w, o).length_m;
+    INFO("K " << k << ", seed " << seed << ": coupled " << coupled << ", optimum " << optimum);
+    CHECK(coupled >= optimum - 1e-9);  // the exact plan is never beaten
+    CHECK(coupled <= optimum * 1.001);
+    found += coupled <= optimum + 1e-9;
   }
+  INFO("K " << k);
+  CHECK(found >= 9);
+}
+
+}  // namespace
+
+TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 4", "[dtsp][exact][optimum]") {
+  check_coupled_reaches_optimum(4);
+}
+
+TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 10", "[dtsp][exact][optimum]") {
+  check_coupled_reaches_optimum(10);
+}
+
+TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 16", "[dtsp][exact][optimum]") {
+  check_coupled_reaches_optimum(16);
 }
 
 TEST_CASE("the exact planner refuses fields beyond its table and bad input", "[dtsp][exact][errors]") {
