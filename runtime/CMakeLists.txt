@@ -22,6 +22,7 @@ add_library(rumex::ipopt_timers ALIAS rumex_ipopt_timers)
 add_library(rumex_nlp STATIC
   nlp/src/ipopt_solver.cpp
   nlp/src/generated_tnlp.cpp
+  nlp/src/ode_stepper.cpp
   nlp/src/suitesparse_registration.cpp)
 target_include_directories(rumex_nlp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nlp/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>

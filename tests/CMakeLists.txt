@@ -70,6 +70,7 @@ rumex_add_test_executable(runtime_nmpc_tests
     runtime/nmpc/dubins_reference_test.cpp
     runtime/nmpc/unicycle_ocp_test.cpp
     runtime/nmpc/generated_reentrancy_test.cpp
+    runtime/nmpc/nmpc_controller_test.cpp
   THREADS "[threads]"
   LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle Threads::Threads)
 

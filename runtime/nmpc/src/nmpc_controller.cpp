@@ -11,6 +11,12 @@ namespace rumex::nmpc {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Barrier parameter of a solve without a warm start. From Ipopt's default 0.1
+// the filter line search was seen to cycle for 200 iterations from a robot at
+// rest on a short segment; 1e-3 converged there in 22-30 iterations.
+constexpr double kColdStartMuInit = 1e-3;
+// The second attempt's, whatever the settings chose for the first.
+constexpr double kSecondAttemptMuInit = 1e-3;
 
 void require_finite(std::span<const double> values, const char* what) {
   for (double v : values)
@@ -43,6 +49,7 @@ NmpcController::NmpcController(const rumex_nlp& model, const NmpcSettings& setti
     : model_(model),
       layout_(resolve_layout(model)),
       solver_(model, settings.ipopt),
+      stepper_(model.ode ? std::optional<nlp::OdeStepper>(std::in_place, model) : std::nullopt),
       p_(model.p_default, model.p_default + model.np),
       last_input_(static_cast<std::size_t>(layout_.nu), 0.0),
       time_budget_s_(settings.time_budget_s),
@@ -50,7 +57,7 @@ NmpcController::NmpcController(const rumex_nlp& model, const NmpcSettings& setti
       warm_start_mu_init_(settings.warm_start_mu_init),
       warm_start_duals_(settings.warm_start_duals),
       cold_start_mu_init_(settings.ipopt.numeric_options.count("mu_init") ? settings.ipopt.numeric_options.at("mu_init")
-                                                                           : 0.1) {
+                                                                           : kColdStartMuInit) {
   solver_.set_time_budget(settings.time_budget_s);
   set_robot_radius(settings.robot_radius_m);
   warm_.x.resize(model.n);
@@ -134,16 +141,20 @@ void NmpcController::shift_into_warm_start(const nlp::PrimalDual& from, int stag
   shift_stages(warm_.lambda_g, 0, l.stage_rows, l.horizon, stages);
 }
 
-// Primal start without duals: the robot held where it is, inputs as last
-// applied (clamped to the bounds), the reference where the last good solution
-// left it on this segment (at rest there, this start is feasible), else at 0.
+// Primal start without duals: the inputs as last applied (clamped to their
+// bounds) held over the horizon and the states rolled out under them with the
+// module's ODE, so that the shooting rows hold (a robot in motion "held still"
+// starts them all violated); the reference where the last good solution left
+// it on this segment, else at 0.
 void NmpcController::prepare_start(std::span<const double> state) {
   const OcpLayout& l = layout_;
   std::vector<double> x(model_.n, 0.0);
+  std::vector<double> at(state.begin(), state.end());
   for (int k = 0; k < l.horizon; ++k) {
     for (int i = 0; i < l.nu; ++i)
       x[l.u(k) + i] = std::clamp(last_input_[i], model_.x_lower[l.u(k) + i], model_.x_upper[l.u(k) + i]);
-    std::copy(state.begin(), state.end(), x.begin() + l.x(k + 1));
+    if (stepper_) stepper_->step(at, std::span(x).subspan(l.u(k), l.nu), l.dt_s, 1, at);
+    std::copy(at.begin(), at.end(), x.begin() + l.x(k + 1));
   }
   x[l.s.offset] = (warm_valid_ && last_good_) ? last_good_->x[l.s.offset] : 0.0;
   solver_.set_initial_point(x);
@@ -273,7 +284,30 @@ StepResult NmpcController::step(std::span<const double> state) {
     prepare_start(state);
     solver_.set_option("mu_init", cold_start_mu_init_);
   }
-  const nlp::SolveResult r = solver_.solve();
+  nlp::SolveResult r = solver_.solve();
+  // Ipopt's filter line search can cycle for all its iterations (seen from a
+  // robot at rest on a short segment, and near a segment's end). One more
+  // attempt per step, within what is left of the budget: a cold start (the
+  // inputs held, the states rolled out) with a small starting barrier.
+  const bool iteration_failure =
+      r.status == nlp::SolveStatus::kMaxIterations || r.status == nlp::SolveStatus::kFailed;
+  const double left_s = time_budget_s_ - r.wall_time_s;
+  // (From a cold start already, only if the barrier differs: the same start
+  // would fail the same way.)
+  const bool different_start = previous || cold_start_mu_init_ != kSecondAttemptMuInit;
+  if (iteration_failure && different_start && max_iterations_ > 0 && (time_budget_s_ <= 0.0 || left_s > 0.0)) {
+    const nlp::SolveResult first = r;
+    prepare_start(state);
+    solver_.set_option("mu_init", kSecondAttemptMuInit);
+    if (time_budget_s_ > 0.0) solver_.set_time_budget(left_s);
+    r = solver_.solve();
+    solver_.set_time_budget(time_budget_s_);
+    r.wall_time_s += first.wall_time_s;
+    r.eval_time_s += first.eval_time_s;
+    r.linear_solver_time_s += first.linear_solver_time_s;
+    r.iterations += first.iterations;
+    ++second_attempts_;
+  }
 
   StepResult out;
   out.status = r.status;

@@ -19,6 +19,13 @@ constexpr double kEndOfReference = 0.01;
 // segment's start in heading (or two tolerances in position): after a miss,
 // or a retry that reached the weed at another heading.
 constexpr double kStartHeadingSlack_rad = 0.1;
+// Closer than that but farther than these, a segment still starts from the
+// robot's pose, unless the path from there is kRestartSlack_m longer than
+// the planned one. (A noise-free robot stops within a millimetre and drives
+// the plan.)
+constexpr double kRestartOffset_m = 0.005;
+constexpr double kRestartHeading_rad = 0.01;
+constexpr double kRestartSlack_m = 0.05;
 // A retry may reach the weed at any heading: only its position matters, and
 // the heading the plan chose is often what made the first approach
 // infeasible (a few centimetres of lateral offset at the end). Where a turn
@@ -113,9 +120,23 @@ void TourFollower::next_segment(std::span<const double> state, double t_s) {
   // via_tolerance_m off: there the planned detour stands.)
   const dubins::Pose start = planned.pose_at(0.0), robot = pose_of(state);
   const double heading_off = std::fabs(std::remainder(robot.heading_rad - start.heading_rad, 2 * std::numbers::pi));
-  const bool off_start = std::hypot(robot.x_m - start.x_m, robot.y_m - start.y_m) > 2 * settings_.position_tolerance_m ||
-                         heading_off > kStartHeadingSlack_rad;
-  start_path(!from_via_point && off_start ? path_from_robot(state, false) : planned, t_s, state[2]);
+  const double position_off_m = std::hypot(robot.x_m - start.x_m, robot.y_m - start.y_m);
+  const bool off_start = position_off_m > 2 * settings_.position_tolerance_m || heading_off > kStartHeadingSlack_rad;
+  // Leaving a weed from rest more than a few millimetres or milliradians off
+  // the planned start (noise, slip), the segment starts where the robot
+  // stands: at rest a centimetre and a few degrees off, on a short segment,
+  // the offset had to be taken out with every rate limit active and Ipopt
+  // found no solution for a whole second. Unless the Dubins path from there
+  // is clearly longer than the plan's (the Dubins distance jumps near some
+  // poses): then the controller absorbs the offset.
+  const bool displaced = position_off_m > kRestartOffset_m || heading_off > kRestartHeading_rad;
+  if (from_via_point || !displaced) {
+    start_path(planned, t_s, state[2]);
+    return;
+  }
+  const dubins::Path from_robot = path_from_robot(state, false);
+  start_path(off_start || from_robot.length_m() <= planned.length_m() + kRestartSlack_m ? from_robot : planned, t_s,
+             state[2]);
 }
 
 bool TourFollower::keeps_clear(const dubins::Path& path) const {

@@ -2,6 +2,8 @@
 // integrate (with slip), log.
 #include "rumex/sim/closed_loop.hpp"
 
+#include "rumex/nlp/ode_stepper.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -92,23 +94,9 @@ const char* to_string(FaultKind kind) {
 
 std::vector<double> integrate(const rumex_nlp& model, const std::vector<double>& state,
                               const std::vector<double>& input, double dt_s, int substeps) {
-  const std::size_t nx = state.size();
-  std::vector<double> work(std::max(model.work_size, 1)), x = state, k1(nx), k2(nx), k3(nx), k4(nx), tmp(nx);
-  const double h = dt_s / substeps;
-  auto f = [&](const std::vector<double>& at, std::vector<double>& out) {
-    model.ode(at.data(), input.data(), out.data(), work.data());
-  };
-  for (int step = 0; step < substeps; ++step) {
-    f(x, k1);
-    for (std::size_t i = 0; i < nx; ++i) tmp[i] = x[i] + h / 2 * k1[i];
-    f(tmp, k2);
-    for (std::size_t i = 0; i < nx; ++i) tmp[i] = x[i] + h / 2 * k2[i];
-    f(tmp, k3);
-    for (std::size_t i = 0; i < nx; ++i) tmp[i] = x[i] + h * k3[i];
-    f(tmp, k4);
-    for (std::size_t i = 0; i < nx; ++i) x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-  }
-  return x;
+  std::vector<double> next(state.size());
+  nlp::OdeStepper(model).step(state, input, dt_s, substeps, next);
+  return next;
 }
 
 SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<dubins::Path>& tour,

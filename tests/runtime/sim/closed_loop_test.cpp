@@ -8,6 +8,7 @@
 
 #include "../../support/applied_inputs.hpp"
 #include "../../support/fixed_tour.hpp"
+#include "../../support/untimed_settings.hpp"
 #include "rumex/sim/closed_loop.hpp"
 #include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
@@ -18,19 +19,12 @@ constexpr double kPi = std::numbers::pi;
 namespace {
 
 using rumex::test::fixed_tour;
+using rumex::test::untimed;
 constexpr double kRadius = rumex::test::kTourRadius;
 
 bool is_ccc(dubins::Word w) { return w == dubins::Word::kLRL || w == dubins::Word::kRLR; }
 
 using rumex::test::check_applied_inputs;
-
-// Solves are checked for convergence, not for wall time: timing belongs to
-// nmpc_bench, and a budget would make the test depend on the machine's speed.
-nmpc::NmpcSettings untimed() {
-  nmpc::NmpcSettings s;
-  s.time_budget_s = 0.0;
-  return s;
-}
 
 // How far the prediction's last pose is from p(s) on the segment: x, y, heading.
 std::array<double, 3> terminal_miss(const nmpc::StepResult& out, const dubins::Path& segment) {

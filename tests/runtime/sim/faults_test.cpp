@@ -8,20 +8,16 @@
 
 #include "../../support/applied_inputs.hpp"
 #include "../../support/fixed_tour.hpp"
+#include "../../support/untimed_settings.hpp"
 #include "rumex/sim/closed_loop.hpp"
 #include "unicycle_nlp.h"
 
 using namespace rumex;
 using rumex::test::check_applied_inputs;
 using rumex::test::fixed_tour;
+using rumex::test::untimed;
 
 namespace {
-
-nmpc::NmpcSettings untimed() {
-  nmpc::NmpcSettings s;
-  s.time_budget_s = 0.0;  // outcomes by iterations, never by the machine's speed
-  return s;
-}
 
 sim::SimulationSettings with_fault(sim::FaultKind kind, double from_s, double duration_s) {
   sim::SimulationSettings s;

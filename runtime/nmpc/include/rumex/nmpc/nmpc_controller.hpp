@@ -6,7 +6,9 @@
 // in the constructor. Each step warm-starts from the previous solution shifted
 // by one stage (primal and dual). Anytime: a solve cut by its time budget is
 // applied when its iterate satisfies every constraint, and otherwise it warm-
-// starts the next sample. A failed solve never yields garbage: the
+// starts the next sample. A solve that runs out of iterations is tried once
+// more from a cold start. A failed solve
+// never yields garbage: the
 // controller applies the next input of the last good prediction, which
 // satisfies every constraint, and after N failures in a row it brakes within
 // the rate limits.
@@ -19,6 +21,7 @@
 
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/nlp/ipopt_solver.hpp"
+#include "rumex/nlp/ode_stepper.hpp"
 #include "rumex/nmpc/ocp_layout.hpp"
 
 namespace rumex::nmpc {
@@ -129,6 +132,11 @@ class NmpcController {
   int max_iterations() const { return max_iterations_; }
 
   int failed_solves() const { return failed_solves_; }
+  // Steps whose first solve ran out of iterations (or failed otherwise) and
+  // that solved again from a cold start within the same step and budget;
+  // counted whether or not the second attempt succeeded (failed_solves()
+  // counts those that did not).
+  int second_attempts() const { return second_attempts_; }
 
  private:
   void write_block(const BlockRef& block, std::span<const double> values, const char* what);
@@ -146,6 +154,7 @@ class NmpcController {
   const rumex_nlp& model_;
   OcpLayout layout_;
   nlp::IpoptSolver solver_;
+  std::optional<nlp::OdeStepper> stepper_;  // for cold starts; none if the module has no ODE
   std::vector<double> p_;
   std::vector<double> last_input_;
   dubins::Path segment_;
@@ -159,6 +168,7 @@ class NmpcController {
   int steps_since_good_ = 0;
   bool warm_valid_ = false;               // last_good_ belongs to the current segment
   int failed_solves_ = 0;
+  int second_attempts_ = 0;
   double time_budget_s_;
   int max_iterations_;
   double warm_start_mu_init_;
