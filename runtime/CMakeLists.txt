@@ -34,6 +34,22 @@ add_library(rumex_dubins STATIC dubins/src/dubins.cpp)
 target_include_directories(rumex_dubins PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dubins/include> $<INSTALL_INTERFACE:include>)
 add_library(rumex::dubins ALIAS rumex_dubins)
 
+# Free space: exact collision checks of Dubins paths against the fence and the
+# obstacles, through a grid built once. Knows Dubins, not fields or missions.
+add_library(rumex_freespace STATIC
+  freespace/src/planar.cpp
+  freespace/src/piece_shape.cpp
+  freespace/src/entry_spans.cpp
+  freespace/src/piece_distance.cpp
+  freespace/src/grid_index.cpp
+  freespace/src/input_checks.cpp
+  freespace/src/free_space.cpp
+  freespace/src/contact_queries.cpp
+  freespace/src/clearance.cpp)
+target_include_directories(rumex_freespace PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/freespace/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(rumex_freespace PUBLIC rumex::dubins PRIVATE Eigen3::Eigen)
+add_library(rumex::freespace ALIAS rumex_freespace)
+
 # The controller: NMPC on generated OCPs, and the segment-by-segment tour logic.
 add_library(rumex_nmpc STATIC
   nmpc/src/ocp_layout.cpp
@@ -135,11 +151,11 @@ target_link_libraries(rumex PRIVATE rumex_cli)
 # What `cmake --install` puts in place for robot software: the controller and
 # the planner with what they need, the generated paper model, and the tools.
 include(GNUInstallDirs)
-foreach(lib linsolve ipopt_timers nlp dubins nmpc estimation sim dtsp)
+foreach(lib linsolve ipopt_timers nlp dubins freespace nmpc estimation sim dtsp)
   set_target_properties(rumex_${lib} PROPERTIES EXPORT_NAME ${lib})
   install(DIRECTORY ${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
-install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_nmpc rumex_estimation rumex_sim rumex_dtsp
+install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_freespace rumex_nmpc rumex_estimation rumex_sim rumex_dtsp
   EXPORT rumexTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

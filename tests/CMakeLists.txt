@@ -65,6 +65,15 @@ rumex_add_test_executable(runtime_dubins_tests
   LIBRARIES rumex::dubins
   DEFINITIONS "RUMEX_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
 
+rumex_add_test_executable(runtime_freespace_tests
+  SOURCES
+    runtime/freespace/free_space_test.cpp
+    runtime/freespace/free_space_property_test.cpp
+    runtime/freespace/exact_geometry_test.cpp
+  LIBRARIES rumex::freespace Eigen3::Eigen
+  # The exact geometry is tested on its own, through the library's internal headers.
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/freespace/src)
+
 rumex_add_test_executable(runtime_nmpc_tests
   SOURCES
     runtime/nmpc/dubins_reference_test.cpp
