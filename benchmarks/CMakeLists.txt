@@ -15,3 +15,7 @@ target_link_libraries(dtsp_exact_bench PRIVATE rumex::dtsp fmt::fmt)
 # The closed loop under slip and localisation noise, as `rumex run` sets it up.
 add_executable(noise_sweep noise_sweep.cpp)
 target_link_libraries(noise_sweep PRIVATE rumex_cli Threads::Threads)
+
+# Exact free-space checks of Dubins paths on a field with a fence and obstacles.
+add_executable(freespace_bench freespace_bench.cpp)
+target_link_libraries(freespace_bench PRIVATE rumex::freespace fmt::fmt)

@@ -70,7 +70,8 @@ rumex_add_test_executable(runtime_freespace_tests
     runtime/freespace/free_space_test.cpp
     runtime/freespace/free_space_property_test.cpp
     runtime/freespace/exact_geometry_test.cpp
-  LIBRARIES rumex::freespace Eigen3::Eigen
+  THREADS "[threads]"
+  LIBRARIES rumex::freespace Eigen3::Eigen Threads::Threads
   # The exact geometry is tested on its own, through the library's internal headers.
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/freespace/src)
 

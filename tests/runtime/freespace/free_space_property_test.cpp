@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <thread>
 
 #include "rumex/freespace/free_space.hpp"
 
@@ -169,5 +170,26 @@ TEST_CASE("a path's first contact is the first contact of its pieces in turn", "
     const auto whole = space.first_contact(path);
     REQUIRE(whole.has_value() == chained.has_value());
     if (whole) CHECK(whole->arc_length_m == Approx(chained->arc_length_m).margin(1e-12));
+  }
+}
+
+TEST_CASE("two threads querying one FreeSpace get the answers one thread gets", "[freespace][threads]") {
+  std::mt19937 rng(31);
+  const FreeSpace space(random_field(rng), 0.3);
+  std::vector<Path> paths;
+  for (int i = 0; i < 2000; ++i) paths.push_back(random_path(rng));
+  std::vector<std::optional<Contact>> alone(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) alone[i] = space.first_contact(paths[i]);
+  std::vector<std::optional<Contact>> together(paths.size());
+  const FreeSpace copy = space;  // copies share the built grid
+  auto half = [&](const FreeSpace& s, std::size_t parity) {
+    for (std::size_t i = parity; i < paths.size(); i += 2) together[i] = s.first_contact(paths[i]);
+  };
+  std::thread other(half, std::cref(copy), 1);
+  half(space, 0);
+  other.join();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    REQUIRE(alone[i].has_value() == together[i].has_value());
+    if (alone[i]) CHECK(alone[i]->arc_length_m == together[i]->arc_length_m);
   }
 }
