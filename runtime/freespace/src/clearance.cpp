@@ -15,7 +15,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // outside the fence.
 double signed_distance(const FreeSpace::State& s, const Vec2& p) {
   double best = kInfinity;
-  for (const Circle& c : s.shapes.circles) best = std::min(best, std::hypot(p.x() - c.centre.x_m, p.y() - c.centre.y_m) - c.radius_m);
+  for (const Circle& c : s.shapes.circles)
+    best = std::min(best, std::hypot(p.x() - c.centre.x_m, p.y() - c.centre.y_m) - c.radius_m);
   for (const auto& corners : s.polygons) {
     const double d = nearest_edge(p, corners).distance_m;
     best = std::min(best, inside_polygon(p, corners) ? -d : d);

@@ -5,6 +5,7 @@
 // first, so after the start only the items need testing.
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "entry_spans.hpp"
 #include "free_space_state.hpp"

@@ -20,7 +20,8 @@ GridIndex::GridIndex(const std::vector<Box>& item_boxes, double cell_size_m,
   for (const Box& b : item_boxes) bounds = bounds.joined(b);
   const double width = std::max(bounds.x_max - bounds.x_min, 1e-6);
   const double height = std::max(bounds.y_max - bounds.y_min, 1e-6);
-  cell_m_ = cell_size_m > 0.0 ? cell_size_m : std::sqrt(width * height / (2.0 * static_cast<double>(item_boxes.size())));
+  const double items = static_cast<double>(item_boxes.size());
+  cell_m_ = cell_size_m > 0.0 ? cell_size_m : std::sqrt(width * height / (2.0 * items));
   cell_m_ = std::max({cell_m_, width / kMaxCellsPerAxis, height / kMaxCellsPerAxis});
   x0_ = bounds.x_min;
   y0_ = bounds.y_min;
@@ -44,7 +45,8 @@ GridIndex::GridIndex(const std::vector<Box>& item_boxes, double cell_size_m,
   cell_begin_ = count;
   items_.resize(cell_begin_.back());
   // Filled in item order, so each cell's list is sorted.
-  for (std::uint32_t item = 0; item < n_items; ++item) for_each_cell(item, [&](std::size_t c) { items_[count[c]++] = item; });
+  for (std::uint32_t item = 0; item < n_items; ++item)
+    for_each_cell(item, [&](std::size_t c) { items_[count[c]++] = item; });
 }
 
 bool GridIndex::cells_of(const Box& box, CellRange& range) const {

@@ -36,7 +36,8 @@ FieldShapes random_field(std::mt19937& rng) {
   FieldShapes f;
   f.boundary = Polygon{{{0.0, 0.0}, {20.0, 0.0}, {20.0, 10.0}, {10.0, 10.0}, {10.0, 20.0}, {0.0, 20.0}}};
   for (int i = 0; i < 6; ++i) f.circles.push_back({{coord(rng), coord(rng)}, size(rng)});
-  for (int i = 0; i < 4; ++i) f.polygons.push_back(star({coord(rng), coord(rng)}, size(rng), corners(rng), 1.0, turn(rng)));
+  for (int i = 0; i < 4; ++i)
+    f.polygons.push_back(star({coord(rng), coord(rng)}, size(rng), corners(rng), 1.0, turn(rng)));
   for (int i = 0; i < 4; ++i)
     f.polygons.push_back(star({coord(rng), coord(rng)}, size(rng), 2 * star_points(rng), inner(rng), turn(rng)));
   return f;
@@ -70,7 +71,8 @@ TEST_CASE("exact checks agree with 1 mm samples: a free path samples free, and t
       const bool free = space.is_free(path);
       // The sampled closest approach, with distance 0 inside (as clearance_m(path) counts it).
       double sampled = std::numeric_limits<double>::infinity();
-      for (double s = 0.0; s <= path.length_m(); s += 1e-3) sampled = std::min(sampled, std::max(point_clearance(space, path, s), -r));
+      for (double s = 0.0; s <= path.length_m(); s += 1e-3)
+        sampled = std::min(sampled, std::max(point_clearance(space, path, s), -r));
       sampled = std::min(sampled, std::max(point_clearance(space, path, path.length_m()), -r));
       INFO("field " << field << ", trial " << trial << ", exact " << exact << ", sampled " << sampled);
       // Samples never come closer than the exact minimum, and the nearest one is at most 0.5 mm away.

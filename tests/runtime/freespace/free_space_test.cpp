@@ -48,7 +48,9 @@ TEST_CASE("an arc tangent to a circle obstacle at exactly the robot radius is fr
   Path path;
   path.start = Pose{2.0, 0.0, kPi / 2.0};
   path.pieces = {Piece{0.5, 2.0 * kPi}, Piece{0.0, 0.0}, Piece{0.0, 0.0}};
-  const auto space_with_gap = [&](double d) { return FreeSpace(FieldShapes{{}, {Circle{{0.0, 2.75 + d}, 0.25}}, {}}, r); };
+  const auto space_with_gap = [&](double d) {
+    return FreeSpace(FieldShapes{{}, {Circle{{0.0, 2.75 + d}, 0.25}}, {}}, r);
+  };
   CHECK(space_with_gap(0.0).is_free(path));
   CHECK(std::fabs(space_with_gap(0.0).clearance_m(path)) < 1e-12);
   const auto contact = space_with_gap(-1e-6).first_contact(path);
@@ -92,10 +94,23 @@ TEST_CASE("a fence notch that 5 cm samples step over is caught by the exact chec
   CHECK((contact->index == 3 || contact->index == 4));  // the two edges of the notch share its tip
   CHECK(contact->arc_length_m == Approx(5.0 - std::sqrt(r * r - 0.199 * 0.199) - 1.025).margin(1e-6));
   CHECK(space.clearance_m(path) == Approx(-0.001).margin(1e-9));
+
+  // A point robot crossing the notch where it is 1 cm wide: out of the field and back between two samples.
+  const FreeSpace point_robot(FieldShapes{fence, {}, {}}, 0.0);
+  const Path across = straight_path(Pose{1.025, 5.5, 0.0}, 7.95);
+  bool point_sampled_free = true;
+  for (const Pose& p : rumex::dubins::sample(across, 0.05))
+    point_sampled_free &= point_robot.clearance_m(Point{p.x_m, p.y_m}) >= 0.0;
+  CHECK(point_sampled_free);
+  const auto crossing = point_robot.first_contact(across);
+  REQUIRE(crossing);
+  CHECK(crossing->index == 4);  // the notch's west edge, from its tip up to (4.99, 10)
+  CHECK(crossing->arc_length_m == Approx(5.0 - 0.01 * 4.5 / 9.0 - 1.025).margin(1e-8));
 }
 
 TEST_CASE("a start inside an obstacle or outside the fence is a contact at arc length 0", "[freespace]") {
-  const FreeSpace space(FieldShapes{square(0.0, 0.0, 20.0, 20.0), {Circle{{15.0, 15.0}, 1.0}}, {square(4.0, 4.0, 8.0, 8.0)}}, 0.3);
+  const FreeSpace space(
+      FieldShapes{square(0.0, 0.0, 20.0, 20.0), {Circle{{15.0, 15.0}, 1.0}}, {square(4.0, 4.0, 8.0, 8.0)}}, 0.3);
   const auto in_polygon = space.first_contact(straight_path(Pose{6.0, 6.0, 0.0}, 0.5));
   REQUIRE(in_polygon);
   CHECK(in_polygon->arc_length_m == 0.0);
