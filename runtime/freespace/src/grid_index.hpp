@@ -16,7 +16,7 @@ class GridIndex {
   // `cell` (a conservative test; it refines an item's box, so that a long
   // diagonal fence edge is listed in the cells along it, not in its whole
   // box). Boxes must already be grown by the robot radius. cell_size_m > 0,
-  // or 0 to choose about two items per cell.
+  // or 0 for twice as many cells as items over their joint box.
   GridIndex(const std::vector<Box>& item_boxes, double cell_size_m,
             const std::function<bool(std::uint32_t item, const Box& cell)>& touches);
   GridIndex() = default;

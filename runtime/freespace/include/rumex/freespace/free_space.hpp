@@ -39,8 +39,8 @@ struct IndexOptions {
   // the cells the piece's box (grown by the robot radius) covers. false: every
   // query tests every shape (the reference the grid is tested against).
   bool use_grid = true;
-  // Grid cell edge in metres; 0 chooses one from the field (about two shapes
-  // per cell on average).
+  // Grid cell edge in metres; 0 chooses one from the field: twice as many
+  // cells as edges and circles over the box around them all.
   double cell_size_m = 0.0;
 };
 
