@@ -6,12 +6,14 @@
 //   nmpc_bench [--json FILE] [--cpu K] [--linear-solver suitesparse|mumps|both]
 //              [--processes 2 | --threads 2] [--ipopt-clock wallclock|stock]
 //              [--warm-mu X] [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]
-//              [--tour tour.csv [--radius M]]
+//              [--tour tour.csv [--radius M]] [--step-log FILE]
 //
 // --tour drives the stops of a tour.csv (as `rumex plan` writes it) instead
 // of the ten-weed tour, from its first stop, with Dubins segments of --radius
 // (0.55 m). With --budget, the deadline figures: the wall time of every
 // whole control step (estimate to input, solve or not), its p99 and p100.
+// --step-log writes every step of the (last) run as CSV: where the longest
+// steps are, by segment, phase, status and iterations.
 // --linear-solver both runs MUMPS and ours one after the other in this
 // process, so that they are compared on the same machine state.
 // --processes 2: two processes, one per core, each its own tour (the only
@@ -48,6 +50,7 @@ struct Options {
   int threads = 1;
   std::vector<std::string> linear_solvers{nlp::kSuiteSparseLinearSolver};
   nmpc::NmpcSettings settings;
+  std::string step_log_path;
 };
 
 double percentile(std::vector<double> v, double q) {
@@ -107,7 +110,27 @@ std::vector<dubins::Path> read_tour(const std::string& path, double radius_m) {
   return tour;
 }
 
-Run run_tour(nmpc::NmpcSettings settings, const std::string& linear_solver, const std::vector<dubins::Path>& tour) {
+const char* phase_name(nmpc::Phase phase) {
+  switch (phase) {
+    case nmpc::Phase::kDriving: return "driving";
+    case nmpc::Phase::kStopping: return "stopping";
+    case nmpc::Phase::kDwelling: return "dwelling";
+    case nmpc::Phase::kDone: return "done";
+  }
+  return "";
+}
+
+void write_step_log(const std::string& path, const sim::SimulationResult& r) {
+  std::ofstream out(path);
+  out << "t_s,step_ms,solve_ms,iterations,status,segment,phase,s\n";
+  for (const auto& row : r.log)
+    out << fmt::format("{:.2f},{:.3f},{:.3f},{},{},{},{},{:.6f}\n", row.t_s, row.step_time_s * 1e3,
+                       row.solve_time_s * 1e3, row.iterations, row.status, row.segment, phase_name(row.phase), row.s);
+  if (!out) throw std::runtime_error(path + ": cannot write the step log");
+}
+
+Run run_tour(nmpc::NmpcSettings settings, const std::string& linear_solver, const std::vector<dubins::Path>& tour,
+             const std::string& step_log_path = {}) {
   settings.ipopt.linear_solver = linear_solver;
   nmpc::NmpcController controller(unicycle_nlp, settings);
   const auto start = std::chrono::steady_clock::now();
@@ -116,6 +139,7 @@ Run run_tour(nmpc::NmpcSettings settings, const std::string& linear_solver, cons
   const auto r = sim::simulate(controller, tour, {tour[0].start.x_m, tour[0].start.y_m, tour[0].start.heading_rad},
                                sim_settings);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!step_log_path.empty()) write_step_log(step_log_path, r);
 
   Run run;
   std::vector<double> ms, iterations, step_ms;
@@ -240,6 +264,7 @@ int main(int argc, char** argv) {
       else if (arg == "--primal-warm-start") o.settings.warm_start_duals = false;
       else if (arg == "--budget") o.settings.time_budget_s = std::stod(value());
       else if (arg == "--tour") tour_path = value();
+      else if (arg == "--step-log") o.step_log_path = value();
       else if (arg == "--radius") radius_m = std::stod(value());
       else if (arg == "--ipopt") {
         const std::string kv = value();
@@ -280,7 +305,7 @@ int main(int argc, char** argv) {
   } else {
     pin_to(o.cpu < 0 ? 0 : o.cpu);
     for (std::size_t k = 0; k < o.linear_solvers.size(); ++k)
-      json += (k ? ",\n " : "") + run_tour(o.settings, o.linear_solvers[k], o.tour).json;
+      json += (k ? ",\n " : "") + run_tour(o.settings, o.linear_solvers[k], o.tour, o.step_log_path).json;
     if (o.linear_solvers.size() > 1) json = "[" + json + "]";
   }
   std::cout << json << "\n";
