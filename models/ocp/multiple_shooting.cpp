@@ -27,7 +27,8 @@ Vec rk4_step(const std::function<Vec(const Vec&, const Vec&)>& f, const Vec& x, 
 }
 
 rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSettings& settings) {
-  const std::size_t nx = model.nx, nu = model.nu, N = settings.horizon, slots = settings.obstacle_slots;
+  const std::size_t nx = model.nx, nu = model.nu, N = settings.horizon, slots = settings.obstacle_slots,
+                    planes = settings.half_plane_slots;
   if (nx < 3) throw std::invalid_argument("model " + model.name + ": the first three states must be x, y, heading");
   if (N == 0 || settings.rk4_substeps < 1 || !(settings.dt_s > 0))
     throw std::invalid_argument("model " + model.name + ": horizon, substeps and dt must be positive");
@@ -37,6 +38,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
                                      {"u_prev", std::vector<double>(nu, 0.0)},
                                      {"segment", std::vector<double>(kSegmentParameters, 0.0)},
                                      {"obstacles", {}},
+                                     {"half_planes", std::vector<double>(4 * planes, 0.0)},
                                      {"robot_radius", {0.3}},
                                      {"terminal_tolerance", {1e-3, 1e-3}},
                                      {"terminal_slack_weight", {kTerminalSlackWeight}}};
@@ -96,7 +98,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   nlp.name_variables("terminal_slack", slack_index, kTerminalSlacks);
 
   Expr cost = model.offset_cost(s, p);
-  std::size_t stage_rows = 0;  // rows of one stage: shooting, model rows, obstacles
+  std::size_t stage_rows = 0;  // rows of one stage: shooting, model rows, obstacles, half-planes
   for (std::size_t k = 0; k < N; ++k) {
     const std::size_t rows_before = nlp.constraints().size();
     const Vec xk = x(k), uk = u(k), x_next = x(k + 1);
@@ -120,6 +122,18 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
       const Expr cx = obstacles[4 * j], cy = obstacles[4 * j + 1], r = obstacles[4 * j + 2], on = obstacles[4 * j + 3];
       const Expr distance = sqrt(square(x_next[0] - cx) + square(x_next[1] - cy));
       nlp.add_constraint(on * (distance - (r + p("robot_radius")[0])) + (1.0 - on), 0.0, kInfinity);
+    }
+    // Half-planes, on x(1..N), in metres: n . pos - offset - r_robot >= 0
+    // with n a unit normal into the free side. Each slot is [n_x, n_y,
+    // offset, enabled]; a disabled (all-zero) slot is the constant row 1 >= 0.
+    // Linear rows: the runtime linearises the fence and polygon obstacles
+    // around the robot each step, which keeps the OCP's structure fixed.
+    const Vec& half_planes = p("half_planes");
+    for (std::size_t j = 0; j < planes; ++j) {
+      const Expr normal_x = half_planes[4 * j], normal_y = half_planes[4 * j + 1], offset = half_planes[4 * j + 2],
+                 on = half_planes[4 * j + 3];
+      const Expr clearance = normal_x * x_next[0] + normal_y * x_next[1] - offset - p("robot_radius")[0];
+      nlp.add_constraint(on * clearance + (1.0 - on), 0.0, kInfinity);
     }
     stage_rows = nlp.constraints().size() - rows_before;
   }
@@ -162,6 +176,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   nlp.define_constant("nu", static_cast<double>(nu));
   nlp.define_constant("stage_size", static_cast<double>(stage));
   nlp.define_constant("obstacle_slots", static_cast<double>(slots));
+  nlp.define_constant("half_plane_slots", static_cast<double>(planes));
   nlp.define_constant("stage_rows", static_cast<double>(stage_rows));
   nlp.define_constant("terminal_rows", static_cast<double>(nlp.constraints().size() - terminal_start));
   nlp.define_constant("terminal_slacks", static_cast<double>(kTerminalSlacks));

@@ -2,7 +2,9 @@
 // et al., as used by Ghorab & Lorenzen): direct multiple shooting with RK4,
 // variables ordered stage by stage [u(0), x(1), u(1), ..., u(N-1), x(N), s,
 // three terminal slacks], terminal pose(x(N)) = p(s) on a Dubins segment
-// (within a tolerance, softened by an exact penalty), circle obstacles.
+// (within a tolerance, softened by an exact penalty), circle obstacles, and
+// half-planes the runtime sets each step (a fence's nearby edges, the sides
+// of polygon obstacles facing the robot).
 // A model supplies only its dynamics, costs and constraints.
 #pragma once
 
@@ -50,6 +52,7 @@ struct ShootingSettings {
   double dt_s = 0.1;             // sampling time, paper value
   int rk4_substeps = 1;          // RK4 steps per interval
   std::size_t obstacle_slots = 4;
+  std::size_t half_plane_slots = 4;
 };
 
 struct ShootingModel {
@@ -74,12 +77,14 @@ struct ShootingModel {
   std::function<std::vector<Row>(const Vec& x_end, const Vec& u_last, const ParameterView& p)> terminal_constraints;
 };
 
-// The NLP, with blocks x0, u_prev, segment, obstacles, robot_radius and the
+// The NLP, with blocks x0, u_prev, segment, obstacles, half_planes,
+// robot_radius and the
 // model's parameters named in p; u0, x1, s, terminal_slack named in x; the
-// constants horizon, dt_s, nx, nu, stage_size, obstacle_slots, stage_rows,
+// constants horizon, dt_s, nx, nu, stage_size, obstacle_slots,
+// half_plane_slots, stage_rows,
 // terminal_rows, terminal_slacks; and the
 // model's ode. Constraint rows come stage by stage (shooting, model rows,
-// state rows on x(k+1), obstacles), then the terminal rows (two per pose
+// state rows on x(k+1), obstacles, half-planes), then the terminal rows (two per pose
 // component, then the model's).
 rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSettings& settings);
 

@@ -1,5 +1,6 @@
 #include "rumex/mission/drive.hpp"
 
+#include "rumex/mission/half_planes.hpp"
 #include "rumex/mission/geometry.hpp"
 
 #include <algorithm>
@@ -10,12 +11,19 @@
 namespace rumex::mission {
 namespace {
 
+// How far from the robot the fence and polygon obstacles are given to the
+// controller as half-planes: the horizon covers at most v_max N dt (1 m for
+// the paper's model), and a margin keeps a feature in before it binds.
+constexpr double kHalfPlaneReach_m = 2.0;
+
 // The controller's slots hold the obstacles nearest to the robot: those
-// within its horizon are the ones that matter.
-void nearest_obstacles(const Field& field, std::span<const double> state, std::size_t slots,
+// within its horizon are the ones that matter. A polygon goes in as its
+// circle only when the module has no half-planes to keep it out as itself.
+void nearest_obstacles(const Field& field, std::span<const double> state, std::size_t slots, bool polygons_too,
                        std::vector<nmpc::Circle>& out) {
   out.clear();
-  for (const Obstacle& o : field.obstacles) out.push_back({o.center.x_m, o.center.y_m, o.radius_m});
+  for (const Obstacle& o : field.obstacles)
+    if (polygons_too || o.outline.empty()) out.push_back({o.center.x_m, o.center.y_m, o.radius_m});
   auto clearance = [&](const nmpc::Circle& c) { return std::hypot(c.x_m - state[0], c.y_m - state[1]) - c.radius_m; };
   if (out.size() > slots) {
     std::partial_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(slots), out.end(),
@@ -141,11 +149,20 @@ Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, c
   if (sim_settings.max_time_s <= 0.0)
     sim_settings.max_time_s = time_allowance_s(drive.segments, sim_settings.follower.dwell_s);
   std::vector<nmpc::Circle> circles;
+  std::vector<nmpc::HalfPlane> planes;
   const auto slots = static_cast<std::size_t>(controller.layout().obstacle_slots);
-  if (!field.obstacles.empty()) {
+  const auto plane_slots = static_cast<std::size_t>(controller.layout().half_plane_slots);
+  const HalfPlaneSource fence_and_polygons(field);
+  // Within the horizon's reach (some metres at walking pace) a feature can bind.
+  const double reach_m = kHalfPlaneReach_m + settings.nmpc.robot_radius_m;
+  const bool planes_wanted = plane_slots > 0 && !fence_and_polygons.empty();
+  if (!field.obstacles.empty() || planes_wanted) {
     sim_settings.before_step = [&](std::span<const double> state) {
-      nearest_obstacles(field, state, slots, circles);
+      nearest_obstacles(field, state, slots, plane_slots == 0, circles);
       controller.set_obstacles(circles);
+      if (!planes_wanted) return;
+      fence_and_polygons.nearest({state[0], state[1]}, reach_m, plane_slots, planes);
+      controller.set_half_planes(planes);
     };
   }
   double solve_s = 0.0;

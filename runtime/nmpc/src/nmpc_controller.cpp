@@ -3,6 +3,7 @@
 #include "rumex/nmpc/segment_parameters.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -99,6 +100,21 @@ void NmpcController::set_obstacles(std::span<const Circle> obstacles) {
     }
   }
   write_block(layout_.obstacles, values, "obstacles");
+}
+
+void NmpcController::set_half_planes(std::span<const HalfPlane> half_planes) {
+  if (static_cast<int>(half_planes.size()) > layout_.half_plane_slots)
+    throw std::invalid_argument("NMPC: " + std::to_string(half_planes.size()) + " half-planes, but model " +
+                                model_.name + " has " + std::to_string(layout_.half_plane_slots) + " slots");
+  if (layout_.half_plane_slots == 0) return;
+  std::vector<double> values(4 * static_cast<std::size_t>(layout_.half_plane_slots), 0.0);  // all-zero: disabled
+  for (std::size_t j = 0; j < half_planes.size(); ++j) {
+    const HalfPlane& h = half_planes[j];
+    if (!(std::fabs(std::hypot(h.normal_x, h.normal_y) - 1.0) < 1e-9))
+      throw std::invalid_argument("NMPC: a half-plane's normal must have unit length");
+    std::copy_n(std::array<double, 4>{h.normal_x, h.normal_y, h.offset_m, 1.0}.begin(), 4, values.begin() + 4 * j);
+  }
+  write_block(layout_.half_planes, values, "half_planes");
 }
 
 void NmpcController::set_robot_radius(double radius_m) {

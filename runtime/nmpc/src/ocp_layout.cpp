@@ -45,8 +45,12 @@ OcpLayout resolve_layout(const rumex_nlp& nlp) {
   l.stage_rows = constant(nlp, "stage_rows");
   l.terminal_rows = constant(nlp, "terminal_rows");
   l.obstacle_slots = constant(nlp, "obstacle_slots");
-  for (int i = 0; i < nlp.n_constants; ++i)
+  for (int i = 0; i < nlp.n_constants; ++i) {
     if (std::string("dt_s") == nlp.constants[i].name) l.dt_s = nlp.constants[i].value;
+    // Optional: a module without half-planes keeps only its circles.
+    if (std::string("half_plane_slots") == nlp.constants[i].name)
+      l.half_plane_slots = static_cast<int>(nlp.constants[i].value);
+  }
   if (!(l.dt_s > 0.0)) throw std::invalid_argument(std::string("module ") + nlp.name + " has no positive dt_s");
   if (nlp.ode == nullptr || nlp.ode_nx != l.nx || nlp.ode_nu != l.nu)
     throw std::invalid_argument(std::string("module ") + nlp.name + " has no ode matching its states and inputs");
@@ -65,6 +69,8 @@ OcpLayout resolve_layout(const rumex_nlp& nlp) {
   l.terminal_slack_weight = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "terminal_slack_weight", 1);
   if (l.obstacle_slots > 0)
     l.obstacles = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "obstacles", 4 * l.obstacle_slots);
+  if (l.half_plane_slots > 0)
+    l.half_planes = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "half_planes", 4 * l.half_plane_slots);
   l.Q = find_parameter_block(nlp, "Q");
   l.R = find_parameter_block(nlp, "R");
   l.q_s = find_parameter_block(nlp, "q_s");

@@ -32,6 +32,16 @@ struct Circle {
   double radius_m = 0.0;
 };
 
+// A line the robot's centre keeps to one side of, the robot's radius away:
+// normal . position >= offset_m + robot radius. The normal (unit length)
+// points into the free side. Linearised around the robot each step, e.g. the
+// nearest point of a fence edge or of a polygon obstacle.
+struct HalfPlane {
+  double normal_x = 0.0;
+  double normal_y = 0.0;
+  double offset_m = 0.0;
+};
+
 // Parameters of the model's cost and limits. Empty fields keep the module's
 // defaults (the paper's values for models/unicycle).
 struct Tuning {
@@ -91,6 +101,10 @@ class NmpcController {
 
   // At most layout().obstacle_slots circles; the others are disabled.
   void set_obstacles(std::span<const Circle> obstacles);
+  // At most layout().half_plane_slots half-planes (normals of unit length,
+  // else std::invalid_argument); the others are disabled. A module without
+  // half-plane slots takes only an empty list.
+  void set_half_planes(std::span<const HalfPlane> half_planes);
   void set_robot_radius(double radius_m);
   void set_tuning(const Tuning& tuning);
   // The input applied before the next step (u(-1) of the rate limits).

@@ -26,11 +26,12 @@ struct OcpLayout {
   int terminal_rows = 0;
   int terminal_slacks = 0;  // variables after s: the terminal pose's slacks
   int obstacle_slots = 0;
+  int half_plane_slots = 0;  // 0 for a module without them
 
   // In x: u(0), x(1) (later stages follow at stage_size strides) and s.
   BlockRef u0, x1, s;
   // In p: common to every model of models/ocp.
-  BlockRef x0, u_prev, segment, obstacles, robot_radius;
+  BlockRef x0, u_prev, segment, obstacles, half_planes, robot_radius;
   BlockRef terminal_tolerance;  // [position m, heading rad] of x(N) = p(s)
   BlockRef terminal_slack_weight;  // price of leaving that band, per tolerance
   // In p: tuning blocks; absent ones have size 0.
