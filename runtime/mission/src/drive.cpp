@@ -142,9 +142,9 @@ Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, c
   sim::SimulationSettings sim_settings = settings.simulation;
   // The follower's own paths keep a margin beyond the controller's clearance.
   constexpr double kFollowerMargin_m = 0.2;
-  for (const Obstacle& o : field.obstacles)
-    sim_settings.follower.keep_clear.push_back(
-        {o.center.x_m, o.center.y_m, o.radius_m + settings.nmpc.robot_radius_m + kFollowerMargin_m});
+  if (!field.obstacles.empty() || !field.boundary.empty())
+    sim_settings.follower.keep_within =
+        std::make_shared<freespace::FreeSpace>(field_shapes(field), settings.nmpc.robot_radius_m + kFollowerMargin_m);
   for (int weed : drive.weed_of_segment) sim_settings.ends_on_weed.push_back(weed >= 0);
   if (sim_settings.max_time_s <= 0.0)
     sim_settings.max_time_s = time_allowance_s(drive.segments, sim_settings.follower.dwell_s);

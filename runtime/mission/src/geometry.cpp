@@ -73,4 +73,22 @@ std::vector<Stretch> stretches_within(const std::vector<dubins::Path>& segments,
   });
 }
 
+freespace::FieldShapes field_shapes(const Field& field) {
+  auto point = [](const Point& p) { return freespace::Point{p.x_m, p.y_m}; };
+  freespace::FieldShapes shapes;
+  if (!field.boundary.empty()) {
+    shapes.boundary.emplace();
+    for (const Point& p : field.boundary) shapes.boundary->corners.push_back(point(p));
+  }
+  for (const Obstacle& o : field.obstacles) {
+    if (o.outline.empty()) {
+      shapes.circles.push_back({point(o.center), o.radius_m});
+    } else {
+      shapes.polygons.emplace_back();
+      for (const Point& p : o.outline) shapes.polygons.back().corners.push_back(point(p));
+    }
+  }
+  return shapes;
+}
+
 }  // namespace rumex::mission

@@ -32,8 +32,6 @@ constexpr double kRestartSlack_m = 0.05;
 // and a straight line do not reach it, or the path is blocked, one of this
 // many headings.
 constexpr int kRetryHeadings = 16;
-// The follower's own paths are checked against keep_clear this finely.
-constexpr double kClearanceStep_m = 0.05;
 
 dubins::Pose pose_of(std::span<const double> state) { return {state[0], state[1], state[2]}; }
 
@@ -140,11 +138,7 @@ void TourFollower::next_segment(std::span<const double> state, double t_s) {
 }
 
 bool TourFollower::keeps_clear(const dubins::Path& path) const {
-  if (settings_.keep_clear.empty()) return true;
-  for (const dubins::Pose& p : dubins::sample(path, kClearanceStep_m))
-    for (const Circle& c : settings_.keep_clear)
-      if (std::hypot(p.x_m - c.x_m, p.y_m - c.y_m) < c.radius_m) return false;
-  return true;
+  return !settings_.keep_within || settings_.keep_within->is_free(path);
 }
 
 dubins::Path TourFollower::path_from_robot(std::span<const double> state, bool any_heading) const {

@@ -5,11 +5,16 @@
 #include <vector>
 
 #include "rumex/dubins/dubins.hpp"
+#include "rumex/freespace/shapes.hpp"
 #include "rumex/mission/field.hpp"
 
 namespace rumex::mission {
 
 bool inside_polygon(const Point& p, const std::vector<Point>& polygon);
+
+// The field's fence and obstacles as free space sees them: circles as
+// circles, polygons as their outlines (not the circle around them).
+freespace::FieldShapes field_shapes(const Field& field);
 
 // A stretch of segment `segment` of a path, by arc length from its start.
 struct Stretch {

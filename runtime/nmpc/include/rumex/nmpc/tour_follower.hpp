@@ -14,10 +14,12 @@
 // reported missed and the robot goes on. Nothing waits for ever.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "rumex/dubins/dubins.hpp"
+#include "rumex/freespace/free_space.hpp"
 #include "rumex/nmpc/nmpc_controller.hpp"
 
 namespace rumex::nmpc {
@@ -58,11 +60,13 @@ struct FollowerSettings {
   double approach_slack_s = 10.0;
   // A stop that has not come to rest on the weed after this long is retried.
   double stopping_timeout_s = 5.0;
-  // Circles the follower's own paths (retries, rejoins) keep out of, radii
-  // grown by the robot's and a margin: the field's obstacles. A path through
-  // one would drive the robot onto the controller's obstacle constraint,
-  // where a robot that only drives forward can be trapped facing into it.
-  std::vector<Circle> keep_clear;
+  // Where the follower's own paths (retries, rejoins, restarts from the
+  // robot's pose) may go: the field's fence and obstacles for a robot disc
+  // somewhat larger than the controller's, checked exactly. A path through
+  // an obstacle or across the fence would drive the robot onto the
+  // controller's constraints, where a robot that only drives forward can be
+  // trapped facing into them. Null: anywhere.
+  std::shared_ptr<const freespace::FreeSpace> keep_within;
 };
 
 enum class Phase { kDriving, kStopping, kDwelling, kDone };
@@ -125,7 +129,7 @@ class TourFollower {
   // Finishes the current segment (treated or missed) and starts the next.
   void next_segment(std::span<const double> state, double t_s);
   // The shortest path from the robot to the current segment's end that
-  // keeps clear of keep_clear: at the planned heading if it can, or at any
+  // stays within keep_within: at the planned heading if it can, or at any
   // heading (any_heading: a retry, where only the position matters).
   dubins::Path path_from_robot(std::span<const double> state, bool any_heading) const;
   bool keeps_clear(const dubins::Path& path) const;
