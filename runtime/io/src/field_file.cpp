@@ -69,6 +69,24 @@ void check_weeds_inside_fence(const LoadedField& loaded) {
 
 void check_weeds_clear_of_obstacles(const LoadedField& loaded, double robot_radius_m) {
   const mission::Field& field = loaded.field;
+  // Inside the fence but closer to it than the robot's radius: standing on
+  // the weed would put the robot's disc across the fence.
+  if (!field.boundary.empty()) {
+    std::vector<std::size_t> near_fence;
+    for (std::size_t i = 0; i < field.weeds.size(); ++i) {
+      const Point w{field.weeds[i].x_m, field.weeds[i].y_m};
+      for (std::size_t k = 0; k < field.boundary.size(); ++k)
+        if (distance_to_segment(w, field.boundary[k], field.boundary[(k + 1) % field.boundary.size()]) < robot_radius_m) {
+          near_fence.push_back(i);
+          break;
+        }
+    }
+    if (!near_fence.empty())
+      throw InputError(fmt::format("{}: {} {} closer to the boundary than the robot's radius {} m: the robot cannot "
+                                   "stand there inside the fence",
+                                   loaded.file, weed_list(loaded, near_fence), near_fence.size() == 1 ? "lies" : "lie",
+                                   robot_radius_m));
+  }
   for (const mission::Obstacle& o : field.obstacles) {
     std::vector<std::size_t> inside;
     for (std::size_t i = 0; i < field.weeds.size(); ++i)

@@ -116,6 +116,10 @@ const std::vector<Case> kCases = {
     {"a weed outside the fence", "f.geojson",
      geojson(R"({"type": "Feature", "properties": {"name": "stray"}, "geometry": {"type": "Point", "coordinates": [10.0503, 54.3]}})"),
      {"plan", "FILE"}, "f.geojson: weed 4 (feature 6 (stray)) lies outside the boundary"},
+    {"a weed inside the fence but closer to it than the robot's radius", "f.geojson",
+     geojson(R"({"type": "Feature", "properties": {"name": "by the fence"}, "geometry": {"type": "Point", "coordinates": [10.049802, 54.30000]}})"),
+     {"plan", "FILE"},
+     "f.geojson: weed 4 (feature 6 (by the fence)) lies closer to the boundary than the robot's radius 0.3 m"},
     // GeoJSON: obstacles
     {"a self-intersecting obstacle", "f.geojson",
      geojson(obstacle_polygon("pond", "[[[10.04985, 54.29992], [10.04990, 54.29995], [10.04990, 54.29992], [10.04985, 54.29995], [10.04985, 54.29992]]]")),

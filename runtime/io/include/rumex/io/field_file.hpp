@@ -43,9 +43,10 @@ LoadedField read_field(const std::filesystem::path& path);
 LoadedField read_field_geojson(const std::filesystem::path& path);
 
 // Throws InputError naming the weeds (input index and where, at most a few)
-// that lie within an obstacle's clearance: a circle's radius plus
-// robot_radius_m, or a polygon grown by robot_radius_m. The robot could not
-// stand on them without touching the obstacle.
+// that lie closer to the boundary than robot_radius_m, or within an
+// obstacle's clearance: a circle's radius plus robot_radius_m, or a polygon
+// grown by robot_radius_m. The robot could not stand on them without its
+// disc crossing the fence or touching the obstacle.
 void check_weeds_clear_of_obstacles(const LoadedField& loaded, double robot_radius_m);
 
 }  // namespace rumex::io
