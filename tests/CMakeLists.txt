@@ -112,7 +112,8 @@ rumex_add_test_executable(runtime_io_tests
   SOURCES runtime/io/field_file_test.cpp
   LIBRARIES rumex::io
   # The polygon checks are tested on their own, through the library's internal header.
-  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/io/src)
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/io/src
+  DEFINITIONS "RUMEX_BUNDLED_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\"")
 
 rumex_add_test_executable(runtime_cli_tests
   SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp runtime/cli/bad_input_test.cpp

@@ -100,3 +100,26 @@ TEST_CASE("a CSV field beyond the coordinate bound is refused at its line", "[io
   CHECK_THROWS_AS(rumex::io::read_field(file.path), InputError);
   CHECK_THROWS_WITH(rumex::io::read_field(file.path), Catch::Contains("far.csv:4: (-20000000, 0) lies beyond"));
 }
+
+TEST_CASE("the bundled paddock: an L-shaped fence, trees, a trough and a pond, and every dock where the robot can stand",
+          "[io][bundled]") {
+  const auto loaded = rumex::io::read_field(fs::path(RUMEX_BUNDLED_DATA_DIR) / "paddock.geojson");
+  const rumex::mission::Field& field = loaded.field;
+  CHECK(field.weeds.size() == 100);
+  REQUIRE(field.boundary.size() == 6);
+  // Non-convex: one corner turns the other way (the farmyard's notch).
+  int reflex = 0;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Point& a = field.boundary[i];
+    const Point& b = field.boundary[(i + 1) % 6];
+    const Point& c = field.boundary[(i + 2) % 6];
+    reflex += (b.x_m - a.x_m) * (c.y_m - b.y_m) - (b.y_m - a.y_m) * (c.x_m - b.x_m) < 0.0;
+  }
+  CHECK((reflex == 1 || reflex == 5));  // either orientation
+  int circles = 0, polygons = 0;
+  for (const auto& o : field.obstacles) (o.outline.empty() ? circles : polygons) += 1;
+  CHECK(circles == 6);
+  CHECK(polygons == 2);
+  CHECK_NOTHROW(rumex::io::check_weeds_clear_of_obstacles(loaded, 0.3));
+}
+
