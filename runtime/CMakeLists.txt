@@ -100,7 +100,7 @@ add_library(rumex_mission STATIC
   mission/src/half_planes.cpp
   mission/src/metrics.cpp)
 target_include_directories(rumex_mission PUBLIC mission/include)
-target_link_libraries(rumex_mission PUBLIC rumex::dtsp rumex::sim PRIVATE fmt::fmt)
+target_link_libraries(rumex_mission PUBLIC rumex::dtsp rumex::sim rumex::freespace PRIVATE fmt::fmt)
 add_library(rumex::mission ALIAS rumex_mission)
 
 # WGS84 <-> local metres (UTM via PROJ): the only place that knows PROJ.

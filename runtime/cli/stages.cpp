@@ -224,8 +224,8 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
          "with its closing edge)\n";
   t += fmt::format("geofence        {}\n", plan.loaded.field.boundary.empty() ? std::string("no boundary given")
                                            : main.outside_fence.empty()
-                                               ? std::string("the planned path stays inside the boundary")
-                                               : fmt::format("the planned path leaves the boundary in {} stretch(es)",
+                                               ? std::string("the planned path keeps the robot's radius inside the boundary")
+                                               : fmt::format("the robot's disc crosses the boundary in {} stretch(es)",
                                                              main.outside_fence.size()));
   if (!plan.loaded.field.obstacles.empty())
     t += fmt::format("obstacles       {}\n", main.through_obstacles.empty()
@@ -247,7 +247,7 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
                        c.retries, c.rejoins, c.measurements_missing, c.measurements_rejected, c.estimator_resets,
                        c.safe_stop_samples, c.solves_cut);
     if (!plan.loaded.field.boundary.empty() || !plan.loaded.field.obstacles.empty())
-      t += fmt::format("driven path     {} samples outside the fence, {} within an obstacle's clearance\n",
+      t += fmt::format("driven path     {} samples across the fence, {} within an obstacle's clearance\n",
                        m.samples_outside_fence, m.samples_in_obstacles);
     t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed\n", m.solve_median_ms, m.solve_p99_ms,
                      m.solver_failures);

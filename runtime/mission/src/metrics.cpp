@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "rumex/freespace/free_space.hpp"
 #include "rumex/mission/geometry.hpp"
 #include "rumex/nmpc/ocp_layout.hpp"
 
@@ -74,15 +75,14 @@ Metrics measure(const Field& field, const PlannedTour& planned, const FieldRefer
   }
   m.weeds_missed = drive.result.trouble.weeds_missed;
   m.trouble = drive.result.trouble;
+  freespace::FieldShapes fence = field_shapes(field), obstacles = fence;
+  fence.circles.clear(), fence.polygons.clear();
+  obstacles.boundary.reset();
+  const freespace::FreeSpace within_fence(fence, robot_radius_m), clear_of_obstacles(obstacles, robot_radius_m);
   for (const auto& row : drive.result.log) {
-    const Point at{row.state[0], row.state[1]};
-    if (!field.boundary.empty() && !inside_polygon(at, field.boundary)) ++m.samples_outside_fence;
-    for (const Obstacle& o : field.obstacles) {
-      if (std::hypot(at.x_m - o.center.x_m, at.y_m - o.center.y_m) < o.radius_m + robot_radius_m) {
-        ++m.samples_in_obstacles;
-        break;
-      }
-    }
+    const freespace::Point at{row.state[0], row.state[1]};
+    if (fence.boundary && within_fence.clearance_m(at) < 0.0) ++m.samples_outside_fence;
+    if (!field.obstacles.empty() && clear_of_obstacles.clearance_m(at) < 0.0) ++m.samples_in_obstacles;
   }
   m.weeds_reached = static_cast<int>(reached.size());
   std::vector<double> ms;

@@ -49,7 +49,7 @@ FieldReference reference_lengths(const Field& field) {
 }
 
 void check_against_field(const Field& field, double robot_radius_m, PlannedTour& planned) {
-  planned.outside_fence = stretches_outside(planned.tour.segments, field.boundary);
+  planned.outside_fence = stretches_outside(planned.tour.segments, field.boundary, robot_radius_m);
   planned.through_obstacles.clear();
   for (std::size_t k = 0; k < field.obstacles.size(); ++k)
     for (const Stretch& s : stretches_within(planned.tour.segments, field.obstacles[k], robot_radius_m))

@@ -204,7 +204,7 @@ TEST_CASE("the geofence check reports a path that leaves the boundary", "[cli][g
   const CommandRun r = run_rumex_command({"plan", field.string(), "--radius", "3", "--out", (dir / "out").string()});
   INFO(r.out << r.err);
   REQUIRE(r.code == 0);
-  CHECK_THAT(r.out, Catch::Contains("leaves the boundary"));
+  CHECK_THAT(r.out, Catch::Contains("crosses the boundary"));
   const json plan = json::parse(read(dir / "out" / "plan.json"));
   CHECK_FALSE(plan["geofence_breaches"].empty());
   fs::remove_all(dir);

@@ -42,10 +42,12 @@ struct Metrics {
   double driven_length_m = 0.0;  // the robot's actual trajectory
   double sim_time_s = 0.0;
   bool finished = false;
-  int fence_breaches = 0;        // stretches of the plan outside the boundary
+  int fence_breaches = 0;        // stretches of the plan where the robot's disc crosses the boundary
   int obstacle_crossings = 0;    // stretches of the plan within an obstacle's clearance
-  // The closed loop's true trajectory, sample by sample: outside the
-  // boundary, or closer to an obstacle than the robot's radius.
+  // The closed loop's true trajectory, sample by sample: the robot's disc
+  // across the boundary (the centre closer to it than the radius, or
+  // outside), or closer to an obstacle (its circle, or a polygon's own
+  // outline) than the robot's radius.
   int samples_outside_fence = 0;
   int samples_in_obstacles = 0;
   sim::TroubleCounts trouble;
