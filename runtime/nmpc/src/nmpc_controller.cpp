@@ -53,6 +53,9 @@ NmpcController::NmpcController(const rumex_nlp& model, const NmpcSettings& setti
       stepper_(model.ode ? std::optional<nlp::OdeStepper>(std::in_place, model) : std::nullopt),
       p_(model.p_default, model.p_default + model.np),
       last_input_(static_cast<std::size_t>(layout_.nu), 0.0),
+      ode_input_(static_cast<std::size_t>(layout_.nu), 0.0),
+      ode_rate_(static_cast<std::size_t>(layout_.nx), 0.0),
+      ode_work_(static_cast<std::size_t>(std::max(model.work_size, 1)), 0.0),
       time_budget_s_(settings.time_budget_s),
       max_iterations_(settings.ipopt.max_iter),
       warm_start_mu_init_(settings.warm_start_mu_init),
@@ -207,11 +210,9 @@ bool NmpcController::prediction_ends_at_rest() const { return last_good_ends_at_
 bool NmpcController::ends_at_rest(const nlp::PrimalDual& prediction) const {
   if (!model_.ode) return false;
   const OcpLayout& l = layout_;
-  std::vector<double> final_state(prediction.x.begin() + l.x(l.horizon), prediction.x.begin() + l.x(l.horizon) + l.nx);
-  std::vector<double> zero(static_cast<std::size_t>(l.nu), 0.0), rate(static_cast<std::size_t>(l.nx));
-  std::vector<double> work(static_cast<std::size_t>(std::max(model_.work_size, 1)));
-  model_.ode(final_state.data(), zero.data(), rate.data(), work.data());
-  return std::hypot(rate[0], rate[1]) < 1e-9;
+  std::fill(ode_input_.begin(), ode_input_.end(), 0.0);
+  model_.ode(prediction.x.data() + l.x(l.horizon), ode_input_.data(), ode_rate_.data(), ode_work_.data());
+  return std::hypot(ode_rate_[0], ode_rate_[1]) < 1e-9;
 }
 
 StepResult NmpcController::hold(std::span<const double> state) {
@@ -244,10 +245,8 @@ double NmpcController::deviation_from_prediction(std::span<const double> state) 
 }
 
 double NmpcController::ground_speed_mps(std::span<const double> state, std::span<const double> input) const {
-  std::vector<double> rate(static_cast<std::size_t>(layout_.nx));
-  std::vector<double> work(static_cast<std::size_t>(std::max(model_.work_size, 1)));
-  model_.ode(state.data(), input.data(), rate.data(), work.data());
-  return std::hypot(rate[0], rate[1]);
+  model_.ode(state.data(), input.data(), ode_rate_.data(), ode_work_.data());
+  return std::hypot(ode_rate_[0], ode_rate_[1]);
 }
 
 void NmpcController::set_time_budget(double seconds) {

@@ -171,6 +171,9 @@ class NmpcController {
   std::optional<nlp::OdeStepper> stepper_;  // for cold starts; none if the module has no ODE
   std::vector<double> p_;
   std::vector<double> last_input_;
+  // Scratch for the model's ODE (ground speed, at-rest checks): sized once,
+  // so that a step allocates nothing for them.
+  mutable std::vector<double> ode_input_, ode_rate_, ode_work_;
   dubins::Path segment_;
 
   nlp::PrimalDual warm_;                  // scratch for the shifted start
