@@ -199,16 +199,7 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     phase_start_s_ = t_s;
     started_ = true;
   }
-  // Done: stand, braking within the rate limits if the last weed was given
-  // up in motion (a treated one is left at rest, where this is zero).
-  const auto stand_still = [&] { out.step = controller_.brake(state); };
-  if (phase_ == Phase::kDone) {
-    stand_still();
-    out.phase = phase_;
-    out.segment = segment_;
-    return out;
-  }
-  if (!trusted) {
+  if (phase_ != Phase::kDone && !trusted) {
     // Nothing is decided on a state nobody trusts, and the clocks of the
     // approach and the stop do not run while the robot waits.
     const double dt = controller_.layout().dt_s;
@@ -216,30 +207,43 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     phase_start_s_ += dt;
     out.step = controller_.brake(state);
     out.event = Event::kSafeStop;
-    out.phase = phase_;
-    out.segment = segment_;
-    return out;
+  } else if (phase_ != Phase::kDone) {
+    out.event = decide(state, t_s, position_std_m);
   }
+  if (phase_ == Phase::kDone) {
+    // Stand, braking within the rate limits if the last weed was given up in
+    // motion (a treated one is left at rest, where this is zero).
+    out.step = controller_.brake(state);
+  } else if (trusted) {
+    control(state, t_s, out);
+  }
+  out.phase = phase_;
+  out.segment = segment_;
+  return out;
+}
 
-  const auto distance_to_end = [&] { return std::hypot(state[0] - path_.end().x_m, state[1] - path_.end().y_m); };
-  double error = distance_to_end();
+double TourFollower::distance_to_end(std::span<const double> state) const {
+  return std::hypot(state[0] - path_.end().x_m, state[1] - path_.end().y_m);
+}
+
+Event TourFollower::decide(std::span<const double> state, double t_s, double position_std_m) {
+  const double error = distance_to_end(state);
   const double speed = controller_.ground_speed_mps(state, controller_.last_input());
   const double tolerance = settings_.position_tolerance_m;
-
-  // Decisions on what the last sample left.
+  Event event = Event::kNone;
   if (phase_ == Phase::kStopping && speed < settings_.stop_speed_mps) {
     if (error <= tolerance) {
       phase_ = Phase::kDwelling;
       phase_start_s_ = t_s;
     } else {
-      out.event = replan(state, t_s, true);
+      event = replan(state, t_s, true);
     }
   } else if (phase_ == Phase::kStopping && t_s - phase_start_s_ > settings_.stopping_timeout_s) {
-    out.event = replan(state, t_s, true);
+    event = replan(state, t_s, true);
   }
   if (phase_ == Phase::kDwelling) {
     if (error > 2 * tolerance) {  // pushed off while standing (noise alone stays within)
-      out.event = replan(state, t_s, true);
+      event = replan(state, t_s, true);
     } else if (t_s - phase_start_s_ >= settings_.dwell_s) {
       // Judged at the end of the dwell, when the standing robot's fixes have
       // been averaged: the best the estimate will be.
@@ -248,34 +252,31 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
         current_.final_error_m = error;
         next_segment(state, t_s);
       } else {
-        out.event = replan(state, t_s, true);
+        event = replan(state, t_s, true);
       }
     }
   }
-  if (phase_ == Phase::kDriving && out.event == Event::kNone) {
+  if (phase_ == Phase::kDriving && event == Event::kNone) {
     const double deviation = controller_.deviation_from_prediction(state);
     const bool pushed_off = std::isfinite(deviation) && deviation > settings_.rejoin_distance_m;
     const bool solver_gave_up = failures_in_a_row_ >= settings_.rejoin_after_failures;
     if (pushed_off || solver_gave_up) {
-      out.event = replan(state, t_s, false);
+      event = replan(state, t_s, false);
     } else if (approach_failed(state, last_s_) || t_s - path_start_s_ > allowance_s()) {
-      if (ends_on_weed_[segment_]) out.event = replan(state, t_s, true);
+      if (ends_on_weed_[segment_]) event = replan(state, t_s, true);
       else next_segment(state, t_s);  // a via point missed: on to what it led to
     }
   }
-  if (phase_ == Phase::kDone) {
-    stand_still();
-    out.phase = phase_;
-    out.segment = segment_;
-    return out;
-  }
+  return event;
+}
 
+void TourFollower::control(std::span<const double> state, double t_s, Output& out) {
   // The decisions may have moved on to another path.
-  error = distance_to_end();
-
-  // Control. Once the weed is reached, the prediction that reached it ends on
-  // p(s) within every limit, nearly at rest: replay it while the robot stays
-  // on it, and brake where it does not (slip, or an estimate that moved).
+  const double error = distance_to_end(state);
+  const double speed = controller_.ground_speed_mps(state, controller_.last_input());
+  // Once the weed is reached, the prediction that reached it ends on p(s)
+  // within every limit, nearly at rest: replay it while the robot stays on
+  // it, and brake where it does not (slip, or an estimate that moved).
   // Solving on would chase the exact terminal heading at walking pace on the
   // turning limit, where solves take 60 to 200 iterations, and never stop:
   // the weed is reached, only stopping is left. A model that zero input does
@@ -293,7 +294,6 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     out.step = braking_ ? controller_.brake(state) : controller_.hold(state);
   else
     out.step = controller_.step(state);
-  out.segment = segment_;
   last_s_ = out.step.s;
   failures_in_a_row_ = out.step.fallback ? failures_in_a_row_ + 1 : 0;
 
@@ -305,14 +305,12 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
   if (phase_ == Phase::kDriving && !ends_on_weed_[segment_] && !last && error <= settings_.via_tolerance_m &&
       out.step.s >= 1.0 - settings_.via_s_epsilon) {
     next_segment(state, t_s);  // past a via point: straight on, no stop
-  } else if (phase_ == Phase::kDriving && ends_on_weed_[segment_] && error <= tolerance &&
+  } else if (phase_ == Phase::kDriving && ends_on_weed_[segment_] && error <= settings_.position_tolerance_m &&
              (out.step.s >= 1.0 - settings_.s_epsilon || resting_samples_ >= kRestingSamplesForMiss)) {
     phase_ = Phase::kStopping;
     phase_start_s_ = t_s;
     current_.reached_at_s = t_s;
   }
-  out.phase = phase_;
-  return out;
 }
 
 }  // namespace rumex::nmpc

@@ -134,6 +134,13 @@ class TourFollower {
   dubins::Path path_from_robot(std::span<const double> state, bool any_heading) const;
   bool keeps_clear(const dubins::Path& path) const;
   bool approach_failed(std::span<const double> state, double s) const;
+  double distance_to_end(std::span<const double> state) const;
+  // What the last sample left: stopped, treated, missed, pushed off; may
+  // move on to another path or segment. Returns the event, if any.
+  Event decide(std::span<const double> state, double t_s, double position_std_m);
+  // The input for this sample on the (possibly new) path, and whether the
+  // weed or via point was reached by it.
+  void control(std::span<const double> state, double t_s, Output& out);
   double allowance_s() const;
 
   NmpcController& controller_;
