@@ -98,6 +98,7 @@ add_library(rumex_mission STATIC
   mission/src/plan.cpp
   mission/src/drive.cpp
   mission/src/half_planes.cpp
+  mission/src/throughput.cpp
   mission/src/metrics.cpp)
 target_include_directories(rumex_mission PUBLIC mission/include)
 target_link_libraries(rumex_mission PUBLIC rumex::dtsp rumex::sim rumex::freespace PRIVATE fmt::fmt)

@@ -101,7 +101,7 @@ rumex_add_test_executable(runtime_dtsp_tests
 
 rumex_add_test_executable(runtime_mission_tests
   SOURCES runtime/mission/drive_test.cpp runtime/mission/plan_test.cpp runtime/mission/half_planes_test.cpp
-    runtime/mission/geometry_test.cpp
+    runtime/mission/geometry_test.cpp runtime/mission/throughput_test.cpp
   THREADS "*"
   LIBRARIES rumex::mission rumex_generated_unicycle)
 

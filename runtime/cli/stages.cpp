@@ -149,6 +149,7 @@ DriveStage drive_stage(const PlanStage& plan, const DriveArgs& args, const Plann
   stage.limits = mission::input_limits(model, settings.tuning);
   stage.metrics = mission::measure(plan.loaded.field, plan.tours.front(), plan.reference, stage.drive, stage.limits,
                                    args.tolerance_m, args.robot_radius_m);
+  stage.throughput = mission::measure_throughput(model, stage.drive, stage.limits, args.dwell_s);
   return stage;
 }
 
@@ -182,6 +183,17 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
                       {"solves_cut_by_budget", m.trouble.solves_cut},
                       {"retries", m.trouble.retries},
                       {"rejoins", m.trouble.rejoins}}},
+                    {"time",
+                     {{"mission_s", stage.throughput.mission_s},
+                      {"driving_s", stage.throughput.driving_s},
+                      {"stopping_s", stage.throughput.stopping_s},
+                      {"dwelling_s", stage.throughput.dwelling_s},
+                      {"below_0_1_mps_s", stage.throughput.slow_s},
+                      {"floor_s", stage.throughput.floor_s},
+                      {"over_floor", stage.throughput.floor_ratio()},
+                      {"weeds_per_hour", stage.throughput.weeds_per_hour()},
+                      {"floor_v_max_mps", stage.throughput.v_max_mps},
+                      {"floor_a_max_mps2", stage.throughput.a_max_mps2}}},
                     {"model", args.model},
                     {"linear_solver", args.linear_solver},
                     {"position_tolerance_m", args.tolerance_m}};
@@ -249,6 +261,11 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
     if (!plan.loaded.field.boundary.empty() || !plan.loaded.field.obstacles.empty())
       t += fmt::format("driven path     {} samples across the fence, {} within an obstacle's clearance\n",
                        m.samples_outside_fence, m.samples_in_obstacles);
+    const mission::Throughput& time = drive->throughput;
+    t += fmt::format("time            {:.1f} s: driving {:.1f}, stopping {:.1f}, dwelling {:.1f}; {:.1f} s below "
+                     "{:g} m/s; floor {:.1f} s ({:.2f} x); {:.0f} weeds per hour\n",
+                     time.mission_s, time.driving_s, time.stopping_s, time.dwelling_s, time.slow_s, time.slow_speed_mps,
+                     time.floor_s, time.floor_ratio(), time.weeds_per_hour());
     t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed\n", m.solve_median_ms, m.solve_p99_ms,
                      m.solver_failures);
     t += fmt::format("constraints     {}\n", m.constraint_violations == 0

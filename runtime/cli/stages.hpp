@@ -11,6 +11,7 @@
 #include "progress.hpp"
 #include "rumex/io/field_file.hpp"
 #include "rumex/mission/metrics.hpp"
+#include "rumex/mission/throughput.hpp"
 
 namespace rumex::cli {
 
@@ -34,6 +35,7 @@ struct DriveStage {
   mission::Drive drive;
   mission::InputLimits limits;
   mission::Metrics metrics;
+  mission::Throughput throughput;
 };
 
 DriveStage drive_stage(const PlanStage& plan, const DriveArgs& drive, const PlannerArgs& planner, Progress& progress);

@@ -97,6 +97,14 @@ TEST_CASE("rumex run on the small field: files that agree, every weed, every lim
     treated.insert(v["weed"].get<int>());
   }
   CHECK(treated == visited);
+  // Where the time went, against the floor of the same drive.
+  const json& time = metrics["time"];
+  CHECK(time["mission_s"].get<double>() ==
+        Approx(time["driving_s"].get<double>() + time["stopping_s"].get<double>() + time["dwelling_s"].get<double>()));
+  CHECK(time["floor_s"].get<double>() > 12.0);  // at least the twelve dwells
+  CHECK(time["floor_s"].get<double>() < time["mission_s"].get<double>());
+  CHECK(time["weeds_per_hour"].get<double>() == Approx(12 * 3600.0 / time["mission_s"].get<double>()));
+  CHECK_THAT(r.out, Catch::Contains("weeds per hour"));
 
   // The limits again, from the log alone: box, rate and turning radius.
   const auto log = csv_rows(out / "log.csv");
