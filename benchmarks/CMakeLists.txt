@@ -19,3 +19,7 @@ target_link_libraries(noise_sweep PRIVATE rumex_cli Threads::Threads)
 # Exact free-space checks of Dubins paths on a field with a fence and obstacles.
 add_executable(freespace_bench freespace_bench.cpp)
 target_link_libraries(freespace_bench PRIVATE rumex::freespace fmt::fmt)
+
+# Detours around obstacles against an independent fine-lattice reference.
+add_executable(detour_bench detour_bench.cpp)
+target_link_libraries(detour_bench PRIVATE rumex::detour fmt::fmt)

@@ -50,6 +50,17 @@ target_include_directories(rumex_freespace PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
 target_link_libraries(rumex_freespace PUBLIC rumex::dubins PRIVATE Eigen3::Eigen)
 add_library(rumex::freespace ALIAS rumex_freespace)
 
+# Detours: short free, curvature-bounded chains of Dubins paths around what
+# blocks a plain Dubins path. Knows free space, not tours.
+add_library(rumex_detour STATIC
+  detour/src/free_link.cpp
+  detour/src/lattice_search.cpp
+  detour/src/refine_chain.cpp
+  detour/src/detour.cpp)
+target_include_directories(rumex_detour PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/detour/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(rumex_detour PUBLIC rumex::freespace rumex::dubins)
+add_library(rumex::detour ALIAS rumex_detour)
+
 # The controller: NMPC on generated OCPs, and the segment-by-segment tour logic.
 add_library(rumex_nmpc STATIC
   nmpc/src/ocp_layout.cpp
@@ -151,11 +162,11 @@ target_link_libraries(rumex PRIVATE rumex_cli)
 # What `cmake --install` puts in place for robot software: the controller and
 # the planner with what they need, the generated paper model, and the tools.
 include(GNUInstallDirs)
-foreach(lib linsolve ipopt_timers nlp dubins freespace nmpc estimation sim dtsp)
+foreach(lib linsolve ipopt_timers nlp dubins freespace detour nmpc estimation sim dtsp)
   set_target_properties(rumex_${lib} PROPERTIES EXPORT_NAME ${lib})
   install(DIRECTORY ${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
-install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_freespace rumex_nmpc rumex_estimation rumex_sim rumex_dtsp
+install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_freespace rumex_detour rumex_nmpc rumex_estimation rumex_sim rumex_dtsp
   EXPORT rumexTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

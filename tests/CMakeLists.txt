@@ -75,6 +75,11 @@ rumex_add_test_executable(runtime_freespace_tests
   # The exact geometry is tested on its own, through the library's internal headers.
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/freespace/src)
 
+rumex_add_test_executable(runtime_detour_tests
+  SOURCES runtime/detour/detour_test.cpp runtime/detour/detour_property_test.cpp
+  THREADS "[threads]"
+  LIBRARIES rumex::detour Threads::Threads)
+
 rumex_add_test_executable(runtime_nmpc_tests
   SOURCES
     runtime/nmpc/dubins_reference_test.cpp
