@@ -23,3 +23,7 @@ target_link_libraries(freespace_bench PRIVATE rumex::freespace fmt::fmt)
 # Detours around obstacles against an independent fine-lattice reference.
 add_executable(detour_bench detour_bench.cpp)
 target_link_libraries(detour_bench PRIVATE rumex::detour fmt::fmt)
+
+# The coupled planner with a fence and obstacles: blind and with free space.
+add_executable(dtsp_obstacles_bench dtsp_obstacles_bench.cpp)
+target_link_libraries(dtsp_obstacles_bench PRIVATE rumex::dtsp fmt::fmt)

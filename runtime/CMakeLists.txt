@@ -97,9 +97,11 @@ add_library(rumex_dtsp STATIC
   dtsp/src/window_reorder.cpp
   dtsp/src/refine.cpp
   dtsp/src/synthetic_fields.cpp
-  dtsp/src/neighbours.cpp)
+  dtsp/src/neighbours.cpp
+  dtsp/src/free_space_lengths.cpp)
 target_include_directories(rumex_dtsp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dtsp/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(rumex_dtsp PUBLIC rumex::dubins PRIVATE Threads::Threads)
+# Blocked edges cost their detours when a plan is given free space (PlanOptions::free_space).
+target_link_libraries(rumex_dtsp PUBLIC rumex::dubins rumex::detour PRIVATE Threads::Threads)
 add_library(rumex::dtsp ALIAS rumex_dtsp)
 
 # The whole mission for a field: plan, drive, check, measure.

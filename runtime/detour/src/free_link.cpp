@@ -10,10 +10,8 @@ std::optional<dubins::Path> shortest_free_link(const freespace::FreeSpace& space
                                                const dubins::Pose& to, double rho_m, double below_m) {
   std::array<dubins::Path, 6> words;
   std::size_t n = 0;
-  for (dubins::Word word : dubins::kAllWords) {
-    auto path = dubins::path_of_word(from, to, rho_m, word);
+  for (const auto& path : dubins::every_word(from, to, rho_m))
     if (path && path->length_m() < below_m) words[n++] = *path;
-  }
   // Stable, so that equal lengths keep the words' fixed order: the same inputs pick the same word.
   std::stable_sort(words.begin(), words.begin() + n,
                    [](const dubins::Path& a, const dubins::Path& b) { return a.length_m() < b.length_m(); });

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "dubins_costs.hpp"
+#include "edge_length.hpp"
 #include "field_checks.hpp"
 #include "local_search.hpp"
 #include "neighbours.hpp"
@@ -102,27 +103,32 @@ std::vector<int> starting_order(const std::vector<Weed>& weeds, const std::vecto
 }  // namespace
 
 double dubins_path_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
-                          const std::vector<double>& headings_rad, double rho, const OpenEnds& ends) {
+                          const std::vector<double>& headings_rad, double rho, const OpenEnds& ends,
+                          const FreeSpaceLengths* free_space) {
   auto pose = [&](std::size_t i) {
     const Weed& w = weeds.at(order[i]);
     return dubins::Pose{w.x_m, w.y_m, headings_rad[i]};
   };
-  if (order.empty()) return ends.end ? dubins::shortest_path(ends.start, *ends.end, rho).length_m() : 0.0;
-  double total = dubins::shortest_path(ends.start, pose(0), rho).length_m();
-  for (std::size_t i = 0; i + 1 < order.size(); ++i) total += dubins::shortest_path(pose(i), pose(i + 1), rho).length_m();
-  if (ends.end) total += dubins::shortest_path(pose(order.size() - 1), *ends.end, rho).length_m();
+  const auto edge = [&](const dubins::Pose& a, const dubins::Pose& b) {
+    return detail::edge_length_m(free_space, a, b, rho);
+  };
+  if (order.empty()) return ends.end ? edge(ends.start, *ends.end) : 0.0;
+  double total = edge(ends.start, pose(0));
+  for (std::size_t i = 0; i + 1 < order.size(); ++i) total += edge(pose(i), pose(i + 1));
+  if (ends.end) total += edge(pose(order.size() - 1), *ends.end);
   return total;
 }
 
 double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
-                          const std::vector<double>& headings_rad, double rho) {
+                          const std::vector<double>& headings_rad, double rho,
+                          const FreeSpaceLengths* free_space) {
   double total = 0.0;
   const std::size_t n = order.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Weed& a = weeds.at(order[i]);
     const Weed& b = weeds.at(order[(i + 1) % n]);
-    total += dubins::shortest_path({a.x_m, a.y_m, headings_rad[i]}, {b.x_m, b.y_m, headings_rad[(i + 1) % n]}, rho)
-                 .length_m();
+    total += detail::edge_length_m(free_space, {a.x_m, a.y_m, headings_rad[i]},
+                                   {b.x_m, b.y_m, headings_rad[(i + 1) % n]}, rho);
   }
   return total;
 }
@@ -138,7 +144,8 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   const int anchor = options.open ? static_cast<int>(weeds.size()) : -1;
   if (options.open) all.push_back({options.open->start.x_m, options.open->start.y_m});
   const auto near = detail::nearest_weeds(all, kNeighbours);
-  const DubinsCosts costs(all, options.headings, options.turning_radius_m, near, options.open);
+  const DubinsCosts costs(all, options.headings, options.turning_radius_m, near, options.open,
+                          options.free_space.get());
 
   Tour start_tour{starting_order(weeds, all, anchor, options), std::vector<int>(all.size(), 0), anchor};
   best_headings(costs, start_tour);
@@ -237,7 +244,7 @@ Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options) 
     if (i + 1 < n) headings[i + 1] = direction;
   }
   Plan plan{order, headings, 0.0};
-  plan.length_m = dubins_tour_length(weeds, order, headings, options.turning_radius_m);
+  plan.length_m = dubins_tour_length(weeds, order, headings, options.turning_radius_m, options.free_space.get());
   return plan;
 }
 

@@ -2,16 +2,19 @@
 
 #include <numbers>
 
+#include "edge_length.hpp"
 #include "rumex/dubins/dubins.hpp"
 #include "two_cores.hpp"
 
 namespace rumex::dtsp::detail {
 
 DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rho,
-                         const std::vector<std::vector<int>>& near, const std::optional<OpenEnds>& open)
+                         const std::vector<std::vector<int>>& near, const std::optional<OpenEnds>& open,
+                         const FreeSpaceLengths* free_space)
     : weeds_(weeds),
       near_(near),
       open_(open),
+      free_space_(free_space),
       anchor_(open ? static_cast<int>(weeds.size()) - 1 : -1),
       rho_(rho),
       k_(headings),
@@ -43,11 +46,16 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
 
 double DubinsCosts::heading_rad(int h) const { return 2.0 * std::numbers::pi * h / k_; }
 
-double DubinsCosts::compute(int a, int ha, int b, int hb) const {
+// From a's pose to b's; no `to` for the way back to an open path's anchor without an end (it costs nothing).
+std::pair<dubins::Pose, std::optional<dubins::Pose>> DubinsCosts::poses(int a, int ha, int b, int hb) const {
   const dubins::Pose from = a == anchor_ ? open_->start : dubins::Pose{weeds_[a].x_m, weeds_[a].y_m, heading_rad(ha)};
-  if (b == anchor_) return open_->end ? dubins::shortest_path(from, *open_->end, rho_).length_m() : 0.0;
-  const dubins::Pose to{weeds_[b].x_m, weeds_[b].y_m, heading_rad(hb)};
-  return dubins::shortest_path(from, to, rho_).length_m();
+  if (b == anchor_) return {from, open_->end};
+  return {from, dubins::Pose{weeds_[b].x_m, weeds_[b].y_m, heading_rad(hb)}};
+}
+
+double DubinsCosts::compute(int a, int ha, int b, int hb) const {
+  const auto [from, to] = poses(a, ha, b, hb);
+  return to ? edge_length_m(free_space_, from, *to, rho_) : 0.0;
 }
 
 double DubinsCosts::sparse(int a, int ha, int b, int hb) const {

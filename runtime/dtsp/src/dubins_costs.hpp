@@ -12,6 +12,13 @@
 //
 // Lookups are safe from several threads: a length computed by two threads at
 // once is stored twice, with the same value.
+//
+// With free space, a blocked edge costs its detour (FreeSpaceLengths, which
+// keeps them). The candidate edges' detours are searched up front with the
+// rest of their lengths, on both cores: searched only when read, 74 % of them
+// were read anyway (150 weeds, 20 obstacles, K = 10), most by the first
+// local search, which runs on one thread. Any other blocked edge's detour is
+// searched when first asked for.
 #pragma once
 
 #include <atomic>
@@ -30,8 +37,10 @@ class DubinsCosts {
   // `weeds` and `near` must outlive the costs. With `open`, the last weed is
   // the path's anchor: edges out of it start at open->start (whatever its
   // heading index), edges into it end at open->end, or cost nothing.
+  // `free_space` (may be null; must outlive the costs): blocked edges cost their detours.
   DubinsCosts(const std::vector<Weed>& weeds, int headings, double turning_radius_m,
-              const std::vector<std::vector<int>>& near, const std::optional<OpenEnds>& open = std::nullopt);
+              const std::vector<std::vector<int>>& near, const std::optional<OpenEnds>& open = std::nullopt,
+              const FreeSpaceLengths* free_space = nullptr);
 
   int headings() const { return k_; }
   // No path from weed a to weed b, whatever the headings, is shorter than
@@ -43,6 +52,7 @@ class DubinsCosts {
   }
   double heading_rad(int h) const;
   bool stores_all() const { return !full_.empty(); }
+  const FreeSpaceLengths* free_space() const { return free_space_; }
   // From weed a with heading index ha to weed b with heading index hb.
   double operator()(int a, int ha, int b, int hb) const {
     if (full_.empty()) return sparse(a, ha, b, hb);
@@ -58,10 +68,12 @@ class DubinsCosts {
  private:
   double sparse(int a, int ha, int b, int hb) const;
   double compute(int a, int ha, int b, int hb) const;
+  std::pair<dubins::Pose, std::optional<dubins::Pose>> poses(int a, int ha, int b, int hb) const;
 
   const std::vector<Weed>& weeds_;
   const std::vector<std::vector<int>>& near_;
   std::optional<OpenEnds> open_;
+  const FreeSpaceLengths* free_space_ = nullptr;
   int anchor_ = -1;
   double rho_;
   int k_;

@@ -146,7 +146,8 @@ Plan plan_exact(const std::vector<Weed>& weeds, const PlanOptions& options) {
   for (std::size_t a = 0; a < all.size(); ++a)
     for (std::size_t b = 0; b < all.size(); ++b)
       if (a != b) everyone[a].push_back(static_cast<int>(b));
-  const DubinsCosts costs(all, options.headings, options.turning_radius_m, everyone, options.open);
+  const DubinsCosts costs(all, options.headings, options.turning_radius_m, everyone, options.open,
+                          options.free_space.get());
 
   const int first = options.open ? anchor : 0;
   std::vector<int> rest;

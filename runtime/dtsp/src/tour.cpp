@@ -13,7 +13,7 @@ Plan to_plan(const std::vector<Weed>& weeds, const DubinsCosts& c, Tour t, doubl
       plan.headings_rad.push_back(c.heading_rad(t.heading[i]));
     }
     plan.closed = false;
-    plan.length_m = dubins_path_length(weeds, plan.order, plan.headings_rad, rho, *open);
+    plan.length_m = dubins_path_length(weeds, plan.order, plan.headings_rad, rho, *open, c.free_space());
     return plan;
   }
   // Start at weed 0, as every closed plan does.
@@ -22,7 +22,7 @@ Plan to_plan(const std::vector<Weed>& weeds, const DubinsCosts& c, Tour t, doubl
   std::rotate(t.heading.begin(), t.heading.begin() + at, t.heading.end());
   plan.order = t.order;
   for (int h : t.heading) plan.headings_rad.push_back(c.heading_rad(h));
-  plan.length_m = dubins_tour_length(weeds, plan.order, plan.headings_rad, rho);
+  plan.length_m = dubins_tour_length(weeds, plan.order, plan.headings_rad, rho, c.free_space());
   return plan;
 }
 

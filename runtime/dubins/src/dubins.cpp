@@ -32,9 +32,23 @@ struct Turns {
   double t, p, q;
 };
 
-std::optional<Turns> normalised_turns(Word word, double d, double alpha, double beta) {
-  const double sa = std::sin(alpha), sb = std::sin(beta), ca = std::cos(alpha), cb = std::cos(beta);
-  const double cab = std::cos(alpha - beta);
+// A pair of poses in the normalised frame, with the sines and cosines every
+// word needs: computed once per pair, not once per word.
+struct Frame {
+  double d, alpha, beta, sa, sb, ca, cb, cab;
+};
+
+Frame normalised_frame(const Pose& from, const Pose& to, double rho) {
+  const double dx = to.x_m - from.x_m, dy = to.y_m - from.y_m;
+  const double d = std::hypot(dx, dy) / rho;
+  const double phi = d > 0.0 ? std::atan2(dy, dx) : 0.0;
+  const double alpha = mod_two_pi(from.heading_rad - phi), beta = mod_two_pi(to.heading_rad - phi);
+  return {d, alpha, beta, std::sin(alpha), std::sin(beta), std::cos(alpha), std::cos(beta), std::cos(alpha - beta)};
+}
+
+std::optional<Turns> normalised_turns(Word word, const Frame& f) {
+  const double d = f.d, alpha = f.alpha, beta = f.beta;
+  const double sa = f.sa, sb = f.sb, ca = f.ca, cb = f.cb, cab = f.cab;
   switch (word) {
     case Word::kLSL: {
       const double p2 = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sa - sb);
@@ -143,14 +157,10 @@ Pose Path::pose_at(double arc_length_m) const {
   return pose;
 }
 
-std::optional<Path> path_of_word(const Pose& from, const Pose& to, double rho, Word word) {
-  require_finite(from, "start");
-  require_finite(to, "goal");
-  require_radius(rho);
-  const double dx = to.x_m - from.x_m, dy = to.y_m - from.y_m;
-  const double d = std::hypot(dx, dy) / rho;
-  const double phi = d > 0.0 ? std::atan2(dy, dx) : 0.0;
-  const auto turns = normalised_turns(word, d, mod_two_pi(from.heading_rad - phi), mod_two_pi(to.heading_rad - phi));
+namespace {
+
+std::optional<Path> path_in_frame(const Pose& from, const Frame& frame, double rho, Word word) {
+  const auto turns = normalised_turns(word, frame);
   if (!turns) return std::nullopt;
   Path path;
   path.start = from;
@@ -162,12 +172,29 @@ std::optional<Path> path_of_word(const Pose& from, const Pose& to, double rho, W
   return path;
 }
 
+}  // namespace
+
+std::optional<Path> path_of_word(const Pose& from, const Pose& to, double rho, Word word) {
+  require_finite(from, "start");
+  require_finite(to, "goal");
+  require_radius(rho);
+  return path_in_frame(from, normalised_frame(from, to, rho), rho, word);
+}
+
+std::array<std::optional<Path>, 6> every_word(const Pose& from, const Pose& to, double rho) {
+  require_finite(from, "start");
+  require_finite(to, "goal");
+  require_radius(rho);
+  const Frame frame = normalised_frame(from, to, rho);
+  std::array<std::optional<Path>, 6> paths;
+  for (std::size_t i = 0; i < kAllWords.size(); ++i) paths[i] = path_in_frame(from, frame, rho, kAllWords[i]);
+  return paths;
+}
+
 Path shortest_path(const Pose& from, const Pose& to, double rho) {
   std::optional<Path> best;
-  for (Word word : kAllWords) {
-    auto candidate = path_of_word(from, to, rho, word);
+  for (const auto& candidate : every_word(from, to, rho))
     if (candidate && (!best || candidate->length_m() < best->length_m())) best = candidate;
-  }
   if (!best) throw std::logic_error("Dubins path: no word connects the poses (cannot happen: LSL or RSR always can)");
   return *best;
 }

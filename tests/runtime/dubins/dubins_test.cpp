@@ -151,3 +151,21 @@ TEST_CASE("bad input is refused with a clear message", "[dubins][errors]") {
   CHECK_THROWS_WITH(shortest_path({std::nan(""), 0, 0}, {1, 1, 0}, 1.0), Catch::Contains("start pose is not finite"));
   CHECK_THROWS_WITH(sample(shortest_path({0, 0, 0}, {1, 1, 0}, 1.0), 0.0), Catch::Contains("step"));
 }
+
+TEST_CASE("every_word gives each word's path exactly as path_of_word does", "[dubins]") {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> coord(-5.0, 5.0), turn(-4.0, 4.0);
+  for (int i = 0; i < 500; ++i) {
+    const Pose a{coord(rng), coord(rng), turn(rng)}, b{coord(rng), coord(rng), turn(rng)};
+    const auto all = rumex::dubins::every_word(a, b, 0.7);
+    for (std::size_t w = 0; w < rumex::dubins::kAllWords.size(); ++w) {
+      const auto one = rumex::dubins::path_of_word(a, b, 0.7, rumex::dubins::kAllWords[w]);
+      REQUIRE(one.has_value() == all[w].has_value());
+      if (!one) continue;
+      for (int k = 0; k < 3; ++k) {
+        CHECK(one->pieces[k].length_m == all[w]->pieces[k].length_m);
+        CHECK(one->pieces[k].curvature_per_m == all[w]->pieces[k].curvature_per_m);
+      }
+    }
+  }
+}

@@ -10,12 +10,15 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "rumex/dubins/dubins.hpp"
 
 namespace rumex::dtsp {
+
+class FreeSpaceLengths;  // free_space_lengths.hpp
 
 struct Weed {
   double x_m = 0.0;
@@ -47,6 +50,14 @@ struct PlanOptions {
   std::vector<int> euclidean_order;
   // Called once per round of the coupled search: seconds so far, best length so far.
   std::function<void(double elapsed_s, double best_length_m)> progress;
+  // Unset: every edge costs its plain Dubins length (the paper's). Set: an
+  // edge whose Dubins path is blocked costs its detour (searched when the
+  // planner first asks for that edge, then kept), in the coupled and exact
+  // searches, the decoupled plan's length and every Plan::length_m; where no
+  // obstacle binds, the plans are the same to the bit. The Euclidean tour and
+  // its order (the coupled search's start, the decoupled order) stay
+  // straight-line, and refine_headings takes no free space.
+  std::shared_ptr<const FreeSpaceLengths> free_space;
 };
 
 // A closed tour: visit weeds[order[0]], weeds[order[1]], ... and back, with
@@ -68,12 +79,15 @@ struct Plan {
 Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine_headings, double turning_radius_m,
                      const std::optional<OpenEnds>& open = std::nullopt);
 
-// Closed Dubins tour length through the given poses.
+// Closed Dubins tour length through the given poses; with `free_space`
+// (may be null), blocked edges count their detours.
 double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
-                          const std::vector<double>& headings_rad, double turning_radius_m);
+                          const std::vector<double>& headings_rad, double turning_radius_m,
+                          const FreeSpaceLengths* free_space = nullptr);
 // Open Dubins path length: start, the given poses in order, then end if set.
 double dubins_path_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
-                          const std::vector<double>& headings_rad, double turning_radius_m, const OpenEnds& ends);
+                          const std::vector<double>& headings_rad, double turning_radius_m, const OpenEnds& ends,
+                          const FreeSpaceLengths* free_space = nullptr);
 
 // The largest coordinate magnitude a field may have, metres. A local frame
 // of a field on Earth needs less: it admits raw UTM eastings and northings

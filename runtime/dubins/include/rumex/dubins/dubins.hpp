@@ -54,6 +54,10 @@ Path shortest_path(const Pose& from, const Pose& to, double turning_radius_m);
 // The path of one given word, or nothing when that word cannot connect the poses.
 std::optional<Path> path_of_word(const Pose& from, const Pose& to, double turning_radius_m, Word word);
 
+// The paths of all six words in kAllWords order, each as path_of_word gives
+// it (to the bit), for the cost of one: the frame's sines and cosines are shared.
+std::array<std::optional<Path>, 6> every_word(const Pose& from, const Pose& to, double turning_radius_m);
+
 // Poses every `step_m` along the path, first the start and last the end.
 std::vector<Pose> sample(const Path& path, double step_m = 0.05);
 

@@ -1,0 +1,165 @@
+// The coupled planner on fields with a fence and obstacles (issue 13, step
+// 3): synthetic fields at the paper's density with circles, convex polygons
+// and stars among the weeds, planned blind (plain Dubins lengths, today's
+// planner) and with free space (blocked edges cost their detours). Every
+// edge of every plan is then checked on its own: its plain path or its
+// detour chain, by the exact free-space check.
+//
+//   dtsp_obstacles_bench [--sizes 150] [--obstacles 20] [--headings 10] [--radii 0.5]
+//                        [--fields uniform,clustered] [--time-limit 5] [--seed 2026]
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "list_arguments.hpp"
+#include "rumex/dtsp/free_space_lengths.hpp"
+#include "rumex/dtsp/planner.hpp"
+#include "rumex/dtsp/synthetic_fields.hpp"
+
+using namespace rumex::dtsp;
+using rumex::bench::parse_numbers;
+using rumex::bench::split_words;
+using rumex::dubins::Pose;
+using namespace rumex::freespace;
+constexpr double kPi = std::numbers::pi;
+constexpr double kRobotRadius_m = 0.3;
+
+namespace {
+
+Polygon star(double x, double y, double radius_m, int corners, double inner, double turn_rad) {
+  Polygon p;
+  for (int i = 0; i < corners; ++i) {
+    const double a = turn_rad + 2.0 * kPi * i / corners;
+    const double r = (i % 2 == 1) ? inner * radius_m : radius_m;
+    p.corners.push_back({x + r * std::cos(a), y + r * std::sin(a)});
+  }
+  return p;
+}
+
+// The fence 1.5 m outside the weeds' box with a notch cut into its north
+// side; half the obstacles circles (0.2-1.5 m), a quarter convex polygons,
+// a quarter stars, none within reach of a weed's robot disc.
+FieldShapes obstacles_among(const std::vector<Weed>& weeds, int count, std::uint64_t seed) {
+  double x0 = weeds[0].x_m, x1 = x0, y0 = weeds[0].y_m, y1 = y0;
+  for (const Weed& w : weeds) x0 = std::min(x0, w.x_m), x1 = std::max(x1, w.x_m), y0 = std::min(y0, w.y_m), y1 = std::max(y1, w.y_m);
+  x0 -= 1.5, y0 -= 1.5, x1 += 1.5, y1 += 1.5;
+  const double mid = 0.5 * (x0 + x1);
+  FieldShapes f;
+  f.boundary = Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {mid + 1.0, y1}, {mid, y1 - 3.0}, {mid - 1.0, y1}, {x0, y1}}};
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(x0 + 1.0, x1 - 1.0), y(y0 + 1.0, y1 - 4.0), size(0.2, 1.5),
+      turn(0.0, 2.0 * kPi), inner(0.3, 0.7);
+  std::uniform_int_distribution<int> corners(3, 8), points(3, 6);
+  for (int i = 0; i < count;) {
+    const double cx = x(rng), cy = y(rng), r = size(rng);
+    bool clear = true;
+    for (const Weed& w : weeds) clear &= std::hypot(w.x_m - cx, w.y_m - cy) > r + kRobotRadius_m + 0.1;
+    if (!clear) continue;
+    if (i % 2 == 0) f.circles.push_back({{cx, cy}, r});
+    else if (i % 4 == 1) f.polygons.push_back(star(cx, cy, r, corners(rng), 1.0, turn(rng)));
+    else f.polygons.push_back(star(cx, cy, r, 2 * points(rng), inner(rng), turn(rng)));
+    ++i;
+  }
+  return f;
+}
+
+struct Driven {
+  double length_m = 0.0;   // each edge's plain path if free, else its detour
+  int blocked = 0;         // edges whose plain path is blocked
+  int no_way = 0;          // blocked edges with no detour
+  int not_free = 0;        // pieces of the driven geometry the exact check rejects (must be 0)
+};
+
+// The plan as driven, checked edge by edge without the planner's lengths.
+Driven drive(const std::vector<Weed>& w, const Plan& p, double rho, const FreeSpaceLengths& lengths) {
+  Driven d;
+  const std::size_t n = p.order.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Weed& a = w[p.order[i]];
+    const Weed& b = w[p.order[(i + 1) % n]];
+    const Pose from{a.x_m, a.y_m, p.headings_rad[i]}, to{b.x_m, b.y_m, p.headings_rad[(i + 1) % n]};
+    if (lengths.space().is_free(rumex::dubins::shortest_path(from, to, rho))) {
+      d.length_m += rumex::dubins::shortest_path(from, to, rho).length_m();
+      continue;
+    }
+    ++d.blocked;
+    const auto chain = lengths.chain(from, to, rho);
+    if (!chain.found()) {
+      ++d.no_way;
+      d.length_m += FreeSpaceLengths::kNoWay_m;
+      continue;
+    }
+    for (const auto& piece : chain.paths) d.not_free += !lengths.space().is_free(piece);
+    d.length_m += chain.length_m;
+  }
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes{150}, obstacle_counts{20}, headings{10};
+  std::vector<double> radii{0.5};
+  std::vector<std::string> kinds{"uniform", "clustered"};
+  double time_limit_s = 5.0;
+  std::uint64_t seed = 2026;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (i + 1 >= argc) { std::cerr << "dtsp_obstacles_bench: " << arg << " needs a value\n"; return 2; }
+    const std::string value = argv[++i];
+    if (arg == "--sizes") sizes = parse_numbers<int>(value);
+    else if (arg == "--obstacles") obstacle_counts = parse_numbers<int>(value);
+    else if (arg == "--headings") headings = parse_numbers<int>(value);
+    else if (arg == "--radii") radii = parse_numbers<double>(value);
+    else if (arg == "--fields") kinds = split_words(value);
+    else if (arg == "--time-limit") time_limit_s = std::stod(value);
+    else if (arg == "--seed") seed = std::stoull(value);
+    else { std::cerr << "dtsp_obstacles_bench: unknown option " << arg << "\n"; return 2; }
+  }
+  std::cout << "| field | n | obstacles | rho m | K | blind m | blind s | blind: blocked edges | blind: driven m | "
+               "aware m | aware s | aware: blocked edges | aware: no way | detours searched | decoupled aware m | "
+               "driven pieces not free |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  bool all_free = true;
+  for (const std::string& kind : kinds) {
+    for (int n : sizes) {
+      const auto w = kind == "uniform" ? uniform_field_at_paper_density(n, 2025) : clustered_field_at_paper_density(n, 2025);
+      for (int count : obstacle_counts) {
+        const FieldShapes shapes = obstacles_among(w, count, seed);
+        for (double rho : radii) {
+          for (int k : headings) {
+            PlanOptions o;
+            o.turning_radius_m = rho;
+            o.headings = k;
+            o.time_limit_s = time_limit_s;
+            o.euclidean_order = euclidean_tour(w).order;  // once, outside the timings, as the mission does
+            const auto t0 = std::chrono::steady_clock::now();
+            const Plan blind = plan_coupled(w, o);
+            const double blind_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            auto lengths = std::make_shared<FreeSpaceLengths>(FreeSpace(shapes, kRobotRadius_m));
+            o.free_space = lengths;
+            const auto t1 = std::chrono::steady_clock::now();
+            const Plan aware = plan_coupled(w, o);
+            const double aware_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+            const std::size_t searched = lengths->detours_searched();
+            const Plan decoupled = plan_decoupled(w, o);
+            const Driven blind_driven = drive(w, blind, rho, *lengths);
+            const Driven aware_driven = drive(w, aware, rho, *lengths);
+            all_free &= blind_driven.not_free == 0 && aware_driven.not_free == 0;
+            std::cout << fmt::format(
+                "| {} | {} | {} | {} | {} | {:.2f} | {:.2f} | {} | {:.2f} | {:.2f} | {:.2f} | {} | {} | {} | {:.2f} | {} |\n",
+                kind, n, count, rho, k, blind.length_m, blind_s, blind_driven.blocked, blind_driven.length_m,
+                aware.length_m, aware_s, aware_driven.blocked, aware_driven.no_way, searched, decoupled.length_m,
+                aware_driven.not_free + blind_driven.not_free);
+          }
+        }
+      }
+    }
+  }
+  return all_free ? 0 : 1;
+}
