@@ -7,7 +7,8 @@
 // resolution, run to its optimum on that lattice.
 //
 //   detour_bench [--seeded 10] [--seed 2026] [--repeats 5] [--reference-expansions 4000000]
-//                [--reference yes|no] [--cell-rho 0 (the default: SearchLimits)] [--bins 48] [--sweeps 40]
+//                [--reference yes|no] [--cell-rho 0.5] [--bins 32] [--sweeps 40]  (the detour's limits, the
+//                cell in turning radii; defaults: SearchLimits')
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -191,7 +192,7 @@ int main(int argc, char** argv) {
     else if (arg == "--seed") seed = static_cast<unsigned>(std::stoul(value));
     else if (arg == "--repeats") repeats = std::max(1, std::stoi(value));
     else if (arg == "--reference-expansions") reference_expansions = std::stoul(value);
-    else if (arg == "--cell-rho") limits.cell_size_m = std::stod(value);  // in turning radii
+    else if (arg == "--cell-rho") limits.cell_size_rho = std::stod(value);
     else if (arg == "--bins") limits.heading_bins = std::stoi(value);
     else if (arg == "--sweeps") limits.refine_sweeps = std::stoi(value);
     else if (arg == "--reference") with_reference = value != "no";
@@ -209,7 +210,6 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     const FreeSpace space(c.shapes, c.robot_radius_m);
     rumex::detour::SearchLimits case_limits = limits;
-    case_limits.cell_size_m *= c.rho_m;
     rumex::detour::Detour d;
     std::vector<double> times;
     for (int r = 0; r < repeats; ++r)

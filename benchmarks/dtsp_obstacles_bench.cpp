@@ -7,6 +7,8 @@
 //
 //   dtsp_obstacles_bench [--sizes 150] [--obstacles 20] [--headings 10] [--radii 0.5]
 //                        [--fields uniform,clustered] [--time-limit 5] [--seed 2026]
+//                        [--cell-rho C] [--bins B] [--sweeps S] [--max-expansions E]  (detour limits; default:
+//                        FreeSpaceLengths::planning_limits(); the cell in turning radii)
 #include <fmt/format.h>
 
 #include <chrono>
@@ -47,7 +49,10 @@ Polygon star(double x, double y, double radius_m, int corners, double inner, dou
 // a quarter stars, none within reach of a weed's robot disc.
 FieldShapes obstacles_among(const std::vector<Weed>& weeds, int count, std::uint64_t seed) {
   double x0 = weeds[0].x_m, x1 = x0, y0 = weeds[0].y_m, y1 = y0;
-  for (const Weed& w : weeds) x0 = std::min(x0, w.x_m), x1 = std::max(x1, w.x_m), y0 = std::min(y0, w.y_m), y1 = std::max(y1, w.y_m);
+  for (const Weed& w : weeds) {
+    x0 = std::min(x0, w.x_m), x1 = std::max(x1, w.x_m);
+    y0 = std::min(y0, w.y_m), y1 = std::max(y1, w.y_m);
+  }
   x0 -= 1.5, y0 -= 1.5, x1 += 1.5, y1 += 1.5;
   const double mid = 0.5 * (x0 + x1);
   FieldShapes f;
@@ -109,6 +114,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> kinds{"uniform", "clustered"};
   double time_limit_s = 5.0;
   std::uint64_t seed = 2026;
+  rumex::detour::SearchLimits limits = FreeSpaceLengths::planning_limits();
+  double cell_rho = limits.cell_size_rho;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (i + 1 >= argc) { std::cerr << "dtsp_obstacles_bench: " << arg << " needs a value\n"; return 2; }
@@ -120,6 +127,10 @@ int main(int argc, char** argv) {
     else if (arg == "--fields") kinds = split_words(value);
     else if (arg == "--time-limit") time_limit_s = std::stod(value);
     else if (arg == "--seed") seed = std::stoull(value);
+    else if (arg == "--cell-rho") cell_rho = std::stod(value);
+    else if (arg == "--bins") limits.heading_bins = std::stoi(value);
+    else if (arg == "--sweeps") limits.refine_sweeps = std::stoi(value);
+    else if (arg == "--max-expansions") limits.max_expansions = std::stoul(value);
     else { std::cerr << "dtsp_obstacles_bench: unknown option " << arg << "\n"; return 2; }
   }
   std::cout << "| field | n | obstacles | rho m | K | blind m | blind s | blind: blocked edges | blind: driven m | "
@@ -128,7 +139,8 @@ int main(int argc, char** argv) {
   bool all_free = true;
   for (const std::string& kind : kinds) {
     for (int n : sizes) {
-      const auto w = kind == "uniform" ? uniform_field_at_paper_density(n, 2025) : clustered_field_at_paper_density(n, 2025);
+      const auto w =
+          kind == "uniform" ? uniform_field_at_paper_density(n, 2025) : clustered_field_at_paper_density(n, 2025);
       for (int count : obstacle_counts) {
         const FieldShapes shapes = obstacles_among(w, count, seed);
         for (double rho : radii) {
@@ -141,7 +153,9 @@ int main(int argc, char** argv) {
             const auto t0 = std::chrono::steady_clock::now();
             const Plan blind = plan_coupled(w, o);
             const double blind_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            auto lengths = std::make_shared<FreeSpaceLengths>(FreeSpace(shapes, kRobotRadius_m));
+            rumex::detour::SearchLimits detour_limits = limits;
+            detour_limits.cell_size_rho = cell_rho;
+            auto lengths = std::make_shared<FreeSpaceLengths>(FreeSpace(shapes, kRobotRadius_m), detour_limits);
             o.free_space = lengths;
             const auto t1 = std::chrono::steady_clock::now();
             const Plan aware = plan_coupled(w, o);
@@ -152,7 +166,8 @@ int main(int argc, char** argv) {
             const Driven aware_driven = drive(w, aware, rho, *lengths);
             all_free &= blind_driven.not_free == 0 && aware_driven.not_free == 0;
             std::cout << fmt::format(
-                "| {} | {} | {} | {} | {} | {:.2f} | {:.2f} | {} | {:.2f} | {:.2f} | {:.2f} | {} | {} | {} | {:.2f} | {} |\n",
+                "| {} | {} | {} | {} | {} | {:.2f} | {:.2f} | {} | {:.2f} | {:.2f} | {:.2f} | {} | {} | {} | {:.2f} "
+                "| {} |\n",
                 kind, n, count, rho, k, blind.length_m, blind_s, blind_driven.blocked, blind_driven.length_m,
                 aware.length_m, aware_s, aware_driven.blocked, aware_driven.no_way, searched, decoupled.length_m,
                 aware_driven.not_free + blind_driven.not_free);

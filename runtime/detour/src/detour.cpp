@@ -34,13 +34,14 @@ Resolved resolve(const freespace::FreeSpace& space, const dubins::Pose& from, co
                  double rho_m, const SearchLimits& limits) {
   require(std::isfinite(rho_m) && rho_m > 0.0, "turning radius must be a positive number of metres");
   require(std::isfinite(limits.cell_size_m) && limits.cell_size_m >= 0.0, "cell size must be >= 0 metres");
+  require(std::isfinite(limits.cell_size_rho) && limits.cell_size_rho > 0.0, "cell size in radii must be > 0");
   require(limits.heading_bins >= 8, "at least 8 heading bins");
   require(std::isfinite(limits.step_m) && limits.step_m >= 0.0, "step must be >= 0 metres");
   require(std::isfinite(limits.margin_m) && limits.margin_m >= 0.0, "margin must be >= 0 metres");
   require(limits.refine_sweeps >= 0, "refine sweeps must be >= 0");
   Resolved r;
   r.rho_m = rho_m;
-  r.cell_m = limits.cell_size_m > 0.0 ? limits.cell_size_m : 0.5 * rho_m;
+  r.cell_m = limits.cell_size_m > 0.0 ? limits.cell_size_m : limits.cell_size_rho * rho_m;
   r.heading_bins = limits.heading_bins;
   r.step_m = limits.step_m > 0.0 ? limits.step_m : 1.5 * r.cell_m;
   const double distance_m = std::hypot(to.x_m - from.x_m, to.y_m - from.y_m);

@@ -26,8 +26,10 @@ namespace rumex::detour {
 
 // Resolution and bounds of the search. Zeros choose from the turning radius.
 struct SearchLimits {
-  // Position cell edge, metres (0: rho / 2). A cell keeps only its cheapest pose per heading bin.
+  // Position cell edge, metres (0: cell_size_rho turning radii). A cell
+  // keeps only its cheapest pose per heading bin.
   double cell_size_m = 0.0;
+  double cell_size_rho = 0.5;
   // Heading bins over a full turn, >= 8.
   int heading_bins = 32;
   // Arc length of the motion primitives (left arc, straight, right arc), metres (0: 1.5 cells).

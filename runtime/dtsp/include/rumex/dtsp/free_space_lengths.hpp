@@ -28,12 +28,12 @@ class FreeSpaceLengths {
   // other order or heading can, and a plan that still has one shows it.
   static constexpr double kNoWay_m = 1e6;
 
-  // The detour limits planning uses by default: a coarser heading lattice
-  // and fewer descent sweeps than find_detour's defaults. A coupled search at
-  // 150 weeds and K = 10 reads some 27 000 blocked edges (most to far
-  // candidates with poor headings); these limits cost a quarter of the time
-  // for 3 % more length on such edges, and on single blocked edges stay
-  // within 1.5 % of the reference (benchmarks/RESULTS.md, detour_bench).
+  // The detour limits planning uses by default: a coarser lattice (cells of
+  // 0.7 rho, 16 headings) and fewer descent sweeps than find_detour's
+  // defaults. A coupled search at 150 weeds and K = 10 among 20 obstacles
+  // searches 14 000-19 000 detours (most to far candidates with poor
+  // headings): these limits take 2.3 x less time for 1.5 % more length on
+  // such edges, and 0.1 % on the tours (benchmarks/RESULTS.md).
   static detour::SearchLimits planning_limits();
 
   // `limits` bound each detour search (rumex::detour::SearchLimits).
