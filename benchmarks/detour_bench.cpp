@@ -7,8 +7,8 @@
 // resolution, run to its optimum on that lattice.
 //
 //   detour_bench [--seeded 10] [--seed 2026] [--repeats 5] [--reference-expansions 4000000]
-//                [--reference yes|no] [--cell-rho 0.5] [--bins 32] [--sweeps 40]  (the detour's limits, the
-//                cell in turning radii; defaults: SearchLimits')
+//                [--reference yes|no] [--cell-rho 0.5] [--bins 32] [--sweeps 40] [--weight 1]  (the detour's
+//                limits, the cell in turning radii; defaults: SearchLimits')
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -195,6 +195,7 @@ int main(int argc, char** argv) {
     else if (arg == "--cell-rho") limits.cell_size_rho = std::stod(value);
     else if (arg == "--bins") limits.heading_bins = std::stoi(value);
     else if (arg == "--sweeps") limits.refine_sweeps = std::stoi(value);
+    else if (arg == "--weight") limits.heuristic_weight = std::stod(value);
     else if (arg == "--reference") with_reference = value != "no";
     else { std::cerr << "detour_bench: unknown option " << arg << "\n"; return 2; }
   }

@@ -7,8 +7,8 @@
 //
 //   dtsp_obstacles_bench [--sizes 150] [--obstacles 20] [--headings 10] [--radii 0.5]
 //                        [--fields uniform,clustered] [--time-limit 5] [--seed 2026]
-//                        [--cell-rho C] [--bins B] [--sweeps S] [--max-expansions E]  (detour limits; default:
-//                        FreeSpaceLengths::planning_limits(); the cell in turning radii)
+//                        [--cell-rho C] [--bins B] [--sweeps S] [--max-expansions E] [--weight W]
+//                        (detour limits, the cell in turning radii; default: FreeSpaceLengths::planning_limits())
 #include <fmt/format.h>
 
 #include <chrono>
@@ -131,6 +131,7 @@ int main(int argc, char** argv) {
     else if (arg == "--bins") limits.heading_bins = std::stoi(value);
     else if (arg == "--sweeps") limits.refine_sweeps = std::stoi(value);
     else if (arg == "--max-expansions") limits.max_expansions = std::stoul(value);
+    else if (arg == "--weight") limits.heuristic_weight = std::stod(value);
     else { std::cerr << "dtsp_obstacles_bench: unknown option " << arg << "\n"; return 2; }
   }
   std::cout << "| field | n | obstacles | rho m | K | blind m | blind s | blind: blocked edges | blind: driven m | "

@@ -39,6 +39,7 @@ Resolved resolve(const freespace::FreeSpace& space, const dubins::Pose& from, co
   require(std::isfinite(limits.step_m) && limits.step_m >= 0.0, "step must be >= 0 metres");
   require(std::isfinite(limits.margin_m) && limits.margin_m >= 0.0, "margin must be >= 0 metres");
   require(limits.refine_sweeps >= 0, "refine sweeps must be >= 0");
+  require(std::isfinite(limits.heuristic_weight) && limits.heuristic_weight >= 1.0, "heuristic weight must be >= 1");
   Resolved r;
   r.rho_m = rho_m;
   r.cell_m = limits.cell_size_m > 0.0 ? limits.cell_size_m : limits.cell_size_rho * rho_m;
@@ -64,6 +65,7 @@ Resolved resolve(const freespace::FreeSpace& space, const dubins::Pose& from, co
     r.y_min_m = std::max(r.y_min_m, y0);
     r.y_max_m = std::min(r.y_max_m, y1);
   }
+  r.heuristic_weight = limits.heuristic_weight;
   r.max_expansions = limits.max_expansions;
   r.refine_sweeps = limits.refine_sweeps;
   return r;

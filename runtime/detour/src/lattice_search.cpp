@@ -100,7 +100,7 @@ LatticeChain lattice_search(const freespace::FreeSpace& space, const dubins::Pos
   std::unordered_set<std::uint64_t> closed;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
   std::uint64_t order = 0;
-  open.push({dubins::shortest_path(from, to, r.rho_m).length_m(), order++, 0});
+  open.push({r.heuristic_weight * dubins::shortest_path(from, to, r.rho_m).length_m(), order++, 0});
 
   LatticeChain result;
   double best_total_m = std::numeric_limits<double>::infinity();
@@ -135,7 +135,8 @@ LatticeChain lattice_search(const freespace::FreeSpace& space, const dubins::Pos
       if (!space.is_free(link)) continue;
       best_g[key] = g;
       nodes.push_back(Node{next, g, top.node, link});
-      open.push({g + dubins::shortest_path(next, to, r.rho_m).length_m(), order++, static_cast<int>(nodes.size() - 1)});
+      open.push({g + r.heuristic_weight * dubins::shortest_path(next, to, r.rho_m).length_m(), order++,
+                 static_cast<int>(nodes.size() - 1)});
     }
   }
 

@@ -16,6 +16,7 @@ struct Resolved {
   int heading_bins = 32;
   double step_m = 0.75;
   double x_min_m = 0.0, y_min_m = 0.0, x_max_m = 0.0, y_max_m = 0.0;  // the search box
+  double heuristic_weight = 1.0;
   std::size_t max_expansions = 0;
   int refine_sweeps = 0;
 };

@@ -75,6 +75,7 @@ FreeSpaceLengths::Oriented FreeSpaceLengths::canonical(const dubins::Pose& from,
 detour::SearchLimits FreeSpaceLengths::planning_limits() {
   detour::SearchLimits limits;
   limits.cell_size_rho = 0.7;
+  limits.heuristic_weight = 1.3;
   limits.heading_bins = 16;
   limits.refine_sweeps = 10;
   return limits;

@@ -177,6 +177,9 @@ TEST_CASE("bad radii and limits are rejected", "[detour]") {
   limits.cell_size_m = -1.0;
   CHECK_THROWS_AS(find_detour(space, Pose{}, Pose{1.0, 0.0, 0.0}, 0.5, limits), std::invalid_argument);
   limits = {};
+  limits.heuristic_weight = 0.9;
+  CHECK_THROWS_AS(find_detour(space, Pose{}, Pose{1.0, 0.0, 0.0}, 0.5, limits), std::invalid_argument);
+  limits = {};
   limits.cell_size_rho = 0.0;
   CHECK_THROWS_AS(find_detour(space, Pose{}, Pose{1.0, 0.0, 0.0}, 0.5, limits), std::invalid_argument);
 }

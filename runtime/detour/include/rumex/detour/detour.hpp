@@ -38,6 +38,10 @@ struct SearchLimits {
   // metres (0: 6 rho + half the distance between the poses), clipped to the
   // box around the fence when there is one.
   double margin_m = 0.0;
+  // Weight w >= 1 on the heuristic: poses are expanded by g + w h. Above 1
+  // the search reaches a first shot in fewer poses and may stop at a chain
+  // up to w times the lattice's shortest (before the descent).
+  double heuristic_weight = 1.0;
   // Poses expanded before the search gives up, keeping the best detour found so far if any.
   std::size_t max_expansions = 60000;
   // Sweeps of the descent over intermediate poses after shortcutting (0: none).

@@ -29,11 +29,12 @@ class FreeSpaceLengths {
   static constexpr double kNoWay_m = 1e6;
 
   // The detour limits planning uses by default: a coarser lattice (cells of
-  // 0.7 rho, 16 headings) and fewer descent sweeps than find_detour's
-  // defaults. A coupled search at 150 weeds and K = 10 among 20 obstacles
-  // searches 14 000-19 000 detours (most to far candidates with poor
-  // headings): these limits take 2.3 x less time for 1.5 % more length on
-  // such edges, and 0.1 % on the tours (benchmarks/RESULTS.md).
+  // 0.7 rho, 16 headings), a heuristic weighted by 1.3 and fewer descent
+  // sweeps than find_detour's defaults. A coupled search at 150 weeds and
+  // K = 10 among 20 obstacles searches 14 000-19 000 detours, most to far
+  // candidates with poor headings that no tour keeps: these limits take
+  // 4-7 x less time, for a few percent on such edges and under 0.2 % on the
+  // tours (benchmarks/RESULTS.md).
   static detour::SearchLimits planning_limits();
 
   // `limits` bound each detour search (rumex::detour::SearchLimits).
