@@ -75,6 +75,11 @@ rumex_add_test_executable(runtime_freespace_tests
   # The exact geometry is tested on its own, through the library's internal headers.
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/freespace/src)
 
+rumex_add_test_executable(runtime_detour_tests
+  SOURCES runtime/detour/detour_test.cpp runtime/detour/detour_property_test.cpp
+  THREADS "[threads]"
+  LIBRARIES rumex::detour Threads::Threads)
+
 rumex_add_test_executable(runtime_nmpc_tests
   SOURCES
     runtime/nmpc/dubins_reference_test.cpp
@@ -94,6 +99,7 @@ rumex_add_test_executable(runtime_sim_tests
 
 rumex_add_test_executable(runtime_dtsp_tests
   SOURCES runtime/dtsp/planner_test.cpp runtime/dtsp/search_parts_test.cpp runtime/dtsp/exact_test.cpp
+    runtime/dtsp/free_space_plan_test.cpp
   THREADS "*"
   LIBRARIES rumex::dtsp
   # The search parts are tested on their own, through the library's internal headers.
