@@ -126,7 +126,7 @@ void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolde
   if (stage.loaded.frame) json["crs"] = stage.loaded.frame->crs();
   out.add("plan.json", json.dump(2) + "\n");
   out.add("tour.csv", io::tour_csv(main.tour, field));
-  out.add("path.csv", io::path_csv(main.tour.segments));
+  out.add("path.csv", io::path_csv(main.tour.driven_paths()));
   if (stage.loaded.frame) out.add("plan.geojson", io::plan_geojson(main.tour, *stage.loaded.frame));
   out.add("map.svg", report::map_figure(field, main, nullptr,
                                         fmt::format("{} tour: {:.2f} m ({:.3f} x lower bound)",

@@ -124,7 +124,7 @@ std::string plan_geojson(const mission::Tour& tour, const geo::LocalFrame& frame
                           {"heading_frame", frame.crs() + " grid, counter-clockwise from east"}}}});
   }
   nlohmann::ordered_json line = nlohmann::ordered_json::array();
-  for (const auto& segment : tour.segments) {
+  for (const auto& segment : tour.driven_paths()) {
     const int n = std::max(1, static_cast<int>(std::ceil(segment.length_m() / step_m)));
     for (int i = (line.empty() ? 0 : 1); i <= n; ++i) {
       const dubins::Pose p = segment.pose_at(segment.length_m() * i / n);

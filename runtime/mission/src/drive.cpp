@@ -118,17 +118,23 @@ Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, c
   }
 
   Drive drive;
+  // A leg ends on its weed; a detour's inner joints are via points.
+  auto drive_leg = [&](std::size_t i, int weed) {
+    const std::vector<dubins::Path> paths = tour.leg(i);
+    for (std::size_t j = 0; j < paths.size(); ++j) {
+      drive.segments.push_back(paths[j]);
+      drive.weed_of_segment.push_back(j + 1 == paths.size() ? weed : -1);
+    }
+  };
   if (tour.start) {  // an open path already starts at the robot
-    drive.segments = tour.segments;
-    drive.weed_of_segment = tour.order;
+    for (std::size_t i = 0; i < tour.segments.size(); ++i) drive_leg(i, tour.order[i]);
   } else {
     drive.segments.push_back(dubins::shortest_path(start, tour.stops[first], settings.turning_radius_m));
     drive.weed_of_segment.push_back(tour.order[first]);
     const std::size_t legs = settings.closed ? n : n - 1;
     for (std::size_t k = 0; k < legs; ++k) {
       const std::size_t i = (first + k) % n;
-      drive.segments.push_back(tour.segments[i]);
-      drive.weed_of_segment.push_back(tour.order[(i + 1) % n]);
+      drive_leg(i, tour.order[(i + 1) % n]);
     }
   }
 

@@ -1,5 +1,7 @@
 #include "rumex/mission/plan.hpp"
 
+#include "rumex/dtsp/free_space_lengths.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,7 +24,7 @@ Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>
                   const std::optional<dubins::Pose>& start) {
   if (stops.size() < 2) throw std::invalid_argument("a tour needs at least 2 stops");
   if (order.size() != stops.size()) throw std::invalid_argument("a tour needs one weed index per stop");
-  Tour t{order, stops, {}, 0.0, start};
+  Tour t{order, stops, {}, 0.0, start, {}};
   for (std::size_t i = 0; i < stops.size(); ++i) {
     const dubins::Pose& from = start ? (i == 0 ? *start : stops[i - 1]) : stops[i];
     const dubins::Pose& to = start ? stops[i] : stops[(i + 1) % stops.size()];
@@ -30,6 +32,20 @@ Tour tour_through(const std::vector<int>& order, const std::vector<dubins::Pose>
     t.length_m += t.segments.back().length_m();
   }
   return t;
+}
+
+std::vector<dubins::Path> Tour::leg(std::size_t i) const {
+  if (i < detours.size() && !detours[i].empty()) return detours[i];
+  return {segments.at(i)};
+}
+
+std::vector<dubins::Path> Tour::driven_paths() const {
+  std::vector<dubins::Path> all;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::vector<dubins::Path> piece = leg(i);
+    all.insert(all.end(), piece.begin(), piece.end());
+  }
+  return all;
 }
 
 std::size_t entry_stop(const std::vector<dubins::Pose>& stops, const dubins::Pose& start, double turning_radius_m) {
@@ -49,19 +65,60 @@ FieldReference reference_lengths(const Field& field) {
 }
 
 void check_against_field(const Field& field, double robot_radius_m, PlannedTour& planned) {
-  planned.outside_fence = stretches_outside(planned.tour.segments, field.boundary, robot_radius_m);
+  // What is driven, leg by leg; a stretch keeps its segment's index and its
+  // arc length along the whole leg.
+  planned.outside_fence.clear();
   planned.through_obstacles.clear();
-  for (std::size_t k = 0; k < field.obstacles.size(); ++k)
-    for (const Stretch& s : stretches_within(planned.tour.segments, field.obstacles[k], robot_radius_m))
-      planned.through_obstacles.push_back({static_cast<int>(k), s});
+  for (std::size_t i = 0; i < planned.tour.segments.size(); ++i) {
+    double offset_m = 0.0;
+    for (const dubins::Path& path : planned.tour.leg(i)) {
+      auto placed = [&](Stretch s) {
+        s.segment = static_cast<int>(i);
+        s.from_m += offset_m, s.to_m += offset_m;
+        return s;
+      };
+      for (const Stretch& s : stretches_outside({path}, field.boundary, robot_radius_m))
+        planned.outside_fence.push_back(placed(s));
+      for (std::size_t k = 0; k < field.obstacles.size(); ++k)
+        for (const Stretch& s : stretches_within({path}, field.obstacles[k], robot_radius_m))
+          planned.through_obstacles.push_back({static_cast<int>(k), placed(s)});
+      offset_m += path.length_m();
+    }
+  }
 }
+
+namespace {
+
+// Each blocked segment's detour, as the free-space lengths priced it.
+void add_detours(const dtsp::FreeSpaceLengths& lengths, double rho, Tour& tour) {
+  tour.detours.assign(tour.segments.size(), {});
+  for (std::size_t i = 0; i < tour.segments.size(); ++i) {
+    const dubins::Path& segment = tour.segments[i];
+    if (lengths.space().is_free(segment)) continue;
+    detour::Detour d = lengths.chain(segment.start, segment.end(), rho);
+    if (!d.found()) continue;  // reported by the checks; the drive's own detour or the controller handles it
+    tour.length_m += d.length_m - segment.length_m();
+    tour.detours[i] = std::move(d.paths);
+  }
+}
+
+}  // namespace
 
 PlannedTour plan_field(const Field& field, Method method, const PlanSettings& settings, double robot_radius_m) {
   const auto start = std::chrono::steady_clock::now();
-  dtsp::Plan plan = method == Method::kCoupled     ? dtsp::plan_coupled(field.weeds, settings.planner)
-                    : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, settings.planner)
-                    : method == Method::kExact     ? dtsp::plan_exact(field.weeds, settings.planner)
-                                                   : dtsp::plan_euclidean(field.weeds, settings.planner);
+  dtsp::PlanOptions options = settings.planner;
+  // The plan keeps a margin beyond the robot's radius: the controller follows
+  // it to within centimetres, and a robot that only drives forward, stopped
+  // on the fence's or an obstacle's constraint while heading into it, has no
+  // room left to turn away.
+  constexpr double kPlanMargin_m = 0.1;
+  if (!options.free_space && (!field.boundary.empty() || !field.obstacles.empty()))
+    options.free_space = std::make_shared<dtsp::FreeSpaceLengths>(
+        freespace::FreeSpace(field_shapes(field), robot_radius_m + kPlanMargin_m));
+  dtsp::Plan plan = method == Method::kCoupled     ? dtsp::plan_coupled(field.weeds, options)
+                    : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, options)
+                    : method == Method::kExact     ? dtsp::plan_exact(field.weeds, options)
+                                                   : dtsp::plan_euclidean(field.weeds, options);
   // Both answer the generalized TSP on K headings; finer ones still shorten it.
   if ((method == Method::kCoupled || method == Method::kExact) && settings.refine_headings > 0)
     plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m,
@@ -83,6 +140,7 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
   const std::optional<dubins::Pose> open_start =
       settings.planner.open ? std::optional(settings.planner.open->start) : std::nullopt;
   planned.tour = tour_through(plan.order, stops, settings.planner.turning_radius_m, open_start);
+  if (options.free_space) add_detours(*options.free_space, settings.planner.turning_radius_m, planned.tour);
   planned.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   check_against_field(field, robot_radius_m, planned);
   return planned;

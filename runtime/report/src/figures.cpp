@@ -63,9 +63,10 @@ void draw_field(Axes& axes, const mission::Field& field, double star_px) {
 
 // The planned tour as red arrows: the path, with an arrowhead every `spacing_m`.
 void draw_tour(Axes& axes, const mission::Tour& tour, double spacing_m) {
-  const std::vector<XY> path = sampled(tour.segments, 0.05);
+  const std::vector<dubins::Path> driven = tour.driven_paths();
+  const std::vector<XY> path = sampled(driven, 0.05);
   axes.polyline(path, kPlan);
-  for (const auto& segment : tour.segments) {
+  for (const auto& segment : driven) {
     const double length = segment.length_m();
     const int heads = std::max(1, static_cast<int>(length / spacing_m));
     for (int i = 1; i <= heads; ++i) {
@@ -82,7 +83,7 @@ Box map_box(const mission::Field& field, const std::vector<XY>& path) { return b
 
 std::string map_figure(const mission::Field& field, const mission::PlannedTour& planned, const mission::Drive* drive,
                        const std::string& title) {
-  const std::vector<XY> path = sampled(planned.tour.segments, 0.05);
+  const std::vector<XY> path = sampled(planned.tour.driven_paths(), 0.05);
   const Box world = map_box(field, path);
   // Pixel size follows the field's shape; at least 640 px wide so titles fit.
   const double aspect = (world.y1 - world.y0) / (world.x1 - world.x0);
@@ -111,8 +112,8 @@ std::string map_figure(const mission::Field& field, const mission::PlannedTour& 
 
 std::string planners_figure(const mission::Field& field, const mission::PlannedTour& coupled,
                             const mission::PlannedTour& decoupled) {
-  std::vector<XY> both = sampled(coupled.tour.segments, 0.05);
-  const std::vector<XY> other = sampled(decoupled.tour.segments, 0.05);
+  std::vector<XY> both = sampled(coupled.tour.driven_paths(), 0.05);
+  const std::vector<XY> other = sampled(decoupled.tour.driven_paths(), 0.05);
   both.insert(both.end(), other.begin(), other.end());
   const Box world = map_box(field, both);
   const double aspect = (world.y1 - world.y0) / (world.x1 - world.x0);

@@ -83,3 +83,37 @@ TEST_CASE("the ten-weed test tour with a circle obstacle on its first straight: 
   INFO("closest approach to the stone's edge: " << closest << " m");
   CHECK(closest >= 0.3 - 1e-3);
 }
+
+TEST_CASE("a wall between weeds: the plan goes round it, the checks find nothing, the drive follows the detour",
+          "[mission][obstacle][closed-loop]") {
+  mission::Field field;
+  field.weeds = {{0.0, 0.0}, {6.0, 0.0}, {3.0, 4.0}};
+  // A 0.4 m x 3 m wall across the straight from weed 0 to weed 1.
+  field.obstacles.push_back(mission::obstacle_around("wall", {{2.8, -1.5}, {3.2, -1.5}, {3.2, 1.5}, {2.8, 1.5}}));
+  field.boundary = {{-3.0, -4.0}, {9.0, -4.0}, {9.0, 7.0}, {-3.0, 7.0}};
+  mission::PlanSettings settings;
+  settings.planner.turning_radius_m = 0.55;
+  settings.planner.headings = 8;
+  settings.planner.time_limit_s = 60.0;  // rounds, not time, end the search
+  const mission::PlannedTour planned = mission::plan_field(field, mission::Method::kCoupled, settings, 0.3);
+  INFO("tour length " << planned.tour.length_m << " m");
+  CHECK(planned.through_obstacles.empty());
+  CHECK(planned.outside_fence.empty());
+  double driven = 0.0;
+  for (const dubins::Path& p : planned.tour.driven_paths()) driven += p.length_m();
+  CHECK(planned.tour.length_m == Approx(driven));
+
+  mission::DriveSettings drive_settings;
+  drive_settings.nmpc.time_budget_s = 0.0;
+  drive_settings.nmpc.robot_radius_m = 0.3;
+  drive_settings.closed = true;
+  const mission::Drive drive = mission::drive_tour(unicycle_nlp, field, planned.tour, drive_settings);
+  REQUIRE(drive.result.finished);
+  const auto metrics = mission::measure(field, planned, mission::reference_lengths(field), drive,
+                                        mission::input_limits(unicycle_nlp, drive_settings.tuning), 0.05, 0.3);
+  CHECK(metrics.weeds_reached == 3);
+  CHECK(metrics.samples_in_obstacles == 0);
+  CHECK(metrics.samples_outside_fence == 0);
+  CHECK(metrics.solver_failures == 0);
+  CHECK(metrics.constraint_violations == 0);
+}

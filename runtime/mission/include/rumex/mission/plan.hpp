@@ -1,7 +1,9 @@
 // The global layer for a field: a tour by one of the planners, as the poses
 // and Dubins segments the controller drives, with the Euclidean tour and the
 // lower bound beside it, and where the path leaves the geofence or crosses an
-// obstacle's clearance (the planner knows neither).
+// obstacle's clearance. With a fence or obstacles the planners price every
+// edge by its free length (rumex::detour), and blocked edges are driven
+// along their detours.
 #pragma once
 
 #include <optional>
@@ -31,13 +33,24 @@ struct PlanSettings {
 // segments[i] runs from stops[i] to stops[i + 1], the last one back to stops[0].
 // An open path (start set): segments[0] runs from the start to stops[0],
 // segments[i] from stops[i - 1] to stops[i]; it ends on the last stop.
+//
+// Where the plain Dubins segment i runs through an obstacle or across the
+// fence, detours[i] is the free chain of Dubins paths the robot drives
+// instead (from segment i's start to its end, through via poses it passes at
+// speed); empty where segment i is free or no detour was found. length_m
+// counts what is driven.
 struct Tour {
   std::vector<int> order;
   std::vector<dubins::Pose> stops;
   std::vector<dubins::Path> segments;
   double length_m = 0.0;
   std::optional<dubins::Pose> start;
+  std::vector<std::vector<dubins::Path>> detours;  // empty, or one per segment
   bool closed() const { return !start; }
+  // What is driven for segment i: its detour, or the segment alone.
+  std::vector<dubins::Path> leg(std::size_t i) const;
+  // Every leg in order: the whole driven geometry.
+  std::vector<dubins::Path> driven_paths() const;
 };
 
 // The tour through these stops, in this order, for turning radius rho; an
