@@ -26,7 +26,10 @@
 #include <vector>
 
 #include "rumex/detour/detour.hpp"
+#include "obstacle_shapes.hpp"
 
+using rumex::bench::star;
+using rumex::bench::rectangle;
 using namespace rumex::freespace;
 using rumex::dubins::Path;
 using rumex::dubins::Pose;
@@ -40,20 +43,6 @@ struct Case {
   double robot_radius_m = 0.3, rho_m = 0.5;
   Pose from, to;
 };
-
-Polygon rectangle(double x0, double y0, double x1, double y1) {
-  return Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
-}
-
-Polygon star(double x, double y, double radius_m, int corners, double inner, double turn_rad) {
-  Polygon p;
-  for (int i = 0; i < corners; ++i) {
-    const double a = turn_rad + 2.0 * kPi * i / corners;
-    const double r = (i % 2 == 1) ? inner * radius_m : radius_m;
-    p.corners.push_back({x + r * std::cos(a), y + r * std::sin(a)});
-  }
-  return p;
-}
 
 std::vector<Case> named_cases() {
   std::vector<Case> cases;

@@ -23,7 +23,9 @@
 #include "rumex/dtsp/free_space_lengths.hpp"
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
+#include "obstacle_shapes.hpp"
 
+using rumex::bench::star;
 using namespace rumex::dtsp;
 using rumex::bench::parse_numbers;
 using rumex::bench::split_words;
@@ -33,16 +35,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kRobotRadius_m = 0.3;
 
 namespace {
-
-Polygon star(double x, double y, double radius_m, int corners, double inner, double turn_rad) {
-  Polygon p;
-  for (int i = 0; i < corners; ++i) {
-    const double a = turn_rad + 2.0 * kPi * i / corners;
-    const double r = (i % 2 == 1) ? inner * radius_m : radius_m;
-    p.corners.push_back({x + r * std::cos(a), y + r * std::sin(a)});
-  }
-  return p;
-}
 
 // The fence 1.5 m outside the weeds' box with a notch cut into its north
 // side; half the obstacles circles (0.2-1.5 m), a quarter convex polygons,

@@ -20,7 +20,9 @@
 #include <vector>
 
 #include "rumex/freespace/free_space.hpp"
+#include "obstacle_shapes.hpp"
 
+using rumex::bench::star;
 using namespace rumex::freespace;
 using rumex::dubins::Path;
 using rumex::dubins::Pose;
@@ -38,18 +40,6 @@ double seconds_of(auto&& work) {
   const auto t0 = std::chrono::steady_clock::now();
   work();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// A polygon of `corners` points about `centre`, every other one pulled in to
-// `inner` of the radius (1: convex; below 1: a star, not convex).
-Polygon star(double x, double y, double radius_m, int corners, double inner, double turn_rad) {
-  Polygon p;
-  for (int i = 0; i < corners; ++i) {
-    const double a = turn_rad + 2.0 * kPi * i / corners;
-    const double r = (i % 2 == 1) ? inner * radius_m : radius_m;
-    p.corners.push_back({x + r * std::cos(a), y + r * std::sin(a)});
-  }
-  return p;
 }
 
 // The fence: 100 m x 100 m with a V notch 40 m deep cut in from the north
