@@ -122,7 +122,7 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
   // Both answer the generalized TSP on K headings; finer ones still shorten it.
   if ((method == Method::kCoupled || method == Method::kExact) && settings.refine_headings > 0)
     plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m,
-                                 settings.planner.open);
+                                 settings.planner.open, options.free_space.get());
   std::vector<dubins::Pose> stops;
   for (std::size_t i = 0; i < plan.order.size(); ++i) {
     const dtsp::Weed& w = field.weeds[plan.order[i]];

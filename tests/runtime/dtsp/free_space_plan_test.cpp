@@ -104,7 +104,13 @@ TEST_CASE("where no obstacle binds, plans with free space are the plans without,
   open_plain.open = OpenEnds{Pose{-2.0, -2.0, 0.0}, Pose{12.0, 12.0, 0.0}};
   PlanOptions open_with_space = open_plain;
   open_with_space.free_space = lengths;
-  CHECK(same_plans(plan_coupled(weeds, open_plain), plan_coupled(weeds, open_with_space)));
+  const Plan open_plan = plan_coupled(weeds, open_plain);
+  CHECK(same_plans(open_plan, plan_coupled(weeds, open_with_space)));
+  const Plan closed_plan = plan_coupled(weeds, plain);
+  CHECK(same_plans(refine_headings(weeds, closed_plan, 24, plain.turning_radius_m),
+                   refine_headings(weeds, closed_plan, 24, plain.turning_radius_m, std::nullopt, lengths.get())));
+  CHECK(same_plans(refine_headings(weeds, open_plan, 24, plain.turning_radius_m, open_plain.open),
+                   refine_headings(weeds, open_plan, 24, plain.turning_radius_m, open_plain.open, lengths.get())));
   CHECK(lengths->detours_searched() == 0);
 }
 
@@ -145,6 +151,51 @@ TEST_CASE("among posts, every edge of a coupled plan has a free way and the plan
   const double unaware_driven_m = dubins_tour_length(weeds, unaware.order, unaware.headings_rad, rho_m, lengths.get());
   CHECK(unaware.length_m <= unaware_driven_m);
   CHECK(plan.length_m <= unaware_driven_m + 1e-9);
+}
+
+// Found on the bundled paddock: the refinement chose fine headings whose
+// plain paths cut a tree the coarse plan had gone round, and the drive
+// stalled against it.
+TEST_CASE("refining the headings through free space keeps every edge free and never lengthens the plan",
+          "[dtsp][free space]") {
+  const double rho_m = 0.5;
+  const auto weeds = uniform_field(24, 8.0, 8.0, 13);
+  const FieldShapes shapes = posts_among(weeds, 12, 8.0, 8.0, 8);
+  auto lengths = std::make_shared<FreeSpaceLengths>(FreeSpace(shapes, kRobotRadius_m));
+  PlanOptions o = quick_options(4);
+  o.turning_radius_m = rho_m;
+  o.free_space = lengths;
+  const Plan plan = plan_coupled(weeds, o);
+  const std::size_t n = plan.order.size();
+  auto blocked_edges = [&](const Plan& p) {
+    int blocked = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Weed& a = weeds[p.order[i]];
+      const Weed& b = weeds[p.order[(i + 1) % n]];
+      blocked += !lengths->space().is_free(rumex::dubins::shortest_path(
+          {a.x_m, a.y_m, p.headings_rad[i]}, {b.x_m, b.y_m, p.headings_rad[(i + 1) % n]}, rho_m));
+    }
+    return blocked;
+  };
+  // Blind to the posts, the refinement drives through some of them.
+  const Plan blind = refine_headings(weeds, plan, 32, rho_m);
+  REQUIRE(blocked_edges(blind) > blocked_edges(plan));
+
+  const Plan refined = refine_headings(weeds, plan, 32, rho_m, std::nullopt, lengths.get());
+  CHECK(refined.order == plan.order);
+  CHECK(refined.length_m <= plan.length_m);
+  // Only edges the plan itself went round (with their detours) stay blocked.
+  CHECK(blocked_edges(refined) <= blocked_edges(plan));
+  double driven_m = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Weed& a = weeds[refined.order[i]];
+    const Weed& b = weeds[refined.order[(i + 1) % n]];
+    const auto chain = lengths->chain({a.x_m, a.y_m, refined.headings_rad[i]},
+                                      {b.x_m, b.y_m, refined.headings_rad[(i + 1) % n]}, rho_m);
+    REQUIRE(chain.found());
+    driven_m += chain.length_m;
+  }
+  CHECK(refined.length_m == Approx(driven_m).epsilon(1e-12));
 }
 
 TEST_CASE("the same plan with free space from the same seed, run after run", "[dtsp][free space]") {

@@ -56,7 +56,7 @@ struct PlanOptions {
   // searches, the decoupled plan's length and every Plan::length_m; where no
   // obstacle binds, the plans are the same to the bit. The Euclidean tour and
   // its order (the coupled search's start, the decoupled order) stay
-  // straight-line, and refine_headings takes no free space.
+  // straight-line; refine_headings takes the free space as its own argument.
   std::shared_ptr<const FreeSpaceLengths> free_space;
 };
 
@@ -76,8 +76,14 @@ struct Plan {
 // programming around the cycle. With fine_headings a multiple of the plan's K
 // the result is never longer. Returns the refined plan.
 // For an open plan pass its ends: the DP then runs along the path.
+// With `free_space` (may be null) a fine heading pair whose plain Dubins path
+// is blocked is not a candidate (no detours are searched for the n fine^2
+// pairs), each weed keeps the plan's own heading as one more candidate, and
+// lengths count detours: the result is never longer than `plan` through free
+// space (plan.length_m must be priced that way), and is `plan` itself when
+// no refinement is free of contact.
 Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine_headings, double turning_radius_m,
-                     const std::optional<OpenEnds>& open = std::nullopt);
+                     const std::optional<OpenEnds>& open = std::nullopt, const FreeSpaceLengths* free_space = nullptr);
 
 // Closed Dubins tour length through the given poses; with `free_space`
 // (may be null), blocked edges count their detours.
