@@ -68,7 +68,7 @@ add_library(rumex_nmpc STATIC
   nmpc/src/nmpc_controller.cpp
   nmpc/src/tour_follower.cpp)
 target_include_directories(rumex_nmpc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/nmpc/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(rumex_nmpc PUBLIC rumex::nlp rumex::dubins rumex::freespace)
+target_link_libraries(rumex_nmpc PUBLIC rumex::nlp rumex::dubins rumex::freespace PRIVATE rumex::detour)
 add_library(rumex::nmpc ALIAS rumex_nmpc)
 
 # What the controller believes: a Kalman filter over the generated model's ODE.

@@ -86,8 +86,10 @@ rumex_add_test_executable(runtime_nmpc_tests
     runtime/nmpc/unicycle_ocp_test.cpp
     runtime/nmpc/generated_reentrancy_test.cpp
     runtime/nmpc/nmpc_controller_test.cpp
+    runtime/nmpc/tour_follower_test.cpp
   THREADS "[threads]"
-  LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex_generated_dubins_segment rumex_generated_unicycle Threads::Threads)
+  LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex::freespace rumex_generated_dubins_segment rumex_generated_unicycle
+    Threads::Threads)
 
 rumex_add_test_executable(runtime_estimation_tests
   SOURCES runtime/estimation/state_estimator_test.cpp

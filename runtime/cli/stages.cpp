@@ -92,6 +92,8 @@ PlanStage read_tour_stage(const std::string& tour_path, const std::string& field
     start = dubins::Pose{args.start[0], args.start[1], args.start[2]};
   }
   planned.tour = mission::tour_through(stops.order, stops.stops, args.radius_m, start);
+  // tour.csv holds the poses; the detours round what blocks them are found again, as `rumex plan` found them.
+  mission::add_detours(stage.loaded.field, robot_radius_m, args.radius_m, planned.tour);
   mission::check_against_field(stage.loaded.field, robot_radius_m, planned);
   stage.tours.push_back(std::move(planned));
   stage.reference = mission::reference_lengths(stage.loaded.field);

@@ -100,6 +100,44 @@ std::vector<int> starting_order(const std::vector<Weed>& weeds, const std::vecto
   return order;
 }
 
+// Beyond the paper, for the decoupled baseline among obstacles: a heading
+// the Alternating Algorithm gives can leave an edge with no free way at all
+// (a weed near the fence faced at it, with no room to turn). Such a weed's
+// heading is re-chosen among the K headings and the Alternating one turned
+// round, for the shortest of its two edges through free space; the others
+// keep theirs, so where every edge has a way the plan is the Alternating
+// Algorithm's to the bit.
+void drivable_headings(const std::vector<Weed>& weeds, const std::vector<int>& order, const PlanOptions& options,
+                       std::vector<double>& headings) {
+  const std::size_t n = order.size();
+  const double rho = options.turning_radius_m;
+  auto pose = [&](std::size_t i, double heading) {
+    const Weed& w = weeds[order[i % n]];
+    return dubins::Pose{w.x_m, w.y_m, heading};
+  };
+  auto edge = [&](std::size_t i) {  // from the i-th visited weed to the next
+    return options.free_space->length_m(pose(i, headings[i]), pose(i + 1, headings[(i + 1) % n]), rho);
+  };
+  auto around = [&](std::size_t i, double heading) {
+    const std::size_t before = (i + n - 1) % n;
+    return options.free_space->length_m(pose(before, headings[before]), pose(i, heading), rho) +
+           options.free_space->length_m(pose(i, heading), pose(i + 1, headings[(i + 1) % n]), rho);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (edge(i) < FreeSpaceLengths::kNoWay_m) continue;
+    // Either end of the edge may be the one facing the wall.
+    for (const std::size_t end : {i, (i + 1) % n}) {
+      double best_heading = headings[end], best = around(end, headings[end]);
+      std::vector<double> candidates{headings[end] + std::numbers::pi};
+      for (int h = 0; h < options.headings; ++h) candidates.push_back(2.0 * std::numbers::pi * h / options.headings);
+      for (const double heading : candidates)
+        if (const double length = around(end, heading); length < best) best = length, best_heading = heading;
+      headings[end] = best_heading;
+      if (edge(i) < FreeSpaceLengths::kNoWay_m) break;
+    }
+  }
+}
+
 }  // namespace
 
 double dubins_path_length(const std::vector<Weed>& weeds, const std::vector<int>& order,
@@ -243,6 +281,7 @@ Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options) 
     headings[i] = direction;
     if (i + 1 < n) headings[i + 1] = direction;
   }
+  if (options.free_space) drivable_headings(weeds, order, options, headings);
   Plan plan{order, headings, 0.0};
   plan.length_m = dubins_tour_length(weeds, order, headings, options.turning_radius_m, options.free_space.get());
   return plan;

@@ -32,69 +32,6 @@ void nearest_obstacles(const Field& field, std::span<const double> state, std::s
   }
 }
 
-// A via pose beside `o`, level with the closest approach of `path`, on the
-// side the path passes: `clearance` from the obstacle's edge.
-dubins::Pose via_beside(const dubins::Path& path, const Obstacle& o, double clearance, bool other_side) {
-  double best_s = 0.0, best_d = INFINITY;
-  for (double s = 0.0; s <= path.length_m(); s += 0.05) {
-    const dubins::Pose p = path.pose_at(s);
-    const double d = std::hypot(p.x_m - o.center.x_m, p.y_m - o.center.y_m);
-    if (d < best_d) best_d = d, best_s = s;
-  }
-  const dubins::Pose p = path.pose_at(best_s);
-  double nx = p.x_m - o.center.x_m, ny = p.y_m - o.center.y_m;
-  const double norm = std::hypot(nx, ny);
-  if (norm < 1e-6) nx = -std::sin(p.heading_rad), ny = std::cos(p.heading_rad);  // dead centre: go left
-  else nx /= norm, ny /= norm;
-  if (other_side) nx = -nx, ny = -ny;
-  const double r = o.radius_m + clearance;
-  return {o.center.x_m + r * nx, o.center.y_m + r * ny, p.heading_rad};
-}
-
-bool clear_of_all(const dubins::Path& path, const Field& field, double robot_radius_m) {
-  for (const Obstacle& o : field.obstacles)
-    if (!stretches_within({path}, o, robot_radius_m).empty()) return false;
-  return true;
-}
-
-// Obstacles on the path: the planner knows none, and with the terminal
-// condition on p(s) the controller cannot jump the reference past one. So a
-// segment that comes within the robot's radius of an obstacle is split at a
-// via point beside it, which the follower passes without stopping.
-void detour_obstacles(const Field& field, double robot_radius_m, double rho, Drive& drive) {
-  Drive out;
-  for (std::size_t k = 0; k < drive.segments.size(); ++k) {
-    const dubins::Path& segment = drive.segments[k];
-    const Obstacle* blocking = nullptr;
-    for (const Obstacle& o : field.obstacles)
-      if (!stretches_within({segment}, o, robot_radius_m).empty()) blocking = &o;
-    bool replaced = false;
-    if (blocking) {
-      for (double margin : {0.5, 1.0, 1.5}) {  // beyond the robot's radius
-        for (bool other_side : {false, true}) {
-          const dubins::Pose via = via_beside(segment, *blocking, robot_radius_m + margin, other_side);
-          const dubins::Path to_via = dubins::shortest_path(segment.pose_at(0.0), via, rho);
-          const dubins::Path onward = dubins::shortest_path(via, segment.end(), rho);
-          if (!clear_of_all(to_via, field, robot_radius_m) || !clear_of_all(onward, field, robot_radius_m)) continue;
-          out.segments.push_back(to_via);
-          out.weed_of_segment.push_back(-1);
-          out.segments.push_back(onward);
-          out.weed_of_segment.push_back(drive.weed_of_segment[k]);
-          replaced = true;
-          break;
-        }
-        if (replaced) break;
-      }
-    }
-    if (!replaced) {  // clear, or no detour found: the controller stops safely in front
-      out.segments.push_back(segment);
-      out.weed_of_segment.push_back(drive.weed_of_segment[k]);
-    }
-  }
-  drive.segments = std::move(out.segments);
-  drive.weed_of_segment = std::move(out.weed_of_segment);
-}
-
 double time_allowance_s(const std::vector<dubins::Path>& segments, double dwell_s) {
   double length = 0.0;
   for (const auto& s : segments) length += s.length_m();
@@ -119,26 +56,30 @@ Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, c
 
   Drive drive;
   // A leg ends on its weed; a detour's inner joints are via points.
-  auto drive_leg = [&](std::size_t i, int weed) {
-    const std::vector<dubins::Path> paths = tour.leg(i);
+  auto drive_leg = [&](const std::vector<dubins::Path>& paths, int weed) {
     for (std::size_t j = 0; j < paths.size(); ++j) {
       drive.segments.push_back(paths[j]);
       drive.weed_of_segment.push_back(j + 1 == paths.size() ? weed : -1);
     }
   };
+  // Blocked legs without a detour (a tour made without the field, and the
+  // way in from the start pose) get the one the planner would give them.
+  Tour driven = tour;
+  if (!tour.start) {
+    driven.segments.push_back(dubins::shortest_path(start, tour.stops[first], settings.turning_radius_m));
+    if (!driven.detours.empty()) driven.detours.emplace_back();
+  }
+  add_detours(field, settings.nmpc.robot_radius_m, settings.turning_radius_m, driven);
   if (tour.start) {  // an open path already starts at the robot
-    for (std::size_t i = 0; i < tour.segments.size(); ++i) drive_leg(i, tour.order[i]);
+    for (std::size_t i = 0; i < tour.segments.size(); ++i) drive_leg(driven.leg(i), tour.order[i]);
   } else {
-    drive.segments.push_back(dubins::shortest_path(start, tour.stops[first], settings.turning_radius_m));
-    drive.weed_of_segment.push_back(tour.order[first]);
+    drive_leg(driven.leg(n), tour.order[first]);
     const std::size_t legs = settings.closed ? n : n - 1;
     for (std::size_t k = 0; k < legs; ++k) {
       const std::size_t i = (first + k) % n;
-      drive_leg(i, tour.order[(i + 1) % n]);
+      drive_leg(driven.leg(i), tour.order[(i + 1) % n]);
     }
   }
-
-  detour_obstacles(field, settings.nmpc.robot_radius_m, settings.turning_radius_m, drive);
 
   nmpc::NmpcController controller(model, settings.nmpc);
   controller.set_tuning(settings.tuning);
@@ -151,6 +92,7 @@ Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, c
   if (!field.obstacles.empty() || !field.boundary.empty())
     sim_settings.follower.keep_within =
         std::make_shared<freespace::FreeSpace>(field_shapes(field), settings.nmpc.robot_radius_m + kFollowerMargin_m);
+  sim_settings.follower.detour_min_radius_m = settings.nmpc.robot_radius_m + kTightMargin_m;
   for (int weed : drive.weed_of_segment) sim_settings.ends_on_weed.push_back(weed >= 0);
   if (sim_settings.max_time_s <= 0.0)
     sim_settings.max_time_s = time_allowance_s(drive.segments, sim_settings.follower.dwell_s);

@@ -89,14 +89,26 @@ void check_against_field(const Field& field, double robot_radius_m, PlannedTour&
 
 namespace {
 
-// Each blocked segment's detour, as the free-space lengths priced it.
+// Each blocked segment's detour, as the free-space lengths priced it (a
+// segment that has one already keeps it). Where none keeps the plan's
+// margin (a pose with less room than that to turn away in), one that keeps
+// kTightMargin_m: a detour the controller can follow beats a segment it is
+// held on in front of the obstacle.
 void add_detours(const dtsp::FreeSpaceLengths& lengths, double rho, Tour& tour) {
-  tour.detours.assign(tour.segments.size(), {});
+  tour.detours.resize(tour.segments.size());
+  std::optional<freespace::FreeSpace> tight;
   for (std::size_t i = 0; i < tour.segments.size(); ++i) {
     const dubins::Path& segment = tour.segments[i];
-    if (lengths.space().is_free(segment)) continue;
+    if (!tour.detours[i].empty() || lengths.space().is_free(segment)) continue;
     detour::Detour d = lengths.chain(segment.start, segment.end(), rho);
-    if (!d.found()) continue;  // reported by the checks; the drive's own detour or the controller handles it
+    if (!d.found()) {
+      if (!tight) {
+        const double robot_radius_m = lengths.space().robot_radius_m() - kPlanMargin_m;
+        tight.emplace(lengths.space().shapes(), robot_radius_m + kTightMargin_m);
+      }
+      if (!tight->is_free(segment)) d = detour::find_detour(*tight, segment.start, segment.end(), rho);
+    }
+    if (!d.found()) continue;  // reported by the checks; the follower and the controller's constraints handle it
     tour.length_m += d.length_m - segment.length_m();
     tour.detours[i] = std::move(d.paths);
   }
@@ -104,17 +116,20 @@ void add_detours(const dtsp::FreeSpaceLengths& lengths, double rho, Tour& tour) 
 
 }  // namespace
 
+freespace::FreeSpace planning_space(const Field& field, double robot_radius_m) {
+  return freespace::FreeSpace(field_shapes(field), robot_radius_m + kPlanMargin_m);
+}
+
+void add_detours(const Field& field, double robot_radius_m, double turning_radius_m, Tour& tour) {
+  if (field.boundary.empty() && field.obstacles.empty()) return;
+  add_detours(dtsp::FreeSpaceLengths(planning_space(field, robot_radius_m)), turning_radius_m, tour);
+}
+
 PlannedTour plan_field(const Field& field, Method method, const PlanSettings& settings, double robot_radius_m) {
   const auto start = std::chrono::steady_clock::now();
   dtsp::PlanOptions options = settings.planner;
-  // The plan keeps a margin beyond the robot's radius: the controller follows
-  // it to within centimetres, and a robot that only drives forward, stopped
-  // on the fence's or an obstacle's constraint while heading into it, has no
-  // room left to turn away.
-  constexpr double kPlanMargin_m = 0.1;
   if (!options.free_space && (!field.boundary.empty() || !field.obstacles.empty()))
-    options.free_space = std::make_shared<dtsp::FreeSpaceLengths>(
-        freespace::FreeSpace(field_shapes(field), robot_radius_m + kPlanMargin_m));
+    options.free_space = std::make_shared<dtsp::FreeSpaceLengths>(planning_space(field, robot_radius_m));
   dtsp::Plan plan = method == Method::kCoupled     ? dtsp::plan_coupled(field.weeds, options)
                     : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, options)
                     : method == Method::kExact     ? dtsp::plan_exact(field.weeds, options)

@@ -2,6 +2,9 @@
 // and the bounded ways out when an approach goes wrong.
 #include "rumex/nmpc/tour_follower.hpp"
 
+#include "rumex/detour/detour.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -34,6 +37,12 @@ constexpr double kRestartSlack_m = 0.05;
 constexpr int kRetryHeadings = 16;
 
 dubins::Pose pose_of(std::span<const double> state) { return {state[0], state[1], state[2]}; }
+
+double chain_length_m(const std::vector<dubins::Path>& chain) {
+  double length = 0.0;
+  for (const dubins::Path& path : chain) length += path.length_m();
+  return length;
+}
 
 // The headings at which a turn of radius rho, then a straight line, reach
 // `point` from `robot` (left turn first, then right; none where the point
@@ -86,8 +95,9 @@ double TourFollower::allowance_s() const {
   return path_.length_m() / settings_.crawl_speed_mps + settings_.approach_slack_s;
 }
 
-void TourFollower::start_path(const dubins::Path& path, double t_s, double heading_rad) {
-  path_ = path;
+void TourFollower::start_chain(std::vector<dubins::Path> chain, double t_s, double heading_rad) {
+  path_ = chain.front();
+  pending_.assign(chain.begin() + 1, chain.end());
   controller_.set_segment(path_, heading_rad);
   path_start_s_ = t_s;
   resting_samples_ = 0;
@@ -132,16 +142,18 @@ void TourFollower::next_segment(std::span<const double> state, double t_s) {
     start_path(planned, t_s, state[2]);
     return;
   }
-  const dubins::Path from_robot = path_from_robot(state, false);
-  start_path(off_start || from_robot.length_m() <= planned.length_m() + kRestartSlack_m ? from_robot : planned, t_s,
-             state[2]);
+  std::vector<dubins::Path> from_robot = path_from_robot(state, false);
+  if (off_start || chain_length_m(from_robot) <= planned.length_m() + kRestartSlack_m)
+    start_chain(std::move(from_robot), t_s, state[2]);
+  else
+    start_path(planned, t_s, state[2]);
 }
 
 bool TourFollower::keeps_clear(const dubins::Path& path) const {
   return !settings_.keep_within || settings_.keep_within->is_free(path);
 }
 
-dubins::Path TourFollower::path_from_robot(std::span<const double> state, bool any_heading) const {
+std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> state, bool any_heading) {
   const dubins::Pose robot = pose_of(state);
   dubins::Pose end = tour_[segment_].end();
   const double rho = settings_.turning_radius_m;
@@ -160,11 +172,38 @@ dubins::Path TourFollower::path_from_robot(std::span<const double> state, bool a
     }
     return best;
   };
-  if (auto clear = shortest(true)) return *clear;
+  if (auto clear = shortest(true)) return {*clear};
   // Blocked at the planned heading: any heading that keeps clear will do.
   for (int k = 1; k < kRetryHeadings; ++k) headings.push_back(tour_[segment_].end().heading_rad + 2 * std::numbers::pi * k / kRetryHeadings);
-  if (auto clear = shortest(true)) return *clear;
-  return *shortest(false);  // nothing keeps clear: the controller's constraints still do
+  if (auto clear = shortest(true)) return {*clear};
+  // No single path keeps clear (the robot pushed close to a tree, facing
+  // it): round it. Without this the controller holds the robot at the
+  // obstacle's constraint, where it waits out every try of this weed and of
+  // each weed after it.
+  end.heading_rad = tour_[segment_].end().heading_rad;
+  if (std::vector<dubins::Path> chain = detour_from(robot, end); !chain.empty()) return chain;
+  return {*shortest(false)};  // nothing keeps clear: the controller's constraints still do
+}
+
+std::vector<dubins::Path> TourFollower::detour_from(const dubins::Pose& robot, const dubins::Pose& end) {
+  if (!settings_.keep_within) return {};
+  const freespace::FreeSpace& keep = *settings_.keep_within;
+  // The disc that fits where the robot stands, a centimetre to spare.
+  constexpr double kSpare_m = 0.01;
+  const double room_m = keep.clearance_m(freespace::Point{robot.x_m, robot.y_m});
+  const double radius_m = std::min(keep.robot_radius_m(), keep.robot_radius_m() + room_m - kSpare_m);
+  if (!(radius_m >= settings_.detour_min_radius_m)) return {};
+  ++detours_searched_;
+  detour::SearchLimits limits;
+  limits.max_expansions = settings_.detour_expansions;
+  const detour::Detour d =
+      radius_m == keep.robot_radius_m()
+          ? detour::find_detour(keep, robot, end, settings_.turning_radius_m, limits)
+          : detour::find_detour(freespace::FreeSpace(keep.shapes(), radius_m), robot, end, settings_.turning_radius_m,
+                                limits);
+  if (!d.found()) return {};
+  ++detours_found_;
+  return d.paths;
 }
 
 Event TourFollower::replan(std::span<const double> state, double t_s, bool as_retry) {
@@ -175,7 +214,7 @@ Event TourFollower::replan(std::span<const double> state, double t_s, bool as_re
     next_segment(state, t_s);
     return Event::kMissed;
   }
-  start_path(path_from_robot(state, as_retry), t_s, state[2]);
+  start_chain(path_from_robot(state, as_retry), t_s, state[2]);
   return as_retry ? Event::kRetry : Event::kRejoin;
 }
 
@@ -185,7 +224,7 @@ bool TourFollower::approach_failed(std::span<const double> state, double s) cons
   if (s < 1.0 - kEndOfReference) return false;
   const dubins::Pose end = path_.end();
   const double dx = end.x_m - state[0], dy = end.y_m - state[1];
-  const double tolerance = ends_on_weed_[segment_] ? settings_.position_tolerance_m : settings_.via_tolerance_m;
+  const double tolerance = ends_on_weed_now() ? settings_.position_tolerance_m : settings_.via_tolerance_m;
   if (std::hypot(dx, dy) <= tolerance) return false;
   const double ahead_m = dx * std::cos(state[2]) + dy * std::sin(state[2]);
   return ahead_m < -tolerance || resting_samples_ >= kRestingSamplesForMiss;
@@ -263,7 +302,8 @@ Event TourFollower::decide(std::span<const double> state, double t_s, double pos
     if (pushed_off || solver_gave_up) {
       event = replan(state, t_s, false);
     } else if (approach_failed(state, last_s_) || t_s - path_start_s_ > allowance_s()) {
-      if (ends_on_weed_[segment_]) event = replan(state, t_s, true);
+      if (ends_on_weed_now()) event = replan(state, t_s, true);
+      else if (!pending_.empty()) event = replan(state, t_s, false);  // a joint of its own detour missed
       else next_segment(state, t_s);  // a via point missed: on to what it led to
     }
   }
@@ -301,11 +341,17 @@ void TourFollower::control(std::span<const double> state, double t_s, Output& ou
     const bool resting = speed < settings_.stop_speed_mps && out.step.s >= 1.0 - kEndOfReference;
     resting_samples_ = resting ? resting_samples_ + 1 : 0;
   }
-  const bool last = segment_ + 1 == static_cast<int>(tour_.size());
-  if (phase_ == Phase::kDriving && !ends_on_weed_[segment_] && !last && error <= settings_.via_tolerance_m &&
+  const bool last = segment_ + 1 == static_cast<int>(tour_.size()) && pending_.empty();
+  if (phase_ == Phase::kDriving && !ends_on_weed_now() && !last && error <= settings_.via_tolerance_m &&
       out.step.s >= 1.0 - settings_.via_s_epsilon) {
-    next_segment(state, t_s);  // past a via point: straight on, no stop
-  } else if (phase_ == Phase::kDriving && ends_on_weed_[segment_] && error <= settings_.position_tolerance_m &&
+    // Past a via point: straight on, no stop.
+    if (pending_.empty()) {
+      next_segment(state, t_s);
+    } else {
+      std::vector<dubins::Path> rest = std::move(pending_);
+      start_chain(std::move(rest), t_s, state[2]);
+    }
+  } else if (phase_ == Phase::kDriving && ends_on_weed_now() && error <= settings_.position_tolerance_m &&
              (out.step.s >= 1.0 - settings_.s_epsilon || resting_samples_ >= kRestingSamplesForMiss)) {
     phase_ = Phase::kStopping;
     phase_start_s_ = t_s;

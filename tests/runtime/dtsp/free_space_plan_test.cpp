@@ -198,6 +198,29 @@ TEST_CASE("refining the headings through free space keeps every edge free and ne
   CHECK(refined.length_m == Approx(driven_m).epsilon(1e-12));
 }
 
+TEST_CASE("among obstacles the decoupled baseline re-chooses a heading that leaves an edge no way", "[dtsp][free space]") {
+  // A weed 0.5 m below the fence (0.2 m of room for the robot's disc): faced
+  // down the field by the Alternating Algorithm, nothing can drive into it.
+  const double rho_m = 0.5;
+  const std::vector<Weed> weeds{{5.0, 9.5}, {5.0, 5.0}, {8.0, 3.0}, {2.0, 3.0}};
+  FieldShapes shapes;
+  shapes.boundary = rectangle(0.0, 0.0, 10.0, 10.0);
+  auto lengths = std::make_shared<FreeSpaceLengths>(FreeSpace(shapes, kRobotRadius_m));
+  PlanOptions o = quick_options(8);
+  o.turning_radius_m = rho_m;
+  const Plan paper = plan_decoupled(weeds, o);
+  REQUIRE(dubins_tour_length(weeds, paper.order, paper.headings_rad, rho_m, lengths.get()) >=
+          FreeSpaceLengths::kNoWay_m);
+  o.free_space = lengths;
+  const Plan drivable = plan_decoupled(weeds, o);
+  CHECK(drivable.order == paper.order);
+  CHECK(drivable.length_m < FreeSpaceLengths::kNoWay_m);
+  CHECK(drivable.length_m == dubins_tour_length(weeds, drivable.order, drivable.headings_rad, rho_m, lengths.get()));
+  int changed = 0;
+  for (std::size_t i = 0; i < weeds.size(); ++i) changed += drivable.headings_rad[i] != paper.headings_rad[i];
+  CHECK(changed == 1);  // only the weed under the fence
+}
+
 TEST_CASE("the same plan with free space from the same seed, run after run", "[dtsp][free space]") {
   const auto weeds = uniform_field(20, 7.0, 7.0, 21);
   const FieldShapes shapes = posts_among(weeds, 8, 7.0, 7.0, 9);

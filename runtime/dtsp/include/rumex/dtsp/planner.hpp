@@ -105,6 +105,11 @@ inline constexpr double kMaxCoordinate_m = 1e7;
 // coordinates or beyond kMaxCoordinate_m, duplicate weeds, a non-positive
 // radius or K < 1.
 Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options);
+// The paper's baseline: the Euclidean order, headings by the Alternating
+// Algorithm. With free space, a weed whose Alternating heading leaves one
+// of its edges with no free way takes, of the K headings and its own turned
+// round, the one with the shortest two edges (beyond the paper: else the
+// baseline would not be drivable among obstacles).
 Plan plan_decoupled(const std::vector<Weed>& weeds, const PlanOptions& options);
 // The Euclidean tour with each heading along the edge leaving the weed: the
 // order a robot without a turning radius would drive (length_m unset).

@@ -36,7 +36,7 @@ struct DriveSettings {
 };
 
 struct Drive {
-  std::vector<dubins::Path> segments;  // as driven: lead-in first, detours around obstacles split in two
+  std::vector<dubins::Path> segments;  // as driven: lead-in first, each detour as its chain of pieces
   std::vector<int> weed_of_segment;    // field index of the weed each segment ends on; -1: a via point
   sim::SimulationResult result;
 };

@@ -12,6 +12,7 @@
 
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/dubins/dubins.hpp"
+#include "rumex/freespace/free_space.hpp"
 #include "rumex/mission/field.hpp"
 #include "rumex/mission/geometry.hpp"
 
@@ -91,5 +92,24 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
 
 // The fence and obstacle checks alone, for a tour read from a file.
 void check_against_field(const Field& field, double robot_radius_m, PlannedTour& planned);
+
+// The plans keep this margin beyond the robot's radius: the controller
+// follows a plan to within centimetres, and a robot that only drives
+// forward, stopped on the fence's or an obstacle's constraint while heading
+// into it, has no room left to turn away.
+inline constexpr double kPlanMargin_m = 0.1;
+// The least margin a detour keeps: where none keeping kPlanMargin_m is
+// found, and for the follower's own detours from a robot pushed close to
+// something.
+inline constexpr double kTightMargin_m = 0.03;
+// The fence and obstacles as the planners see them: for a disc of the
+// robot's radius plus kPlanMargin_m.
+freespace::FreeSpace planning_space(const Field& field, double robot_radius_m);
+// Each segment of `tour` without a detour whose Dubins path is blocked in
+// planning_space gets the detour plan_field would give it (the same search,
+// so a tour read back from tour.csv drives what `rumex plan` wrote), or one
+// keeping kTightMargin_m where none keeps the plan's margin, and
+// tour.length_m counts it; a segment no detour is found for stays as it is.
+void add_detours(const Field& field, double robot_radius_m, double turning_radius_m, Tour& tour);
 
 }  // namespace rumex::mission

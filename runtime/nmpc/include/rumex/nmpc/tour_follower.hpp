@@ -9,11 +9,13 @@
 // while stopping only as long as the robot stays on it, else it brakes; an
 // approach that misses (the weed passed, or the robot at rest beside it) is
 // retried along the shortest Dubins path from where the robot is to the weed
-// at any heading (a short arc, or the loop a forward-only robot needs);
+// at any heading (a short arc, or the loop a forward-only robot needs), or
+// round what blocks that path (a detour chain, its joints passed in motion);
 // and every weed has a bounded number of tries and of time, after which it is
 // reported missed and the robot goes on. Nothing waits for ever.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <span>
 #include <vector>
@@ -67,6 +69,14 @@ struct FollowerSettings {
   // controller's constraints, where a robot that only drives forward can be
   // trapped facing into them. Null: anywhere.
   std::shared_ptr<const freespace::FreeSpace> keep_within;
+  // Where no single Dubins path from the robot keeps within (a robot held
+  // at an obstacle's constraint stands inside keep_within's margin), the
+  // follower searches a detour (rumex::detour, at most detour_expansions
+  // poses: milliseconds, on the rare sample that needs it) for a disc that
+  // just fits where the robot stands, but not below this radius: the
+  // controller's clearance, on which the robot would be held again.
+  double detour_min_radius_m = 0.0;
+  std::size_t detour_expansions = 20000;
 };
 
 enum class Phase { kDriving, kStopping, kDwelling, kDone };
@@ -118,11 +128,17 @@ class TourFollower {
   const std::vector<WeedVisit>& visits() const { return visits_; }
   int segment() const { return segment_; }
   // The path being driven now: the planned segment, or the follower's own
-  // retry or rejoin path to the same end.
+  // retry or rejoin path to the same end (or a piece of its detour).
   const dubins::Path& current_path() const { return path_; }
+  // Detours the follower searched for its own paths, and of those found.
+  int detours_searched() const { return detours_searched_; }
+  int detours_found() const { return detours_found_; }
 
  private:
-  void start_path(const dubins::Path& path, double t_s, double heading_rad);
+  // Drives `chain` (one path, or a detour's pieces joined at via points)
+  // toward the current segment's end.
+  void start_chain(std::vector<dubins::Path> chain, double t_s, double heading_rad);
+  void start_path(const dubins::Path& path, double t_s, double heading_rad) { start_chain({path}, t_s, heading_rad); }
   // Toward the same end from the robot's pose, as a retry (counts a try) or
   // a rejoin; past the bounds, the weed is missed and the robot goes on.
   Event replan(std::span<const double> state, double t_s, bool as_retry);
@@ -130,8 +146,16 @@ class TourFollower {
   void next_segment(std::span<const double> state, double t_s);
   // The shortest path from the robot to the current segment's end that
   // stays within keep_within: at the planned heading if it can, or at any
-  // heading (any_heading: a retry, where only the position matters).
-  dubins::Path path_from_robot(std::span<const double> state, bool any_heading) const;
+  // heading (any_heading: a retry, where only the position matters); where
+  // none does, a detour's chain; where none is found, the shortest path (the
+  // controller's constraints still keep the robot clear).
+  std::vector<dubins::Path> path_from_robot(std::span<const double> state, bool any_heading);
+  // Whether the path being driven ends on the weed (not on a via point,
+  // nor on a joint of the follower's own detour).
+  bool ends_on_weed_now() const { return pending_.empty() && ends_on_weed_[segment_]; }
+  // A free chain from the robot to `end` round what blocks the direct
+  // paths, or nothing (see FollowerSettings::detour_min_radius_m).
+  std::vector<dubins::Path> detour_from(const dubins::Pose& robot, const dubins::Pose& end);
   bool keeps_clear(const dubins::Path& path) const;
   bool approach_failed(std::span<const double> state, double s) const;
   double distance_to_end(std::span<const double> state) const;
@@ -149,6 +173,7 @@ class TourFollower {
   std::vector<bool> ends_on_weed_;
   int segment_ = 0;
   dubins::Path path_;
+  std::vector<dubins::Path> pending_;  // the rest of the follower's own detour after path_
   Phase phase_ = Phase::kDriving;
   bool started_ = false;
   double path_start_s_ = 0.0;
@@ -161,6 +186,8 @@ class TourFollower {
   bool braking_ = false;       // this stop brakes instead of replaying
   WeedVisit current_;
   std::vector<WeedVisit> visits_;
+  int detours_searched_ = 0;
+  int detours_found_ = 0;
 };
 
 }  // namespace rumex::nmpc
