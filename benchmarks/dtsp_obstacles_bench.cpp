@@ -25,7 +25,7 @@
 #include "rumex/dtsp/synthetic_fields.hpp"
 #include "obstacle_shapes.hpp"
 
-using rumex::bench::star;
+using rumex::bench::obstacles_among;
 using namespace rumex::dtsp;
 using rumex::bench::parse_numbers;
 using rumex::bench::split_words;
@@ -35,36 +35,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kRobotRadius_m = 0.3;
 
 namespace {
-
-// The fence 1.5 m outside the weeds' box with a notch cut into its north
-// side; half the obstacles circles (0.2-1.5 m), a quarter convex polygons,
-// a quarter stars, none within reach of a weed's robot disc.
-FieldShapes obstacles_among(const std::vector<Weed>& weeds, int count, std::uint64_t seed) {
-  double x0 = weeds[0].x_m, x1 = x0, y0 = weeds[0].y_m, y1 = y0;
-  for (const Weed& w : weeds) {
-    x0 = std::min(x0, w.x_m), x1 = std::max(x1, w.x_m);
-    y0 = std::min(y0, w.y_m), y1 = std::max(y1, w.y_m);
-  }
-  x0 -= 1.5, y0 -= 1.5, x1 += 1.5, y1 += 1.5;
-  const double mid = 0.5 * (x0 + x1);
-  FieldShapes f;
-  f.boundary = Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {mid + 1.0, y1}, {mid, y1 - 3.0}, {mid - 1.0, y1}, {x0, y1}}};
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> x(x0 + 1.0, x1 - 1.0), y(y0 + 1.0, y1 - 4.0), size(0.2, 1.5),
-      turn(0.0, 2.0 * kPi), inner(0.3, 0.7);
-  std::uniform_int_distribution<int> corners(3, 8), points(3, 6);
-  for (int i = 0; i < count;) {
-    const double cx = x(rng), cy = y(rng), r = size(rng);
-    bool clear = true;
-    for (const Weed& w : weeds) clear &= std::hypot(w.x_m - cx, w.y_m - cy) > r + kRobotRadius_m + 0.1;
-    if (!clear) continue;
-    if (i % 2 == 0) f.circles.push_back({{cx, cy}, r});
-    else if (i % 4 == 1) f.polygons.push_back(star(cx, cy, r, corners(rng), 1.0, turn(rng)));
-    else f.polygons.push_back(star(cx, cy, r, 2 * points(rng), inner(rng), turn(rng)));
-    ++i;
-  }
-  return f;
-}
 
 struct Driven {
   double length_m = 0.0;   // each edge's plain path if free, else its detour

@@ -3,7 +3,13 @@
 // noise, several seeds each, against the same field driven without noise.
 //
 //   noise_sweep [--fields data/small_field.csv,data/meadow.geojson] [--seeds 5]
-//               [--noise PROCESS:MEASUREMENT,...] [--threads 2] [--json FILE]
+//               [--generated WEEDS:OBSTACLES:SEED,...] [--noise PROCESS:MEASUREMENT,...]
+//               [--threads 2] [--json FILE]
+//
+// --generated adds seeded synthetic fields (issue 13): WEEDS uniform at the
+// paper's density inside a fence with a notch, OBSTACLES circles, convex
+// polygons and stars among them (benchmarks/obstacle_shapes.hpp); weeds the
+// robot cannot stand on with the plans' margin are left out.
 //
 // Per field and noise: weeds treated within 5 cm of their true position
 // (worst seed), weeds missed, the largest true final error, failed solves,
@@ -20,6 +26,9 @@
 #include <vector>
 
 #include "list_arguments.hpp"
+#include "obstacle_shapes.hpp"
+#include "rumex/dtsp/synthetic_fields.hpp"
+#include "rumex/mission/plan.hpp"
 #include "stages.hpp"
 
 using namespace rumex;
@@ -43,6 +52,39 @@ struct Row {
   bool all_finished = true;
 };
 
+struct Generated {
+  int weeds = 0, obstacles = 0;
+  std::uint64_t seed = 1;
+};
+
+// A generated field planned as `rumex plan` plans a file's (the coupled method).
+cli::PlanStage generated_stage(const Generated& g, const cli::PlannerArgs& planner, double robot_radius_m) {
+  const std::vector<dtsp::Weed> all = dtsp::uniform_field_at_paper_density(g.weeds, g.seed);
+  const freespace::FieldShapes shapes = bench::obstacles_among(all, g.obstacles, g.seed + 1000, robot_radius_m);
+  mission::Field field;
+  for (const auto& c : shapes.boundary->corners) field.boundary.push_back({c.x_m, c.y_m});
+  for (std::size_t k = 0; k < shapes.circles.size(); ++k)
+    field.obstacles.push_back({fmt::format("circle {}", k), {shapes.circles[k].centre.x_m, shapes.circles[k].centre.y_m},
+                               shapes.circles[k].radius_m, {}});
+  for (std::size_t k = 0; k < shapes.polygons.size(); ++k) {
+    std::vector<mission::Point> outline;
+    for (const auto& c : shapes.polygons[k].corners) outline.push_back({c.x_m, c.y_m});
+    field.obstacles.push_back(mission::obstacle_around(fmt::format("polygon {}", k), outline));
+  }
+  const freespace::FreeSpace standing = mission::planning_space(field, robot_radius_m);
+  for (const dtsp::Weed& w : all)
+    if (standing.clearance_m(freespace::Point{w.x_m, w.y_m}) >= 0.0) field.weeds.push_back(w);
+  cli::PlanStage stage;
+  stage.field_path = fmt::format("generated {}:{}:{} ({} weeds, {} obstacles)", g.weeds, g.obstacles, g.seed,
+                                 field.weeds.size(), field.obstacles.size());
+  stage.reference = mission::reference_lengths(field);
+  mission::PlanSettings settings = cli::plan_settings(planner);
+  settings.planner.euclidean_order = stage.reference.euclidean_order;
+  stage.tours.push_back(mission::plan_field(field, mission::Method::kCoupled, settings, robot_radius_m));
+  stage.loaded.field = std::move(field);
+  return stage;
+}
+
 struct Job {
   std::size_t field;
   std::size_t noise;
@@ -54,6 +96,7 @@ struct Job {
 int main(int argc, char** argv) {
   std::vector<std::string> fields{"data/small_field.csv", "data/meadow.geojson"};
   std::vector<Noise> noises{{0.005, 0.0}, {0.01, 0.0}, {0.0, 0.01}, {0.0, 0.02}, {0.005, 0.01}, {0.01, 0.02}};
+  std::vector<Generated> generated;
   int seeds = 5, threads = 2;
   std::string json_path;
   try {
@@ -67,6 +110,15 @@ int main(int argc, char** argv) {
       else if (arg == "--seeds") seeds = std::stoi(value());
       else if (arg == "--threads") threads = std::stoi(value());
       else if (arg == "--json") json_path = value();
+      else if (arg == "--generated") {
+        for (const std::string& spec : bench::split_words(value())) {
+          const auto numbers = bench::parse_numbers<double>(std::string(spec).replace(spec.find(':'), 1, ",").replace(
+              spec.rfind(':'), 1, ","));
+          if (numbers.size() != 3) throw std::invalid_argument("--generated takes WEEDS:OBSTACLES:SEED,...");
+          generated.push_back({static_cast<int>(numbers[0]), static_cast<int>(numbers[1]),
+                               static_cast<std::uint64_t>(numbers[2])});
+        }
+      }
       else if (arg == "--noise") {
         noises.clear();
         for (const std::string& pair : bench::split_words(value())) {
@@ -87,9 +139,18 @@ int main(int argc, char** argv) {
   cli::Progress quiet(std::cerr, true);
   std::vector<cli::PlanStage> plans;
   std::vector<double> quiet_time_s;
-  for (const std::string& f : fields) {
-    plans.push_back(cli::plan_stage(f, planner, 0.3, quiet));
-    const cli::DriveStage calm = cli::drive_stage(plans.back(), cli::DriveArgs{}, planner, quiet);
+  for (const std::string& f : fields) plans.push_back(cli::plan_stage(f, planner, 0.3, quiet));
+  for (const Generated& g : generated) {
+    plans.push_back(generated_stage(g, planner, 0.3));
+    fields.push_back(plans.back().field_path);
+  }
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const std::string& f = fields[k];
+    const mission::PlannedTour& plan = plans[k].tours.front();
+    if (!plan.outside_fence.empty() || !plan.through_obstacles.empty())
+      std::cerr << fmt::format("{}: the plan leaves the fence in {} and crosses obstacles in {} stretch(es)\n", f,
+                               plan.outside_fence.size(), plan.through_obstacles.size());
+    const cli::DriveStage calm = cli::drive_stage(plans[k], cli::DriveArgs{}, planner, quiet);
     quiet_time_s.push_back(calm.metrics.sim_time_s);
     std::cerr << fmt::format("{}: noise-free {}/{} weeds in {:.1f} s\n", f, calm.metrics.weeds_reached,
                              calm.metrics.weeds_total, calm.metrics.sim_time_s);
