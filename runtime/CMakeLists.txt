@@ -109,6 +109,7 @@ add_library(rumex::dtsp ALIAS rumex_dtsp)
 add_library(rumex_mission STATIC
   mission/src/geometry.cpp
   mission/src/plan.cpp
+  mission/src/reachability.cpp
   mission/src/drive.cpp
   mission/src/half_planes.cpp
   mission/src/throughput.cpp
@@ -153,6 +154,7 @@ add_library(rumex_cli STATIC
   cli/output_folder.cpp
   cli/external_tool.cpp
   cli/start_pose.cpp
+  cli/reachable_weeds.cpp
   cli/stages.cpp
   cli/plan_command.cpp
   cli/simulate_command.cpp

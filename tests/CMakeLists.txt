@@ -106,7 +106,8 @@ rumex_add_test_executable(runtime_dtsp_tests
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/dtsp/src)
 
 rumex_add_test_executable(runtime_mission_tests
-  SOURCES runtime/mission/drive_test.cpp runtime/mission/plan_test.cpp runtime/mission/half_planes_test.cpp
+  SOURCES runtime/mission/drive_test.cpp runtime/mission/plan_test.cpp runtime/mission/reachability_test.cpp
+    runtime/mission/half_planes_test.cpp
     runtime/mission/geometry_test.cpp runtime/mission/throughput_test.cpp
   THREADS "*"
   LIBRARIES rumex::mission rumex_generated_unicycle)
@@ -124,7 +125,7 @@ rumex_add_test_executable(runtime_io_tests
 
 rumex_add_test_executable(runtime_cli_tests
   SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp runtime/cli/bad_input_test.cpp
-    runtime/cli/output_folder_test.cpp
+    runtime/cli/output_folder_test.cpp runtime/cli/skip_unreachable_test.cpp
   THREADS "*"
   LIBRARIES rumex_cli rumex::geo
   DEFINITIONS "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

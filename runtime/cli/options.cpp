@@ -115,6 +115,12 @@ void add_start_option(CLI::App& c, std::vector<double>& start) {
       ->check(kHeading.application_index(2).description(""));
 }
 
+void add_skip_option(CLI::App& c, PlannerArgs& a) {
+  c.add_flag("--skip-unreachable", a.skip_unreachable,
+             "Plan the weeds the robot can visit and list the others (outside the fence, in an obstacle, or out of "
+             "reach of any forward path) in plan.json and on stderr, instead of refusing the field");
+}
+
 void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   c.add_option("--model", a.model, "Generated model to drive: unicycle (the paper's) or unicycle_accel")
       ->check(CLI::IsMember({"unicycle", "unicycle_accel"}))

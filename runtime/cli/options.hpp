@@ -24,6 +24,7 @@ struct PlannerArgs {
   int refine = 80;
   std::vector<double> start;  // x, y, heading; empty: none
   bool open = false;          // an open path from start instead of the closed tour
+  bool skip_unreachable = false;  // plan the weeds the robot can visit, list the rest (plan and run only)
 };
 
 struct DriveArgs {
@@ -61,6 +62,8 @@ void add_planner_options(CLI::App& command, PlannerArgs& args);
 // with_start: also register --start (simulate; plan and run have the planner's).
 void add_drive_options(CLI::App& command, DriveArgs& args, bool with_start);
 void add_start_option(CLI::App& command, std::vector<double>& start);
+// --skip-unreachable, for the commands that plan (plan and run).
+void add_skip_option(CLI::App& command, PlannerArgs& args);
 void add_common_options(CLI::App& command, CommonArgs& args);
 
 // Throws std::invalid_argument for --open without --start.

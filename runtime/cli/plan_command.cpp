@@ -19,6 +19,7 @@ Action add_plan_command(CLI::App& app, std::ostream& out, std::ostream& err) {
       ->required()
       ->check(CLI::ExistingFile);
   add_planner_options(*c, args->planner);
+  add_skip_option(*c, args->planner);
   c->add_option("--robot-radius", args->robot_radius_m, "Robot radius for the obstacle check, metres")
       ->check(kRobotRadius)
       ->capture_default_str();
@@ -29,6 +30,9 @@ Action add_plan_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     folder.check_replaceable();  // before the work, not after it
     Progress progress(err, args->common.quiet);
     const PlanStage stage = plan_stage(args->field, args->planner, args->robot_radius_m, progress);
+    if (!stage.chosen.skipped.empty())
+      err << "rumex: skipped " << stage.chosen.skipped.size() << " of " << stage.chosen.input_weeds.size()
+          << " weeds the robot cannot visit: " << skipped_list(stage.chosen) << "\n";
     add_plan_files(stage, args->planner, folder);
     out << summary(stage, nullptr);
     out << "wrote\n" << folder.write_all(err);

@@ -20,6 +20,7 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
       ->required()
       ->check(CLI::ExistingFile);
   add_planner_options(*c, args->planner);
+  add_skip_option(*c, args->planner);
   add_drive_options(*c, args->drive, false);
   add_common_options(*c, args->common);
   return [c, args, &out, &err]() {
@@ -32,6 +33,9 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     folder.check_replaceable();
     Progress progress(err, args->common.quiet);
     const PlanStage plan = plan_stage(args->field, args->planner, args->drive.robot_radius_m, progress);
+    if (!plan.chosen.skipped.empty())
+      err << "rumex: skipped " << plan.chosen.skipped.size() << " of " << plan.chosen.input_weeds.size()
+          << " weeds the robot cannot visit: " << skipped_list(plan.chosen) << "\n";
     const DriveStage drive = drive_stage(plan, args->drive, args->planner, progress);
     add_plan_files(plan, args->planner, folder);
     add_drive_files(plan, drive, args->drive, folder);

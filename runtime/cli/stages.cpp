@@ -42,10 +42,25 @@ ordered_json crossings_json(const mission::Field& field, const std::vector<missi
 std::string describe_field(const PlanStage& s) {
   const mission::Field& f = s.loaded.field;
   std::string text = fmt::format("{}: {} weeds", s.field_path, f.weeds.size());
+  if (!s.chosen.skipped.empty()) text += fmt::format(" ({} skipped)", s.chosen.skipped.size());
   if (!f.boundary.empty()) text += ", a boundary";
   if (!f.obstacles.empty()) text += fmt::format(", {} obstacle{}", f.obstacles.size(), f.obstacles.size() == 1 ? "" : "s");
   if (s.loaded.frame) text += fmt::format(" (projected to {})", s.loaded.frame->crs());
   return text;
+}
+
+// The tour with each stop's weed as the input's index, for the files: the
+// plan and the drive work on the weeds left after skipping.
+mission::Tour in_input_indices(mission::Tour tour, const std::vector<int>& input_index) {
+  for (int& weed : tour.order) weed = input_index[weed];
+  return tour;
+}
+
+ordered_json skipped_json(const ChosenWeeds& chosen) {
+  ordered_json out = ordered_json::array();
+  for (const SkippedWeed& w : chosen.skipped)
+    out.push_back({{"index", w.weed}, {"where", chosen.input_where[w.weed]}, {"reason", w.reason}});
+  return out;
 }
 
 }  // namespace
@@ -54,8 +69,9 @@ PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, dou
                      Progress& progress) {
   PlanStage stage;
   stage.field_path = field_path;
-  stage.loaded = io::read_field(field_path);
-  io::check_weeds_clear_of_obstacles(stage.loaded, robot_radius_m);
+  stage.loaded = io::read_field(field_path, args.skip_unreachable ? io::WeedsOutside::kKeep : io::WeedsOutside::kRefuse);
+  progress.show("checking which weeds the robot can reach", true);
+  stage.chosen = choose_reachable_weeds(stage.loaded, args, robot_radius_m);
   check_start_pose(args.start, stage.loaded);
   mission::PlanSettings settings = plan_settings(args);
   // The reference first: its Euclidean tour is every planner's start.
@@ -80,6 +96,7 @@ PlanStage read_tour_stage(const std::string& tour_path, const std::string& field
   stage.loaded = io::read_field(field_path);
   io::check_weeds_clear_of_obstacles(stage.loaded, robot_radius_m);
   check_start_pose(args.start, stage.loaded);
+  stage.chosen = every_weed(stage.loaded);
   const io::TourStops stops = io::read_tour_csv(tour_path, stage.loaded.field);
   if (stops.order.size() != stage.loaded.field.weeds.size())
     throw io::InputError(fmt::format("{}: the tour visits {} weeds, the field {} has {}", tour_path, stops.order.size(),
@@ -101,6 +118,8 @@ PlanStage read_tour_stage(const std::string& tour_path, const std::string& field
 void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolder& out) {
   const mission::Field& field = stage.loaded.field;
   const mission::PlannedTour& main = stage.tours.front();
+  mission::Field input;  // the input's weeds, which tour.csv's indices refer to
+  input.weeds = stage.chosen.input_weeds;
   ordered_json json{{"method", mission::to_string(main.method)},
                     {"length_m", main.tour.length_m},
                     {"euclidean_tour_m", stage.reference.euclidean_tour_m},
@@ -109,6 +128,7 @@ void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolde
                     {"seconds", main.seconds},
                     {"closed", main.tour.closed()},
                     {"weeds", field.weeds.size()},
+                    {"skipped", skipped_json(stage.chosen)},
                     {"turning_radius_m", args.radius_m},
                     {"headings", args.headings},
                     {"refine_headings",
@@ -121,13 +141,15 @@ void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolde
     json[mission::to_string(other.method)] = {{"length_m", other.tour.length_m},
                                              {"seconds", other.seconds},
                                              {"geofence_breaches", stretches_json(other.outside_fence)}};
-    out.add(fmt::format("tour_{}.csv", mission::to_string(other.method)), io::tour_csv(other.tour, field));
+    out.add(fmt::format("tour_{}.csv", mission::to_string(other.method)),
+            io::tour_csv(in_input_indices(other.tour, stage.chosen.input_index), input));
   }
   if (stage.loaded.frame) json["crs"] = stage.loaded.frame->crs();
   out.add("plan.json", json.dump(2) + "\n");
-  out.add("tour.csv", io::tour_csv(main.tour, field));
+  const mission::Tour input_tour = in_input_indices(main.tour, stage.chosen.input_index);
+  out.add("tour.csv", io::tour_csv(input_tour, input));
   out.add("path.csv", io::path_csv(main.tour.driven_paths()));
-  if (stage.loaded.frame) out.add("plan.geojson", io::plan_geojson(main.tour, *stage.loaded.frame));
+  if (stage.loaded.frame) out.add("plan.geojson", io::plan_geojson(input_tour, *stage.loaded.frame));
   out.add("map.svg", report::map_figure(field, main, nullptr,
                                         fmt::format("{} tour: {:.2f} m ({:.3f} x lower bound)",
                                                     mission::to_string(main.method), main.tour.length_m,
@@ -162,6 +184,7 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
                     {"weeds_total", m.weeds_total},
                     {"weeds_reached", m.weeds_reached},
                     {"weeds_missed", m.weeds_missed},
+                    {"weeds_skipped", plan.chosen.skipped.size()},
                     {"max_final_error_m", m.max_final_error_m ? ordered_json(*m.max_final_error_m) : ordered_json()},
                     {"solve_median_ms", m.solve_median_ms},
                     {"solve_p99_ms", m.solve_p99_ms},
@@ -198,14 +221,16 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
                     {"linear_solver", args.linear_solver},
                     {"position_tolerance_m", args.tolerance_m}};
   ordered_json visits = ordered_json::array();
-  for (const auto& v : stage.drive.result.visits)
+  for (const auto& v : stage.drive.result.visits) {
+    const int weed = stage.drive.weed_of_segment[v.segment];
     visits.push_back({{"segment", v.segment},
-                      {"weed", stage.drive.weed_of_segment[v.segment]},
+                      {"weed", weed >= 0 ? plan.chosen.input_index[weed] : weed},
                       {"reached_at_s", v.reached_at_s},
                       {"treated_at_s", v.treated_at_s},
                       {"final_error_m", v.final_error_m},
                       {"tries", v.tries},
                       {"missed", v.missed}});
+  }
   json["visits"] = visits;
   out.add("metrics.json", json.dump(2) + "\n");
   out.add("log.csv", io::log_csv(stage.drive.result));

@@ -9,6 +9,7 @@
 #include "options.hpp"
 #include "output_folder.hpp"
 #include "progress.hpp"
+#include "reachable_weeds.hpp"
 #include "rumex/io/field_file.hpp"
 #include "rumex/mission/metrics.hpp"
 #include "rumex/mission/throughput.hpp"
@@ -17,11 +18,14 @@ namespace rumex::cli {
 
 struct PlanStage {
   std::string field_path;
-  io::LoadedField loaded;
+  io::LoadedField loaded;  // the weeds planned and driven: the input's but the skipped
+  ChosenWeeds chosen;      // which of the input's weeds they are
   mission::FieldReference reference;
   std::vector<mission::PlannedTour> tours;  // tours[0] is the one to drive
 };
 
+// Refuses the weeds the robot cannot visit (reachable_field), or with
+// args.skip_unreachable plans the rest.
 PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, double robot_radius_m,
                      Progress& progress);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "rumex/io/field_file.hpp"
 #include "rumex/mission/geometry.hpp"
@@ -12,16 +13,6 @@ namespace rumex::io {
 namespace {
 
 using mission::Point;
-
-// "weed 3 (line 5)" or "weeds 3 (line 5), 8 (line 10) and 4 more", for a message.
-std::string weed_list(const LoadedField& loaded, const std::vector<std::size_t>& weeds) {
-  constexpr std::size_t kNamed = 3;
-  std::string text = weeds.size() == 1 ? "weed " : "weeds ";
-  for (std::size_t k = 0; k < std::min(weeds.size(), kNamed); ++k)
-    text += fmt::format("{}{} ({})", k == 0 ? "" : ", ", weeds[k], loaded.weed_where[weeds[k]]);
-  if (weeds.size() > kNamed) text += fmt::format(" and {} more", weeds.size() - kNamed);
-  return text;
-}
 
 double distance_to_segment(const Point& p, const Point& a, const Point& b) {
   const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, length2 = dx * dx + dy * dy;
@@ -67,39 +58,89 @@ void check_weeds_inside_fence(const LoadedField& loaded) {
 
 }  // namespace
 
-void check_weeds_clear_of_obstacles(const LoadedField& loaded, double robot_radius_m) {
+std::string weed_list(const std::vector<std::string>& weed_where, const std::vector<std::size_t>& weeds) {
+  constexpr std::size_t kNamed = 3;
+  std::string text = weeds.size() == 1 ? "weed " : "weeds ";
+  for (std::size_t k = 0; k < std::min(weeds.size(), kNamed); ++k)
+    text += fmt::format("{}{} ({})", k == 0 ? "" : ", ", weeds[k], weed_where[weeds[k]]);
+  if (weeds.size() > kNamed) text += fmt::format(" and {} more", weeds.size() - kNamed);
+  return text;
+}
+
+std::string weed_list(const LoadedField& loaded, const std::vector<std::size_t>& weeds) {
+  return weed_list(loaded.weed_where, weeds);
+}
+
+std::vector<StandingProblem> standing_problems(const LoadedField& loaded, double robot_radius_m) {
   const mission::Field& field = loaded.field;
-  // Inside the fence but closer to it than the robot's radius: standing on
-  // the weed would put the robot's disc across the fence.
-  if (!field.boundary.empty()) {
-    std::vector<std::size_t> near_fence;
-    for (std::size_t i = 0; i < field.weeds.size(); ++i) {
-      const Point w{field.weeds[i].x_m, field.weeds[i].y_m};
-      for (std::size_t k = 0; k < field.boundary.size(); ++k)
-        if (distance_to_segment(w, field.boundary[k], field.boundary[(k + 1) % field.boundary.size()]) < robot_radius_m) {
-          near_fence.push_back(i);
-          break;
-        }
+  std::vector<StandingProblem> problems;
+  for (std::size_t i = 0; i < field.weeds.size(); ++i) {
+    const Point w{field.weeds[i].x_m, field.weeds[i].y_m};
+    const std::size_t n = field.boundary.size();
+    if (n > 0 && !mission::inside_polygon(w, field.boundary)) {
+      problems.push_back({i, StandingProblem::Kind::kOutsideFence, 0});
+      continue;
     }
-    if (!near_fence.empty())
+    // Inside the fence but closer to it than the robot's radius: standing on
+    // the weed would put the robot's disc across the fence.
+    bool near_fence = false;
+    for (std::size_t k = 0; k < n && !near_fence; ++k)
+      near_fence = distance_to_segment(w, field.boundary[k], field.boundary[(k + 1) % n]) < robot_radius_m;
+    if (near_fence) {
+      problems.push_back({i, StandingProblem::Kind::kNearFence, 0});
+      continue;
+    }
+    for (std::size_t o = 0; o < field.obstacles.size(); ++o)
+      if (within_clearance(w, field.obstacles[o], robot_radius_m)) {
+        problems.push_back({i, StandingProblem::Kind::kInObstacle, o});
+        break;
+      }
+  }
+  return problems;
+}
+
+std::string describe(const StandingProblem& problem, const LoadedField& loaded, double robot_radius_m) {
+  switch (problem.kind) {
+    case StandingProblem::Kind::kOutsideFence: return "outside the boundary";
+    case StandingProblem::Kind::kNearFence:
+      return fmt::format("closer to the boundary than the robot's radius {} m", robot_radius_m);
+    case StandingProblem::Kind::kInObstacle:
+      return fmt::format("within obstacle {} or the robot's radius {} m of it",
+                         loaded.field.obstacles[problem.obstacle].name, robot_radius_m);
+  }
+  return "unknown";
+}
+
+void check_weeds_clear_of_obstacles(const LoadedField& loaded, double robot_radius_m) {
+  const std::vector<StandingProblem> problems = standing_problems(loaded, robot_radius_m);
+  if (problems.empty()) return;
+  // One kind per message: weeds outside the fence first (a field read with
+  // WeedsOutside::kKeep), then near it, then those of the first obstacle (in
+  // the file's order) that has any.
+  auto first = std::min_element(problems.begin(), problems.end(), [](const auto& a, const auto& b) {
+    return std::pair(static_cast<int>(a.kind), a.obstacle) < std::pair(static_cast<int>(b.kind), b.obstacle);
+  });
+  std::vector<std::size_t> weeds;
+  for (const StandingProblem& p : problems)
+    if (p.kind == first->kind && p.obstacle == first->obstacle) weeds.push_back(p.weed);
+  const char* verb = weeds.size() == 1 ? "lies" : "lie";
+  const std::string list = weed_list(loaded, weeds);
+  switch (first->kind) {
+    case StandingProblem::Kind::kOutsideFence:
+      throw InputError(fmt::format("{}: {} {} outside the boundary: the robot may not go there", loaded.file, list, verb));
+    case StandingProblem::Kind::kNearFence:
       throw InputError(fmt::format("{}: {} {} closer to the boundary than the robot's radius {} m: the robot cannot "
                                    "stand there inside the fence",
-                                   loaded.file, weed_list(loaded, near_fence), near_fence.size() == 1 ? "lies" : "lie",
-                                   robot_radius_m));
-  }
-  for (const mission::Obstacle& o : field.obstacles) {
-    std::vector<std::size_t> inside;
-    for (std::size_t i = 0; i < field.weeds.size(); ++i)
-      if (within_clearance({field.weeds[i].x_m, field.weeds[i].y_m}, o, robot_radius_m)) inside.push_back(i);
-    if (!inside.empty())
+                                   loaded.file, list, verb, robot_radius_m));
+    case StandingProblem::Kind::kInObstacle:
       throw InputError(fmt::format("{}: {} {} within obstacle {} or the robot's radius {} m of it: the robot cannot "
                                    "stand there",
-                                   loaded.file, weed_list(loaded, inside), inside.size() == 1 ? "lies" : "lie", o.name,
+                                   loaded.file, list, verb, loaded.field.obstacles[first->obstacle].name,
                                    robot_radius_m));
   }
 }
 
-LoadedField read_field(const std::filesystem::path& path) {
+LoadedField read_field(const std::filesystem::path& path, WeedsOutside outside) {
   const std::string extension = path.extension().string();
   LoadedField loaded;
   if (extension == ".geojson" || extension == ".json") {
@@ -113,7 +154,7 @@ LoadedField read_field(const std::filesystem::path& path) {
     throw InputError(path.string() + ": unknown field format '" + extension + "' (use .csv, .geojson or .json)");
   }
   check_extent(loaded);
-  check_weeds_inside_fence(loaded);
+  if (outside == WeedsOutside::kRefuse) check_weeds_inside_fence(loaded);
   return loaded;
 }
 

@@ -107,11 +107,6 @@ void add_detours(const dtsp::FreeSpaceLengths& lengths, double rho, Tour& tour) 
 PlannedTour plan_field(const Field& field, Method method, const PlanSettings& settings, double robot_radius_m) {
   const auto start = std::chrono::steady_clock::now();
   dtsp::PlanOptions options = settings.planner;
-  // The plan keeps a margin beyond the robot's radius: the controller follows
-  // it to within centimetres, and a robot that only drives forward, stopped
-  // on the fence's or an obstacle's constraint while heading into it, has no
-  // room left to turn away.
-  constexpr double kPlanMargin_m = 0.1;
   if (!options.free_space && (!field.boundary.empty() || !field.obstacles.empty()))
     options.free_space = std::make_shared<dtsp::FreeSpaceLengths>(
         freespace::FreeSpace(field_shapes(field), robot_radius_m + kPlanMargin_m));

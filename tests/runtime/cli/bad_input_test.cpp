@@ -44,6 +44,20 @@ std::string obstacle_polygon(const std::string& name, const std::string& rings) 
 
 const std::string kSquare =  // 4 m by 4 m, south-west of the weeds, clear of them
     "[[10.04985, 54.29992], [10.04990, 54.29992], [10.04990, 54.29995], [10.04985, 54.29995], [10.04985, 54.29992]]";
+// The fence of geojson() with a notch 1 m wide and 3 m deep in its east side:
+// at --radius 0.55 the robot needs 1.9 m to turn round.
+const std::string kNotchedFence =
+    "[[[10.04980, 54.29990], [10.05020, 54.29990], [10.05020, 54.2999955], [10.0502462, 54.2999955], "
+    "[10.0502462, 54.3000045], [10.05020, 54.3000045], [10.05020, 54.30015], [10.04980, 54.30015], [10.04980, 54.29990]]]";
+const std::string kWeedInNotch =
+    R"({"type": "Feature", "properties": {"name": "in the notch"}, "geometry": {"type": "Point", "coordinates": [10.050237, 54.30000]}})";
+// Weeds b, c and d moved north of the fence: a is left alone.
+std::string geojson_with_one_weed_inside() {
+  std::string text = geojson();
+  for (const std::string lat : {"54.30002]", "54.30004]"})
+    for (auto at = text.find(lat); at != std::string::npos; at = text.find(lat)) text.replace(at, lat.size(), "54.30030]");
+  return text;
+}
 const std::string kAroundA =  // a square around weed a
     "[[10.04999, 54.29999], [10.05001, 54.29999], [10.05001, 54.30001], [10.04999, 54.30001], [10.04999, 54.29999]]";
 
@@ -134,6 +148,17 @@ const std::vector<Case> kCases = {
     {"a weed within the robot's radius of a circle obstacle", "f.geojson",
      geojson(R"({"type": "Feature", "properties": {"role": "obstacle", "name": "post", "radius": 0.1}, "geometry": {"type": "Point", "coordinates": [10.050055, 54.30002]}})"),
      {"plan", "FILE"}, "f.geojson: weed 1 (feature 1 (b)) lies within obstacle post"},
+    // GeoJSON: weeds no forward path reaches (--skip-unreachable plans the rest)
+    {"a weed at the end of a notch too narrow to turn in", "f.geojson", geojson(kWeedInNotch, kNotchedFence),
+     {"plan", "FILE"},
+     "f.geojson: weed 4 (feature 6 (in the notch)): no forward path with turning radius 0.55 m goes there and back out"
+     ": the robot cannot visit it (--skip-unreachable plans the rest)"},
+    {"a weed at the end of a notch too narrow to turn in (run)", "f.geojson", geojson(kWeedInNotch, kNotchedFence),
+     {"run", "FILE"}, "f.geojson: weed 4 (feature 6 (in the notch)): no forward path with turning radius 0.55 m"},
+    {"--skip-unreachable leaving fewer than 2 weeds", "f.geojson", geojson_with_one_weed_inside(),
+     {"plan", "FILE", "--skip-unreachable"},
+     "f.geojson: 1 of 4 weeds left after skipping weeds 1 (feature 1 (b)), 2 (feature 2 (c)), 3 (feature 3 (d)): "
+     "outside the boundary: a tour needs at least 2"},
     // tour.csv for simulate
     {"a tour heading of 1e300", "tour.csv", "index,x,y,heading\n0,0,0,1e300\n1,3,1,0\n2,1,3,0\n",
      {"simulate", "FILE", "--field", "FIELD"}, "tour.csv:2: heading 1e+300 rad is beyond one turn"},

@@ -202,19 +202,28 @@ TEST_CASE("GeoJSON in, GeoJSON out: weeds come back where they were, in the fiel
 
 TEST_CASE("the geofence check reports a path that leaves the boundary", "[cli][geojson][geofence]") {
   const fs::path dir = fresh_folder();
-  // The same weeds in a boundary about 1 m around them: they are inside it,
-  // but the turns of a 3 m radius plan swing out of it.
+  // A 3 m radius tour planned in the wide fence, then driven in a boundary
+  // about 1 m around the same weeds: they are inside it, but the turns swing
+  // out of it. (`rumex plan` refuses the tight field itself: no path of that
+  // radius reaches its weeds.)
+  const auto wide_field = write(dir, "wide.geojson", small_geojson());
+  const CommandRun planned =
+      run_rumex_command({"plan", wide_field.string(), "--radius", "3", "--out", (dir / "plan").string(), "--quiet"});
+  INFO(planned.err);
+  REQUIRE(planned.code == 0);
   std::string text = small_geojson();
   const std::string wide = "[[[10.04980, 54.29990], [10.05020, 54.29990], [10.05020, 54.30015], [10.04980, 54.30015], [10.04980, 54.29990]]]";
   const std::string tight = "[[[10.04994, 54.29999], [10.05007, 54.29999], [10.05007, 54.30005], [10.04994, 54.30005], [10.04994, 54.29999]]]";
   text.replace(text.find(wide), wide.size(), tight);
   const auto field = write(dir, "field.geojson", text);
-  const CommandRun r = run_rumex_command({"plan", field.string(), "--radius", "3", "--out", (dir / "out").string()});
+  // A second of simulated driving: the report is of the plan, not of the drive.
+  const CommandRun r = run_rumex_command({"simulate", (dir / "plan" / "tour.csv").string(), "--field", field.string(),
+                                          "--radius", "3", "--max-time", "1", "--out", (dir / "out").string(), "--quiet"});
   INFO(r.out << r.err);
-  REQUIRE(r.code == 0);
+  REQUIRE((r.code == 0 || r.code == 3));
   CHECK_THAT(r.out, Catch::Contains("crosses the boundary"));
-  const json plan = json::parse(read(dir / "out" / "plan.json"));
-  CHECK_FALSE(plan["geofence_breaches"].empty());
+  const json metrics = json::parse(read(dir / "out" / "metrics.json"));
+  CHECK(metrics["geofence_breaches"].get<int>() > 0);
   fs::remove_all(dir);
 }
 

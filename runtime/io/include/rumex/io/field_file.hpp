@@ -38,7 +38,11 @@ struct LoadedField {
   std::vector<std::string> weed_where;
 };
 
-LoadedField read_field(const std::filesystem::path& path);
+// kRefuse: a weed outside the fence is an InputError (the default).
+// kKeep: it is kept, for standing_problems to report (--skip-unreachable).
+enum class WeedsOutside { kRefuse, kKeep };
+
+LoadedField read_field(const std::filesystem::path& path, WeedsOutside outside = WeedsOutside::kRefuse);
 
 LoadedField read_field_geojson(const std::filesystem::path& path);
 
@@ -46,7 +50,30 @@ LoadedField read_field_geojson(const std::filesystem::path& path);
 // that lie closer to the boundary than robot_radius_m, or within an
 // obstacle's clearance: a circle's radius plus robot_radius_m, or a polygon
 // grown by robot_radius_m. The robot could not stand on them without its
-// disc crossing the fence or touching the obstacle.
+// disc crossing the fence or touching the obstacle. (For a field read with
+// WeedsOutside::kKeep, weeds outside the fence are named first.)
 void check_weeds_clear_of_obstacles(const LoadedField& loaded, double robot_radius_m);
+
+// Why the robot cannot stand on one weed, as check_weeds_clear_of_obstacles
+// decides it, for a caller that leaves such weeds out instead.
+struct StandingProblem {
+  enum class Kind { kOutsideFence, kNearFence, kInObstacle };
+  std::size_t weed = 0;  // index into field.weeds
+  Kind kind = Kind::kOutsideFence;
+  std::size_t obstacle = 0;  // kInObstacle: index into field.obstacles (the first that holds the weed)
+};
+
+// Every weed the robot cannot stand on, in index order, one problem each
+// (outside the fence before near it, before the obstacles in file order).
+std::vector<StandingProblem> standing_problems(const LoadedField& loaded, double robot_radius_m);
+
+// "within obstacle shed or the robot's radius 0.3 m of it", for messages.
+std::string describe(const StandingProblem& problem, const LoadedField& loaded, double robot_radius_m);
+
+// "weed 3 (line 5)" or "weeds 3 (line 5), 8 (line 10) and 4 more": input
+// indices and where in the file, for a message.
+std::string weed_list(const LoadedField& loaded, const std::vector<std::size_t>& weeds);
+// The same with weed_where[i] telling where weed i came from.
+std::string weed_list(const std::vector<std::string>& weed_where, const std::vector<std::size_t>& weeds);
 
 }  // namespace rumex::io

@@ -24,6 +24,12 @@ namespace rumex::mission {
 enum class Method { kCoupled, kDecoupled, kEuclidean, kExact };
 const char* to_string(Method method);
 
+// The plan keeps this margin beyond the robot's radius, metres: the
+// controller follows it to within centimetres, and a robot that only drives
+// forward, stopped on the fence's or an obstacle's constraint while heading
+// into it, has no room left to turn away.
+inline constexpr double kPlanMargin_m = 0.1;
+
 struct PlanSettings {
   dtsp::PlanOptions planner;  // planner.open: an open path from its start
   int refine_headings = 80;  // coupled and exact: re-choose headings from this many (0: off)
