@@ -23,7 +23,7 @@
 #include "rumex/dtsp/free_space_lengths.hpp"
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
-#include "obstacle_shapes.hpp"
+#include "obstacle_fields.hpp"
 
 using rumex::bench::obstacles_among;
 using namespace rumex::dtsp;

@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "list_arguments.hpp"
-#include "obstacle_shapes.hpp"
+#include "obstacle_fields.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
 #include "rumex/mission/plan.hpp"
 #include "stages.hpp"

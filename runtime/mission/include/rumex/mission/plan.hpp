@@ -99,11 +99,6 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
 // The fence and obstacle checks alone, for a tour read from a file.
 void check_against_field(const Field& field, double robot_radius_m, PlannedTour& planned);
 
-// The plans keep this margin beyond the robot's radius: the controller
-// follows a plan to within centimetres, and a robot that only drives
-// forward, stopped on the fence's or an obstacle's constraint while heading
-// into it, has no room left to turn away.
-inline constexpr double kPlanMargin_m = 0.1;
 // The least margin a detour keeps: where none keeping kPlanMargin_m is
 // found, and for the follower's own detours from a robot pushed close to
 // something.
