@@ -28,7 +28,9 @@
 #include "list_arguments.hpp"
 #include "obstacle_fields.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
+#include "rumex/dtsp/free_space_lengths.hpp"
 #include "rumex/mission/plan.hpp"
+#include "rumex/mission/reachability.hpp"
 #include "stages.hpp"
 
 using namespace rumex;
@@ -71,12 +73,24 @@ cli::PlanStage generated_stage(const Generated& g, const cli::PlannerArgs& plann
     for (const auto& c : shapes.polygons[k].corners) outline.push_back({c.x_m, c.y_m});
     field.obstacles.push_back(mission::obstacle_around(fmt::format("polygon {}", k), outline));
   }
+  // The weeds `rumex run --skip-unreachable` would plan: the robot fits on
+  // them with the plans' margin, and some forward path goes there and back.
   const freespace::FreeSpace standing = mission::planning_space(field, robot_radius_m);
   for (const dtsp::Weed& w : all)
     if (standing.clearance_m(freespace::Point{w.x_m, w.y_m}) >= 0.0) field.weeds.push_back(w);
+  const std::size_t room = field.weeds.size();
+  std::vector<dtsp::Weed> reachable;
+  const auto unreachable = mission::unreachable_weeds(field, planner.radius_m, robot_radius_m, planner.headings,
+                                                      dtsp::FreeSpaceLengths::planning_limits());
+  for (std::size_t i = 0, u = 0; i < field.weeds.size(); ++i) {
+    if (u < unreachable.size() && unreachable[u].weed == static_cast<int>(i)) ++u;
+    else reachable.push_back(field.weeds[i]);
+  }
+  field.weeds = std::move(reachable);
   cli::PlanStage stage;
-  stage.field_path = fmt::format("generated {}:{}:{} ({} weeds, {} obstacles)", g.weeds, g.obstacles, g.seed,
-                                 field.weeds.size(), field.obstacles.size());
+  stage.field_path = fmt::format("generated {}:{}:{} ({} weeds: {} without room, {} unreachable; {} obstacles)",
+                                 g.weeds, g.obstacles, g.seed, field.weeds.size(), all.size() - room,
+                                 unreachable.size(), field.obstacles.size());
   stage.reference = mission::reference_lengths(field);
   mission::PlanSettings settings = cli::plan_settings(planner);
   settings.planner.euclidean_order = stage.reference.euclidean_order;
