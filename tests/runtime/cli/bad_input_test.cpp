@@ -113,7 +113,7 @@ const std::vector<Case> kCases = {
     {"a self-intersecting fence (a bow tie)", "f.geojson",
      geojson("", "[[[10.04980, 54.29990], [10.05020, 54.30015], [10.05020, 54.29990], [10.04980, 54.30015], [10.04980, 54.29990]]]"),
      {"plan", "FILE"}, "f.geojson: feature 4: the boundary is not simple: edges 0 and 2 cross or touch"},
-    {"a fence with a hole", "f.geojson", geojson("", "[" + kAroundA.substr(0, 0) + "[[10.04980, 54.29990], [10.05020, 54.29990], [10.05020, 54.30015], [10.04980, 54.30015], [10.04980, 54.29990]], " + kSquare + "]"),
+    {"a fence with a hole", "f.geojson", geojson("", std::string("[[[10.04980, 54.29990], [10.05020, 54.29990], [10.05020, 54.30015], [10.04980, 54.30015], [10.04980, 54.29990]], ").append(kSquare).append("]")),
      {"plan", "FILE"}, "f.geojson: feature 4: a Polygon with 1 hole(s): holes are not supported"},
     {"a fence of two distinct corners", "f.geojson",
      geojson("", "[[[10.04980, 54.29990], [10.05020, 54.30015], [10.05020, 54.30015], [10.04980, 54.29990]]]"),
