@@ -207,7 +207,8 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
                       {"solves_failed", m.trouble.solves_failed},
                       {"solves_cut_by_budget", m.trouble.solves_cut},
                       {"retries", m.trouble.retries},
-                      {"rejoins", m.trouble.rejoins}}},
+                      {"rejoins", m.trouble.rejoins},
+                      {"detours", m.trouble.detours}}},
                     {"time",
                      {{"mission_s", stage.throughput.mission_s},
                       {"driving_s", stage.throughput.driving_s},
@@ -281,10 +282,10 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
                      m.driven_length_m, m.sim_time_s, m.finished ? "" : " (stopped at the time limit)");
     const sim::TroubleCounts& c = m.trouble;
     if (c.retries + c.rejoins + c.measurements_missing + c.measurements_rejected + c.safe_stop_samples + c.solves_cut > 0)
-      t += fmt::format("recovered       {} retries, {} rejoins, {} measurements missing, {} rejected, {} estimator "
-                       "resets, {} samples braking blind, {} solves cut by the budget\n",
-                       c.retries, c.rejoins, c.measurements_missing, c.measurements_rejected, c.estimator_resets,
-                       c.safe_stop_samples, c.solves_cut);
+      t += fmt::format("recovered       {} retries and {} rejoins ({} round an obstacle), {} measurements missing, {} "
+                       "rejected, {} estimator resets, {} samples braking blind, {} solves cut by the budget\n",
+                       c.retries, c.rejoins, c.detours, c.measurements_missing, c.measurements_rejected,
+                       c.estimator_resets, c.safe_stop_samples, c.solves_cut);
     if (!plan.loaded.field.boundary.empty() || !plan.loaded.field.obstacles.empty())
       t += fmt::format("driven path     {} samples across the fence, {} within an obstacle's clearance\n",
                        m.samples_outside_fence, m.samples_in_obstacles);

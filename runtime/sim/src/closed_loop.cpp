@@ -199,6 +199,7 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
     estimator.predict(out.step.input);
   }
   result.visits = follower.visits();
+  result.trouble.detours = follower.detours_found();
   for (std::size_t k = 0; k < result.visits.size(); ++k) result.visits[k].final_error_m = true_final_error[k];
   result.solver_failures = controller.failed_solves();
   return result;

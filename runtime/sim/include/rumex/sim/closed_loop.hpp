@@ -83,6 +83,7 @@ struct TroubleCounts {
   int solves_cut = 0;             // stopped by the time budget (applied if feasible, else the last prediction)
   int retries = 0;                // approaches repeated
   int rejoins = 0;                // paths re-planned after a push or the solver giving up
+  int detours = 0;                // of those and the retries, driven round an obstacle (the follower's own detours)
   int weeds_missed = 0;           // given up after the tries
 };
 
