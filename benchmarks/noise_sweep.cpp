@@ -4,7 +4,10 @@
 //
 //   noise_sweep [--fields data/small_field.csv,data/meadow.geojson] [--seeds 5]
 //               [--generated WEEDS:OBSTACLES:SEED,...] [--noise PROCESS:MEASUREMENT,...]
-//               [--threads 2] [--json FILE]
+//               [--threads 2] [--json FILE] [--logs DIR]
+//
+// --logs writes each field's noise-free run into DIR as FIELD_log.csv and
+// FIELD_drive_path.csv (the driven segments), to look into a run.
 //
 // --generated adds seeded synthetic fields (issue 13): WEEDS uniform at the
 // paper's density inside a fence with a notch, OBSTACLES circles, convex
@@ -31,6 +34,7 @@
 #include "rumex/dtsp/free_space_lengths.hpp"
 #include "rumex/mission/plan.hpp"
 #include "rumex/mission/reachability.hpp"
+#include "rumex/io/outputs.hpp"
 #include "stages.hpp"
 
 using namespace rumex;
@@ -112,7 +116,7 @@ int main(int argc, char** argv) {
   std::vector<Noise> noises{{0.005, 0.0}, {0.01, 0.0}, {0.0, 0.01}, {0.0, 0.02}, {0.005, 0.01}, {0.01, 0.02}};
   std::vector<Generated> generated;
   int seeds = 5, threads = 2;
-  std::string json_path;
+  std::string json_path, logs_dir;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
@@ -124,6 +128,7 @@ int main(int argc, char** argv) {
       else if (arg == "--seeds") seeds = std::stoi(value());
       else if (arg == "--threads") threads = std::stoi(value());
       else if (arg == "--json") json_path = value();
+      else if (arg == "--logs") logs_dir = value();
       else if (arg == "--generated") {
         for (const std::string& spec : bench::split_words(value())) {
           const auto numbers = bench::parse_numbers<double>(std::string(spec).replace(spec.find(':'), 1, ",").replace(
@@ -166,6 +171,10 @@ int main(int argc, char** argv) {
                                plan.outside_fence.size(), plan.through_obstacles.size());
     const cli::DriveStage calm = cli::drive_stage(plans[k], cli::DriveArgs{}, planner, quiet);
     quiet_time_s.push_back(calm.metrics.sim_time_s);
+    if (!logs_dir.empty()) {
+      std::ofstream(logs_dir + "/" + std::to_string(k) + "_log.csv") << io::log_csv(calm.drive.result);
+      std::ofstream(logs_dir + "/" + std::to_string(k) + "_drive_path.csv") << io::path_csv(calm.drive.segments);
+    }
     std::cerr << fmt::format("{}: noise-free {}/{} weeds in {:.1f} s\n", f, calm.metrics.weeds_reached,
                              calm.metrics.weeds_total, calm.metrics.sim_time_s);
   }
