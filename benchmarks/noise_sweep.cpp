@@ -7,7 +7,8 @@
 //               [--threads 2] [--json FILE] [--logs DIR]
 //
 // --logs writes each field's noise-free run into DIR as FIELD_log.csv and
-// FIELD_drive_path.csv (the driven segments), to look into a run.
+// FIELD_drive_path.csv (the driven segments), and each noisy run as
+// FIELD_noiseN_seedS_log.csv (FIELD and N count from 0), to look into a run.
 //
 // --generated adds seeded synthetic fields (issue 13): WEEDS uniform at the
 // paper's density inside a fence with a notch, OBSTACLES circles, convex
@@ -197,6 +198,9 @@ int main(int argc, char** argv) {
       drive.noise_seed = job.seed;
       const cli::DriveStage run = cli::drive_stage(plans[job.field], drive, planner, quiet);
       const mission::Metrics& m = run.metrics;
+      if (!logs_dir.empty())
+        std::ofstream(fmt::format("{}/{}_noise{}_seed{}_log.csv", logs_dir, job.field, job.noise, job.seed))
+            << io::log_csv(run.drive.result);
       std::lock_guard guard(lock);
       Row& row = rows[job.field * noises.size() + job.noise];
       ++row.seeds;

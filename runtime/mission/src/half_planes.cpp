@@ -27,22 +27,43 @@ std::vector<Point> counter_clockwise(std::vector<Point> polygon) {
   return polygon;
 }
 
-// Andrew's monotone chain; counter-clockwise, no collinear corners.
-std::vector<Point> convex_hull(std::vector<Point> points) {
-  std::sort(points.begin(), points.end(),
-            [](const Point& a, const Point& b) { return a.x_m < b.x_m || (a.x_m == b.x_m && a.y_m < b.y_m); });
-  std::vector<Point> hull(2 * points.size());
-  std::size_t k = 0;
-  for (const Point& p : points) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
-    hull[k++] = p;
+bool is_convex(const std::vector<Point>& ccw) {
+  for (std::size_t i = 0; i < ccw.size(); ++i)
+    if (cross(ccw[i], ccw[(i + 1) % ccw.size()], ccw[(i + 2) % ccw.size()]) < 0.0) return false;
+  return true;
+}
+
+bool inside_triangle(const Point& p, const Point& a, const Point& b, const Point& c) {
+  return cross(a, b, p) >= 0.0 && cross(b, c, p) >= 0.0 && cross(c, a, p) >= 0.0;
+}
+
+// A simple counter-clockwise polygon as convex pieces whose union it is:
+// itself when convex, else its triangles by ear clipping (O(n^2), a few
+// dozen corners at most). A corner that is no ear for rounding's sake ends
+// the clipping with what is left as one piece, which can only err on the
+// safe side for the corners it still holds.
+std::vector<std::vector<Point>> convex_pieces(std::vector<Point> ccw) {
+  if (is_convex(ccw)) return {std::move(ccw)};
+  std::vector<std::vector<Point>> pieces;
+  while (ccw.size() > 3) {
+    bool clipped = false;
+    for (std::size_t i = 0; i < ccw.size() && !clipped; ++i) {
+      const Point& a = ccw[(i + ccw.size() - 1) % ccw.size()];
+      const Point& b = ccw[i];
+      const Point& c = ccw[(i + 1) % ccw.size()];
+      if (cross(a, b, c) <= 0.0) continue;  // a reflex (or flat) corner is no ear
+      bool empty = true;
+      for (const Point& q : ccw)
+        if (&q != &a && &q != &b && &q != &c && inside_triangle(q, a, b, c)) empty = false;
+      if (!empty) continue;
+      pieces.push_back({a, b, c});
+      ccw.erase(ccw.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if (!clipped) break;
   }
-  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(k > 1 ? k - 1 : k);
-  return hull;
+  pieces.push_back(std::move(ccw));
+  return pieces;
 }
 
 Point nearest_on_segment(const Point& p, const Point& a, const Point& b) {
@@ -81,13 +102,19 @@ HalfPlaneSource::HalfPlaneSource(const Field& field) {
   if (field.boundary.size() >= 3) fence_ = counter_clockwise(field.boundary);
   for (const Obstacle& o : field.obstacles) {
     if (o.outline.size() < 3) continue;
-    hulls_.push_back(convex_hull(o.outline));
-    outlines_.push_back(counter_clockwise(o.outline));
+    for (std::vector<Point>& piece : convex_pieces(counter_clockwise(o.outline))) pieces_.push_back(std::move(piece));
   }
 }
 
 void HalfPlaneSource::nearest(Point p, double reach_m, std::size_t slots, std::vector<nmpc::HalfPlane>& out) const {
   candidates_.clear();
+  // Features whose nearest point is the same (two edges' shared corner, two
+  // pieces' shared corner) give one plane.
+  const auto seen = [&](const Point& q) {
+    return std::any_of(candidates_.begin(), candidates_.end(), [&](const Candidate& c) {
+      return std::hypot(c.nearest.x_m - q.x_m, c.nearest.y_m - q.y_m) < 1e-9;
+    });
+  };
   if (!fence_.empty()) {
     const bool inside = inside_polygon(p, fence_);
     for (std::size_t i = 0; i < fence_.size(); ++i) {
@@ -96,29 +123,20 @@ void HalfPlaneSource::nearest(Point p, double reach_m, std::size_t slots, std::v
       const Point q = nearest_on_segment(p, a, b);
       const double d = std::hypot(p.x_m - q.x_m, p.y_m - q.y_m);
       if (d > reach_m) continue;
-      // Two edges whose nearest point is their shared corner give one plane.
-      const bool seen = std::any_of(candidates_.begin(), candidates_.end(), [&](const Candidate& c) {
-        return std::hypot(c.nearest.x_m - q.x_m, c.nearest.y_m - q.y_m) < 1e-9;
-      });
-      if (seen) continue;
+      if (seen(q)) continue;
       double nx, ny;
       edge_normal(a, b, true, nx, ny);
       candidates_.push_back({d, facing(p, q, nx, ny, inside), q});
     }
   }
-  for (std::size_t j = 0; j < hulls_.size(); ++j) {
-    // Outside the hull, its nearest point gives a plane with the whole
-    // obstacle beyond it. In a pocket of a non-convex obstacle (inside the
-    // hull, outside the obstacle), only the obstacle's own nearest edge can.
-    const bool in_pocket = inside_polygon(p, hulls_[j]);
-    const std::vector<Point>& polygon = in_pocket ? outlines_[j] : hulls_[j];
-    const bool free = !inside_polygon(p, outlines_[j]);
+  for (const std::vector<Point>& piece : pieces_) {
+    const bool free = !inside_polygon(p, piece);
     double best_d = INFINITY;
     nmpc::HalfPlane best;
     Point best_q;
-    for (std::size_t i = 0; i < polygon.size(); ++i) {
-      const Point& a = polygon[i];
-      const Point& b = polygon[(i + 1) % polygon.size()];
+    for (std::size_t i = 0; i < piece.size(); ++i) {
+      const Point& a = piece[i];
+      const Point& b = piece[(i + 1) % piece.size()];
       const Point q = nearest_on_segment(p, a, b);
       const double d = std::hypot(p.x_m - q.x_m, p.y_m - q.y_m);
       if (d >= best_d) continue;
@@ -128,7 +146,7 @@ void HalfPlaneSource::nearest(Point p, double reach_m, std::size_t slots, std::v
       best = facing(p, q, nx, ny, free);
       best_q = q;
     }
-    if (best_d <= reach_m) candidates_.push_back({best_d, best, best_q});
+    if (best_d <= reach_m && !seen(best_q)) candidates_.push_back({best_d, best, best_q});
   }
   const std::size_t keep = std::min(slots, candidates_.size());
   std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(keep), candidates_.end(),

@@ -38,12 +38,6 @@ constexpr int kRetryHeadings = 16;
 
 dubins::Pose pose_of(std::span<const double> state) { return {state[0], state[1], state[2]}; }
 
-double chain_length_m(const std::vector<dubins::Path>& chain) {
-  double length = 0.0;
-  for (const dubins::Path& path : chain) length += path.length_m();
-  return length;
-}
-
 // The headings at which a turn of radius rho, then a straight line, reach
 // `point` from `robot` (left turn first, then right; none where the point
 // lies inside the turning circle). Each straight leaves its circle at a
@@ -89,6 +83,10 @@ TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path>
   if (!(settings_.aim_tolerance_m > 0.0 && settings_.aim_tolerance_m <= settings_.position_tolerance_m))
     throw std::invalid_argument("tour follower: aim_tolerance_m must be in (0, position_tolerance_m]");
   path_ = tour_[0];
+  if (settings_.keep_within && settings_.detour_min_radius_m > 0.0 &&
+      settings_.detour_min_radius_m < settings_.keep_within->robot_radius_m())
+    least_margin_ = std::make_shared<const freespace::FreeSpace>(settings_.keep_within->shapes(),
+                                                                 settings_.detour_min_radius_m);
 }
 
 double TourFollower::allowance_s() const {
@@ -136,21 +134,26 @@ void TourFollower::next_segment(std::span<const double> state, double t_s) {
   // the offset had to be taken out with every rate limit active and Ipopt
   // found no solution for a whole second. Unless the Dubins path from there
   // is clearly longer than the plan's (the Dubins distance jumps near some
-  // poses): then the controller absorbs the offset.
+  // poses), or comes closer to something than the least margin: then the
+  // controller absorbs the offset. (Held to keep_within's wider margin, a
+  // restart beside an obstacle the plan passes closer than that went to
+  // another heading, and left the robot on the next weed facing the
+  // obstacle.)
   const bool displaced = position_off_m > kRestartOffset_m || heading_off > kRestartHeading_rad;
   if (from_via_point || !displaced) {
     start_path(planned, t_s, state[2]);
     return;
   }
-  std::vector<dubins::Path> from_robot = path_from_robot(state, false);
-  if (off_start || chain_length_m(from_robot) <= planned.length_m() + kRestartSlack_m)
-    start_chain(std::move(from_robot), t_s, state[2]);
+  if (off_start) {
+    start_chain(path_from_robot(state, false), t_s, state[2]);
+    return;
+  }
+  const dubins::Path direct = dubins::shortest_path(robot, planned.end(), settings_.turning_radius_m);
+  const freespace::FreeSpace* clear = least_margin_ ? least_margin_.get() : settings_.keep_within.get();
+  if (direct.length_m() <= planned.length_m() + kRestartSlack_m && (!clear || clear->is_free(direct)))
+    start_path(direct, t_s, state[2]);
   else
     start_path(planned, t_s, state[2]);
-}
-
-bool TourFollower::keeps_clear(const dubins::Path& path) const {
-  return !settings_.keep_within || settings_.keep_within->is_free(path);
 }
 
 std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> state, bool any_heading) {
@@ -162,27 +165,47 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
     const std::vector<double> direct = turn_then_straight_headings(robot, end.x_m, end.y_m, rho);
     headings.insert(headings.begin(), direct.begin(), direct.end());
   }
-  const auto shortest = [&](bool must_keep_clear) {
+  // The shortest of the paths to `end` at `headings` that are free in
+  // `within` (null: any).
+  const auto shortest = [&](const freespace::FreeSpace* within) {
     std::optional<dubins::Path> best;
     for (const double heading : headings) {
       end.heading_rad = heading;
       dubins::Path candidate = dubins::shortest_path(robot, end, rho);
-      if ((!best || candidate.length_m() < best->length_m()) && (!must_keep_clear || keeps_clear(candidate)))
+      if ((!best || candidate.length_m() < best->length_m()) && (!within || within->is_free(candidate)))
         best = std::move(candidate);
     }
+    end.heading_rad = tour_[segment_].end().heading_rad;
     return best;
   };
-  if (auto clear = shortest(true)) return {*clear};
+  const freespace::FreeSpace* keep = settings_.keep_within.get();
+  if (auto clear = shortest(keep)) return {*clear};
   // Blocked at the planned heading: any heading that keeps clear will do.
   for (int k = 1; k < kRetryHeadings; ++k) headings.push_back(tour_[segment_].end().heading_rad + 2 * std::numbers::pi * k / kRetryHeadings);
-  if (auto clear = shortest(true)) return {*clear};
+  if (auto clear = shortest(keep)) return {*clear};
   // No single path keeps clear (the robot pushed close to a tree, facing
   // it): round it. Without this the controller holds the robot at the
   // obstacle's constraint, where it waits out every try of this weed and of
   // each weed after it.
-  end.heading_rad = tour_[segment_].end().heading_rad;
   if (std::vector<dubins::Path> chain = detour_from(robot, end); !chain.empty()) return chain;
-  return {*shortest(false)};  // nothing keeps clear: the controller's constraints still do
+  // Nor round it with the margin: with the least margin, a path, else a
+  // detour. (On a seeded field a retry left a robot facing a star 0.19 m
+  // from its clearance; the shortest path ran through the star, and the
+  // robot stood at its constraint for the rest of the run.)
+  if (least_margin_) {
+    if (auto clear = shortest(least_margin_.get())) return {*clear};
+    if (least_margin_->clearance_m(freespace::Point{robot.x_m, robot.y_m}) >= 0.0) {
+      ++detours_searched_;
+      detour::SearchLimits limits;
+      limits.max_expansions = settings_.detour_expansions;
+      detour::Detour d = detour::find_detour(*least_margin_, robot, end, rho, limits);
+      if (d.found()) {
+        ++detours_found_;
+        return std::move(d.paths);
+      }
+    }
+  }
+  return {*shortest(nullptr)};  // nothing keeps clear: the controller's constraints still do
 }
 
 std::vector<dubins::Path> TourFollower::detour_from(const dubins::Pose& robot, const dubins::Pose& end) {

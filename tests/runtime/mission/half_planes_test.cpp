@@ -56,23 +56,31 @@ TEST_CASE("a robot pushed outside the fence is kept to the field's side, not pus
   CHECK(side(planes[0], {2.0, 1.0}) > 0.0);
 }
 
-TEST_CASE("a polygon obstacle's plane has the whole obstacle beyond it, also for a non-convex one") {
+TEST_CASE("a non-convex obstacle's planes keep every point of it out, and leave its pocket open") {
   mission::Field field;
-  // A U open to the north: a robot above its right arm sees the hull's plane;
-  // one inside the U (the hull's pocket) sees the U's own nearest edge.
+  // A U open to the north: its pocket, 1 m wide, is room enough for the robot.
   field.obstacles.push_back({"trough", {1.5, 1.0}, 1.8, {{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}});
   const mission::HalfPlaneSource source(field);
+  auto in_u = [](mission::Point q) { return q.y_m > 0 && q.y_m < 2 && q.x_m > 0 && q.x_m < 3 && !(q.y_m > 1 && q.x_m > 1 && q.x_m < 2); };
   std::vector<nmpc::HalfPlane> planes;
-  for (const mission::Point robot : {mission::Point{4.0, 1.0}, mission::Point{1.5, 3.0}, mission::Point{-1.0, -1.0}}) {
-    source.nearest(robot, 5.0, 4, planes);
-    REQUIRE(planes.size() == 1);
-    CHECK(side(planes[0], robot) > 0.0);
-    for (const mission::Point& corner : field.obstacles[0].outline) CHECK(side(planes[0], corner) <= 1e-12);
+  for (const mission::Point robot : {mission::Point{4.0, 1.0}, mission::Point{1.5, 3.0}, mission::Point{-1.0, -1.0},
+                                     mission::Point{1.5, 1.3}}) {
+    INFO("robot at " << robot.x_m << ", " << robot.y_m);
+    source.nearest(robot, 10.0, 16, planes);
+    REQUIRE_FALSE(planes.empty());
+    for (const nmpc::HalfPlane& h : planes) CHECK(side(h, robot) > 0.0);
+    // Each point of the U lies beyond one of the planes at least.
+    for (double x = 0.05; x < 3.0; x += 0.1)
+      for (double y = 0.05; y < 2.0; y += 0.1)
+        if (in_u({x, y}))
+          CHECK(std::any_of(planes.begin(), planes.end(), [&](const nmpc::HalfPlane& h) { return side(h, {x, y}) <= 0.0; }));
   }
-  source.nearest({1.5, 1.3}, 5.0, 4, planes);  // in the pocket, 0.3 m above the U's floor, 0.5 m from its arms
-  REQUIRE(planes.size() == 1);
+  // In the pocket, 0.3 m above the U's floor: the floor's plane first, and the
+  // pocket's middle is open (the U's convex hull would have shut it).
+  source.nearest({1.5, 1.3}, 10.0, 16, planes);
   CHECK(planes[0].normal_y == Approx(1.0));
   CHECK(side(planes[0], {1.5, 1.3}) == Approx(0.3));
+  for (const nmpc::HalfPlane& h : planes) CHECK(side(h, {1.5, 1.7}) > 0.0);
 }
 
 TEST_CASE("the nearest features first, no more than the slots, none out of reach") {

@@ -26,15 +26,18 @@ freespace::FieldShapes wall_across() {
   return shapes;
 }
 
-// A follower on its way to the weed, its segment planned from beyond the
-// wall's north end, one sample in; the robot is then found elsewhere.
-struct BehindTheWall {
-  std::shared_ptr<const freespace::FreeSpace> keep_within =
-      std::make_shared<const freespace::FreeSpace>(wall_across(), 0.5);
+// A follower on its way to the weed, one sample into its segment; the
+// robot is then found elsewhere.
+struct Scene {
+  std::shared_ptr<const freespace::FreeSpace> keep_within;
   nmpc::NmpcController controller{unicycle_nlp, test::untimed()};
-  nmpc::TourFollower follower{controller, {dubins::shortest_path({1.6, 4.5, 0.0}, kWeed, kRho_m)}, settings()};
+  nmpc::TourFollower follower;
 
-  BehindTheWall() { (void)follower.update(std::vector{1.6, 4.5, 0.0}, 0.0); }
+  Scene(const freespace::FieldShapes& shapes, const dubins::Pose& planned_from)
+      : keep_within(std::make_shared<const freespace::FreeSpace>(shapes, 0.5)),
+        follower(controller, {dubins::shortest_path(planned_from, kWeed, kRho_m)}, settings()) {
+    (void)follower.update(std::vector{planned_from.x_m, planned_from.y_m, planned_from.heading_rad}, 0.0);
+  }
 
   nmpc::FollowerSettings settings() const {
     nmpc::FollowerSettings s;
@@ -49,7 +52,7 @@ struct BehindTheWall {
 
 TEST_CASE("pushed to where every Dubins path to the weed runs into a wall, the follower drives round its end",
           "[nmpc][follower][obstacle]") {
-  BehindTheWall scene;
+  Scene scene(wall_across(), {1.6, 4.5, 0.0});  // planned from beyond the wall's north end
   const std::vector pushed{0.0, 0.0, 0.0};
   const dubins::Pose robot{pushed[0], pushed[1], pushed[2]};
   for (int k = 0; k < 16; ++k) {  // the precondition: no single path does
@@ -70,9 +73,29 @@ TEST_CASE("pushed to where every Dubins path to the weed runs into a wall, the f
 
 TEST_CASE("without room to turn away, the follower searches no detour and leaves the robot to its constraints",
           "[nmpc][follower][obstacle]") {
-  BehindTheWall scene;
+  Scene scene(wall_across(), {1.6, 4.5, 0.0});
   // 0.32 m from the wall: less than the smallest disc a detour keeps.
   const auto out = scene.follower.update(std::vector{1.18, 0.0, 0.0}, 0.1);
   CHECK(out.event == nmpc::Event::kRejoin);
   CHECK(scene.follower.detours_searched() == 0);
+}
+
+TEST_CASE("in a corridor that narrows below the follower's margin, it takes the path that keeps the least margin",
+          "[nmpc][follower][obstacle]") {
+  // Walls 0.45 m either side of the robot, 0.40 m from x = 1 on: no detour
+  // keeps the room the robot has (0.44 m), the straight path keeps 0.40 m.
+  freespace::FieldShapes corridor;
+  for (const double side : {1.0, -1.0}) {
+    corridor.polygons.push_back(freespace::Polygon{{{-2.0, side * 0.45}, {1.0, side * 0.45}, {1.0, side * 1.45}, {-2.0, side * 1.45}}});
+    corridor.polygons.push_back(freespace::Polygon{{{1.0, side * 0.40}, {4.0, side * 0.40}, {4.0, side * 1.40}, {1.0, side * 1.40}}});
+  }
+  Scene scene(corridor, {-1.5, 0.0, 0.0});
+  const auto out = scene.follower.update(std::vector{0.0, 0.0, 0.0}, 0.1);
+  CHECK(out.event == nmpc::Event::kRejoin);
+  CHECK(scene.follower.detours_searched() == 1);  // for the room the robot has: none
+  CHECK(scene.follower.detours_found() == 0);
+  const dubins::Path& path = scene.follower.current_path();
+  CHECK(path.length_m() == Approx(3.0).epsilon(1e-9));  // straight on to the weed
+  CHECK_FALSE(scene.keep_within->is_free(path));
+  CHECK(freespace::FreeSpace(corridor, 0.33).is_free(path));
 }

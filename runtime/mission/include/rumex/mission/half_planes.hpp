@@ -16,14 +16,17 @@ class HalfPlaneSource {
   // (circles stay circles, in the controller's circle slots).
   explicit HalfPlaneSource(const Field& field);
 
-  bool empty() const { return fence_.empty() && hulls_.empty(); }
+  bool empty() const { return fence_.empty() && pieces_.empty(); }
 
   // Up to `slots` half-planes for a robot centred at `position`, from the
   // features within reach_m of it (metres), nearest first: for each fence
-  // edge and each polygon obstacle, the line through its point nearest to
-  // the robot, facing the robot. For an obstacle the point is on its convex
-  // hull, so the half-plane holds the whole obstacle on its far side; a
-  // fence edge's half-plane holds that edge. Writes into `out` (cleared).
+  // edge and each convex piece of a polygon obstacle, the line through its
+  // point nearest to the robot, facing the robot; features whose nearest
+  // point is the same (a corner) give one line. A piece's line holds the
+  // whole piece on its far side, and the pieces make up the obstacle, so the
+  // lines of the nearest pieces keep the robot out of the obstacle itself,
+  // pockets of a non-convex one included (its convex hull would shut them);
+  // a fence edge's line holds that edge. Writes into `out` (cleared).
   void nearest(Point position, double reach_m, std::size_t slots, std::vector<nmpc::HalfPlane>& out) const;
 
  private:
@@ -33,8 +36,9 @@ class HalfPlaneSource {
     Point nearest;  // the feature's point nearest to the robot
   };
   std::vector<Point> fence_;                // corners, counter-clockwise
-  std::vector<std::vector<Point>> hulls_;   // of each polygon obstacle, counter-clockwise
-  std::vector<std::vector<Point>> outlines_;  // the polygons themselves, for a robot inside a hull's pocket
+  // Convex pieces of the polygon obstacles, counter-clockwise: a convex
+  // obstacle is one piece, a non-convex one its triangles (ear clipping).
+  std::vector<std::vector<Point>> pieces_;
   mutable std::vector<Candidate> candidates_;  // scratch: no allocation per step once grown
 };
 

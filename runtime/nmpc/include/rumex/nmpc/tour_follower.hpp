@@ -73,8 +73,9 @@ struct FollowerSettings {
   // at an obstacle's constraint stands inside keep_within's margin), the
   // follower searches a detour (rumex::detour, at most detour_expansions
   // poses: milliseconds, on the rare sample that needs it) for a disc that
-  // just fits where the robot stands, but not below this radius: the
-  // controller's clearance, on which the robot would be held again.
+  // just fits where the robot stands, but not below this radius (the
+  // controller's clearance, on which the robot would be held again); where
+  // none is found, the paths and then a detour for a disc of this radius.
   double detour_min_radius_m = 0.0;
   std::size_t detour_expansions = 20000;
 };
@@ -156,7 +157,6 @@ class TourFollower {
   // A free chain from the robot to `end` round what blocks the direct
   // paths, or nothing (see FollowerSettings::detour_min_radius_m).
   std::vector<dubins::Path> detour_from(const dubins::Pose& robot, const dubins::Pose& end);
-  bool keeps_clear(const dubins::Path& path) const;
   bool approach_failed(std::span<const double> state, double s) const;
   double distance_to_end(std::span<const double> state) const;
   // What the last sample left: stopped, treated, missed, pushed off; may
@@ -186,6 +186,9 @@ class TourFollower {
   bool braking_ = false;       // this stop brakes instead of replaying
   WeedVisit current_;
   std::vector<WeedVisit> visits_;
+  // keep_within's shapes for a disc of detour_min_radius_m: where nothing
+  // keeps keep_within's margin, the paths that keep this one (null: none).
+  std::shared_ptr<const freespace::FreeSpace> least_margin_;
   int detours_searched_ = 0;
   int detours_found_ = 0;
 };
