@@ -167,17 +167,20 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < fields.size(); ++k) {
     const std::string& f = fields[k];
     const mission::PlannedTour& plan = plans[k].tours.front();
-    if (!plan.outside_fence.empty() || !plan.through_obstacles.empty())
-      std::cerr << fmt::format("{}: the plan leaves the fence in {} and crosses obstacles in {} stretch(es)\n", f,
-                               plan.outside_fence.size(), plan.through_obstacles.size());
+    std::cerr << fmt::format("{}: the plan leaves the fence in {} and comes within an obstacle's clearance in {} "
+                             "stretch(es)\n", f, plan.outside_fence.size(), plan.through_obstacles.size());
     const cli::DriveStage calm = cli::drive_stage(plans[k], cli::DriveArgs{}, planner, quiet);
     quiet_time_s.push_back(calm.metrics.sim_time_s);
     if (!logs_dir.empty()) {
       std::ofstream(logs_dir + "/" + std::to_string(k) + "_log.csv") << io::log_csv(calm.drive.result);
       std::ofstream(logs_dir + "/" + std::to_string(k) + "_drive_path.csv") << io::path_csv(calm.drive.segments);
     }
-    std::cerr << fmt::format("{}: noise-free {}/{} weeds in {:.1f} s\n", f, calm.metrics.weeds_reached,
-                             calm.metrics.weeds_total, calm.metrics.sim_time_s);
+    std::cerr << fmt::format("{}: noise-free {}/{} weeds in {:.1f} s, max error {:.3f} m, {} failed solves, {} "
+                             "violations, {} samples outside the fence or in an obstacle's clearance\n",
+                             f, calm.metrics.weeds_reached, calm.metrics.weeds_total, calm.metrics.sim_time_s,
+                             calm.metrics.max_final_error_m.value_or(0.0), calm.metrics.trouble.solves_failed,
+                             calm.metrics.constraint_violations,
+                             calm.metrics.samples_outside_fence + calm.metrics.samples_in_obstacles);
   }
 
   std::vector<Row> rows;
