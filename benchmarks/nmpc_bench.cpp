@@ -6,7 +6,7 @@
 //   nmpc_bench [--json FILE] [--cpu K] [--linear-solver suitesparse|mumps|both]
 //              [--processes 2 | --threads 2] [--ipopt-clock wallclock|stock]
 //              [--warm-mu X] [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]
-//              [--tour tour.csv [--radius M]] [--step-log FILE]
+//              [--tour tour.csv [--radius M]] [--step-log FILE] [--cost brake-late|paper]
 //
 // --tour drives the stops of a tour.csv (as `rumex plan` writes it) instead
 // of the ten-weed tour, from its first stop, with Dubins segments of --radius
@@ -14,6 +14,8 @@
 // whole control step (estimate to input, solve or not), its p99 and p100.
 // --step-log writes every step of the (last) run as CSV: where the longest
 // steps are, by segment, phase, status and iterations.
+// --cost paper drives the paper's cost (no distance pull) instead of the
+// module's default (issue 17).
 // --linear-solver both runs MUMPS and ours one after the other in this
 // process, so that they are compared on the same machine state.
 // --processes 2: two processes, one per core, each its own tour (the only
@@ -50,6 +52,7 @@ struct Options {
   int threads = 1;
   std::vector<std::string> linear_solvers{nlp::kSuiteSparseLinearSolver};
   nmpc::NmpcSettings settings;
+  nmpc::Tuning tuning;  // empty: the module's default cost
   std::string step_log_path;
 };
 
@@ -129,10 +132,11 @@ void write_step_log(const std::string& path, const sim::SimulationResult& r) {
   if (!out) throw std::runtime_error(path + ": cannot write the step log");
 }
 
-Run run_tour(nmpc::NmpcSettings settings, const std::string& linear_solver, const std::vector<dubins::Path>& tour,
-             const std::string& step_log_path = {}) {
+Run run_tour(nmpc::NmpcSettings settings, const nmpc::Tuning& tuning, const std::string& linear_solver,
+             const std::vector<dubins::Path>& tour, const std::string& step_log_path = {}) {
   settings.ipopt.linear_solver = linear_solver;
   nmpc::NmpcController controller(unicycle_nlp, settings);
+  controller.set_tuning(tuning);
   const auto start = std::chrono::steady_clock::now();
   sim::SimulationSettings sim_settings;
   sim_settings.max_time_s = 36000.0;
@@ -193,7 +197,7 @@ std::string two_processes(const Options& o) {
     const pid_t pid = fork();
     if (pid == 0) {
       pin_to(p);
-      std::ofstream(files.back()) << run_tour(o.settings, o.linear_solvers.front(), o.tour).json;
+      std::ofstream(files.back()) << run_tour(o.settings, o.tuning, o.linear_solvers.front(), o.tour).json;
       _exit(0);
     }
     children.push_back(pid);
@@ -213,7 +217,7 @@ std::string two_processes(const Options& o) {
 std::string two_threads(const Options& o) {
   const std::string& solver = o.linear_solvers.front();
   auto start = std::chrono::steady_clock::now();
-  const Run alone = run_tour(o.settings, solver, o.tour);
+  const Run alone = run_tour(o.settings, o.tuning, solver, o.tour);
   const double alone_s = seconds_since(start);
 
   std::vector<Run> runs(2);
@@ -222,7 +226,7 @@ std::string two_threads(const Options& o) {
   for (int t = 0; t < 2; ++t)
     workers.emplace_back([&, t] {
       pin_to(t);
-      runs[t] = run_tour(o.settings, solver, o.tour);
+      runs[t] = run_tour(o.settings, o.tuning, solver, o.tour);
     });
   for (auto& w : workers) w.join();
   const double both_s = seconds_since(start);
@@ -265,6 +269,11 @@ int main(int argc, char** argv) {
       else if (arg == "--budget") o.settings.time_budget_s = std::stod(value());
       else if (arg == "--tour") tour_path = value();
       else if (arg == "--step-log") o.step_log_path = value();
+      else if (arg == "--cost") {
+        const std::string v = value();
+        if (v == "paper") o.tuning = nmpc::Tuning::paper_cost();
+        else if (v != "brake-late") throw std::invalid_argument("--cost is brake-late or paper");
+      }
       else if (arg == "--radius") radius_m = std::stod(value());
       else if (arg == "--ipopt") {
         const std::string kv = value();
@@ -305,7 +314,7 @@ int main(int argc, char** argv) {
   } else {
     pin_to(o.cpu < 0 ? 0 : o.cpu);
     for (std::size_t k = 0; k < o.linear_solvers.size(); ++k)
-      json += (k ? ",\n " : "") + run_tour(o.settings, o.linear_solvers[k], o.tour, o.step_log_path).json;
+      json += (k ? ",\n " : "") + run_tour(o.settings, o.tuning, o.linear_solvers[k], o.tour, o.step_log_path).json;
     if (o.linear_solvers.size() > 1) json = "[" + json + "]";
   }
   std::cout << json << "\n";

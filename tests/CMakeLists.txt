@@ -96,7 +96,7 @@ rumex_add_test_executable(runtime_estimation_tests
   LIBRARIES rumex::estimation rumex::sim rumex_generated_unicycle)
 
 rumex_add_test_executable(runtime_sim_tests
-  SOURCES runtime/sim/closed_loop_test.cpp runtime/sim/faults_test.cpp
+  SOURCES runtime/sim/closed_loop_test.cpp runtime/sim/faults_test.cpp runtime/sim/cost_shape_test.cpp
   LIBRARIES rumex::sim rumex_generated_unicycle rumex_generated_unicycle_accel)
 
 rumex_add_test_executable(runtime_dtsp_tests

@@ -1,5 +1,7 @@
 #include "unicycle_accel.hpp"
 
+#include "ocp/distance_pull.hpp"
+
 namespace rumex::models {
 
 using rumex::gen::Expr;
@@ -20,17 +22,21 @@ ShootingModel unicycle_accel_model() {
                   {"R", {0.1, 1.0}},
                   {"q_s", {1e4}},
                   {"r_min", {0.5}},
-                  {"quadratic_weight", {1e-3}}};
+                  {"quadratic_weight", {1e-3}},
+                  {"distance_weight", {kDistanceWeight}},
+                  {"distance_smoothing", {kDistanceSmoothing_m}}};
 
   m.dynamics = [](const Vec& x, const Vec& u) {
     return Vec{x[3] * cos(x[2]), x[3] * sin(x[2]), x[4], u[0], u[1]};
   };
-  // The paper's cost with R on the velocity states, as in models/unicycle.
+  // The paper's cost with R on the velocity states, and the distance pull, as
+  // in models/unicycle.
   m.stage_cost = [](const Vec& x, const Vec&, const SymbolicPose& ref, const ParameterView& p) {
     const Expr ex = x[0] - ref.x, ey = x[1] - ref.y, eh = x[2] - ref.heading;
     const Expr state = p("Q")[0] * square(ex) + p("Q")[1] * square(ey) + p("Q")[2] * square(eh);
     const Expr velocity = p("R")[0] * square(x[3]) + p("R")[1] * square(x[4]);
-    return square(state) + square(velocity) + p("quadratic_weight")[0] * (state + velocity);
+    return square(state) + square(velocity) + p("quadratic_weight")[0] * (state + velocity) +
+           distance_pull(ex, ey, p);
   };
   m.offset_cost = [](Expr s, const ParameterView& p) { return p("q_s")[0] * square(1.0 - s); };
   m.stage_constraints = [](const Vec&, const Vec&, const Vec&, const ParameterView&) { return std::vector<Row>{}; };

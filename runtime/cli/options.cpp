@@ -135,6 +135,22 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
       ->check(kWeight);
   c.add_option("--R", a.R, "Input weights R (v, omega), e.g. 0.1,1.0 (default: the paper's)")->delimiter(',')->check(kWeight);
   c.add_option("--q-s", a.q_s, "Weight of the offset cost q_s (1 - s)^2 (default: the paper's 1e4)")->check(kOffsetWeight);
+  c.add_option("--cost", a.cost,
+               "Stage cost: brake-late (the paper's with a pull toward p(s) of constant strength: full speed, "
+               "braking as late as the rate limits allow) or paper (the paper's quartic costs, which crawl onto "
+               "every weed); --distance-weight overrides either")
+      ->check(CLI::IsMember({"brake-late", "paper"}))
+      ->capture_default_str();
+  c.add_option("--quadratic-weight", a.quadratic_weight,
+               "Weight of the quadratic term beside the quartic costs (default 1e-3; 0: the paper's cost exactly)")
+      ->check(kWeight);
+  c.add_option("--distance-weight", a.distance_weight,
+               "Weight of the distance pull toward p(s) on every stage (default 3 with --cost brake-late; 0: the "
+               "paper's cost)")
+      ->check(kWeight);
+  c.add_option("--distance-smoothing", a.distance_smoothing_m,
+               "Radius within which the distance pull is quadratic, metres (default 0.05)")
+      ->check(kTerminalTolerance);
   c.add_option("--du-max", a.du_max, "Largest input change per sample, e.g. 0.05,0.19 (m/s, rad/s)")
       ->delimiter(',')
       ->check(kInputChange);
@@ -236,12 +252,16 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
   s.nmpc.robot_radius_m = d.robot_radius_m;
   s.nmpc.time_budget_s = d.time_budget_s;
   s.nmpc.ipopt.linear_solver = d.linear_solver;
+  if (d.cost == "paper") s.tuning = nmpc::Tuning::paper_cost();
   s.tuning.r_min_m = d.r_min_m;
   s.tuning.Q = d.Q;
   s.tuning.R = d.R;
   s.tuning.q_s = d.q_s;
   s.tuning.du_max = d.du_max;
   s.tuning.terminal_tolerance = d.terminal_tolerance;
+  s.tuning.quadratic_weight = d.quadratic_weight;
+  if (d.distance_weight) s.tuning.distance_weight = d.distance_weight;
+  s.tuning.distance_smoothing_m = d.distance_smoothing_m;
   s.simulation.follower.dwell_s = d.dwell_s;
   s.simulation.follower.position_tolerance_m = d.tolerance_m;
   s.simulation.follower.aim_tolerance_m = d.tolerance_m / 2;

@@ -144,6 +144,18 @@ void NmpcController::set_tuning(const Tuning& t) {
     if (!(*t.terminal_slack_weight > 0.0)) throw std::invalid_argument("NMPC: terminal slack weight must be positive");
     write_block(layout_.terminal_slack_weight, std::span(&*t.terminal_slack_weight, 1), "terminal_slack_weight");
   }
+  if (t.quadratic_weight) {
+    if (!(*t.quadratic_weight >= 0.0)) throw std::invalid_argument("NMPC: quadratic weight must be >= 0");
+    write_block(layout_.quadratic_weight, std::span(&*t.quadratic_weight, 1), "quadratic_weight");
+  }
+  if (t.distance_weight) {
+    if (!(*t.distance_weight >= 0.0)) throw std::invalid_argument("NMPC: distance weight must be >= 0");
+    write_block(layout_.distance_weight, std::span(&*t.distance_weight, 1), "distance_weight");
+  }
+  if (t.distance_smoothing_m) {
+    if (!(*t.distance_smoothing_m > 0.0)) throw std::invalid_argument("NMPC: distance smoothing must be positive");
+    write_block(layout_.distance_smoothing, std::span(&*t.distance_smoothing_m, 1), "distance_smoothing");
+  }
 }
 
 void NmpcController::set_last_input(std::span<const double> input) {

@@ -76,6 +76,9 @@ OcpLayout resolve_layout(const rumex_nlp& nlp) {
   l.q_s = find_parameter_block(nlp, "q_s");
   l.r_min = find_parameter_block(nlp, "r_min");
   l.du_max = find_parameter_block(nlp, "du_max");
+  l.quadratic_weight = find_parameter_block(nlp, "quadratic_weight");
+  l.distance_weight = find_parameter_block(nlp, "distance_weight");
+  l.distance_smoothing = find_parameter_block(nlp, "distance_smoothing");
   return l;
 }
 

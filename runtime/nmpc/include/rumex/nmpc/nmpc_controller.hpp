@@ -56,6 +56,25 @@ struct Tuning {
   // Price of missing that band, per tolerance (default 100): high enough that
   // the band is kept wherever it can be reached, so rarely worth changing.
   std::optional<double> terminal_slack_weight;
+  // Weight of the quadratic term beside the quartic costs (default 1e-3; 0:
+  // the paper's cost exactly).
+  std::optional<double> quadratic_weight;
+  // The distance pull w_d (sqrt(|pos - p(s)|^2 + d^2) - d) on every stage
+  // (models/ocp/distance_pull.hpp): its weight (>= 0; the module's default is
+  // 3, 0 is the paper's cost) and its smoothing radius d, metres (> 0;
+  // default 0.05). It makes the robot drive at its limits and brake late
+  // instead of crawling onto every weed (issue 17).
+  std::optional<double> distance_weight;
+  std::optional<double> distance_smoothing_m;
+
+  // The paper's cost as rumex ran it before issue 17: the quartic stage and
+  // offset costs with the small quadratic term, no distance pull. Set
+  // quadratic_weight to 0 as well for the paper's cost exactly.
+  static Tuning paper_cost() {
+    Tuning t;
+    t.distance_weight = 0.0;
+    return t;
+  }
 };
 
 struct NmpcSettings {
