@@ -1,5 +1,6 @@
-// A stage-cost term that ends the crawl onto a weed (issue 17): the distance
-// from the predicted position to p(s), smoothed within a radius.
+// Two cost terms that end the crawl onto a weed (issue 17): on every stage the
+// distance from the predicted position to p(s), smoothed within a radius, and
+// on s a reward for the path left behind, so that the first does not hold s back.
 #pragma once
 
 #include "ocp/multiple_shooting.hpp"
@@ -26,6 +27,21 @@ namespace rumex::models {
 inline constexpr double kDistanceWeight = 3.0;
 // Smaller (2 cm) measured about as fast, larger (10 cm) 1.3 % slower.
 inline constexpr double kDistanceSmoothing_m = 0.05;
+
+// The pull toward p(s) resists moving p(s) on: up to w_d per stage and metre,
+// N w_d = 60 per metre over the horizon. The paper's offset cost
+// q_s (1 - s)^2 pushes s on by 2 q_s (1 - s) / L per metre, which vanishes
+// at s = 1 and is weak on a long segment (L metres): without more, the
+// robot stood 2.6 cm short of the end of a 25 m straight, at s = 0.999, and
+// crawled. A reward of w_p per metre of path left, w_p (1 - s) L, exceeds
+// the pull's resistance everywhere, so s reaches 1 as soon as p(1) is in
+// reach. w_p = 0 (nmpc::Tuning::paper_cost) leaves the paper's offset cost.
+inline constexpr double kProgressWeight = 100.0;
+
+inline rumex::gen::Expr progress_reward(const rumex::gen::Expr& s, const ParameterView& p) {
+  const Vec& segment = p("segment");  // [x, y, heading, then (curvature, length) of three pieces]
+  return p("progress_weight")[0] * (1.0 - s) * (segment[4] + segment[6] + segment[8]);
+}
 inline rumex::gen::Expr distance_pull(const rumex::gen::Expr& ex, const rumex::gen::Expr& ey, const ParameterView& p) {
   const rumex::gen::Expr d = p("distance_smoothing")[0];
   return p("distance_weight")[0] * (sqrt(square(ex) + square(ey) + square(d)) - d);

@@ -26,7 +26,8 @@ ShootingModel unicycle_model() {
                   {"du_max", {0.05, 0.19}},  // u_max / 10 per step
                   {"quadratic_weight", {1e-3}},
                   {"distance_weight", {kDistanceWeight}},
-                  {"distance_smoothing", {kDistanceSmoothing_m}}};
+                  {"distance_smoothing", {kDistanceSmoothing_m}},
+                  {"progress_weight", {kProgressWeight}}};
 
   m.dynamics = [](const Vec& x, const Vec& u) { return Vec{u[0] * cos(x[2]), u[0] * sin(x[2]), u[1]}; };
   // l = ||x - p(s)||_Q^4 + ||u||_R^4 (the paper) + w (||x - p(s)||_Q^2 + ||u||_R^2)
@@ -35,16 +36,17 @@ ShootingModel unicycle_model() {
   // vanishes as the robot nears p(1), it creeps, and Ipopt's iterations climb
   // there. A small quadratic term (w = 1e-3, a few percent of the quartic at
   // half a metre) keeps the curvature and barely changes the paper's behaviour
-  // away from the target. The distance term (w_d = 3, d = 5 cm) is what ends
-  // the crawl (issue 17): see models/ocp/distance_pull.hpp. w = w_d = 0
-  // restores the paper's cost exactly.
+  // away from the target. The distance term (w_d = 3, d = 5 cm), with the
+  // progress reward on s in the offset cost, is what ends the crawl (issue
+  // 17): see models/ocp/distance_pull.hpp. w = w_d = w_p = 0 restores the
+  // paper's cost exactly.
   m.stage_cost = [](const Vec& x, const Vec& u, const SymbolicPose& ref, const ParameterView& p) {
     const Expr ex = x[0] - ref.x, ey = x[1] - ref.y, eh = x[2] - ref.heading;
     const Expr state = p("Q")[0] * square(ex) + p("Q")[1] * square(ey) + p("Q")[2] * square(eh);
     const Expr input = p("R")[0] * square(u[0]) + p("R")[1] * square(u[1]);
     return square(state) + square(input) + p("quadratic_weight")[0] * (state + input) + distance_pull(ex, ey, p);
   };
-  m.offset_cost = [](Expr s, const ParameterView& p) { return p("q_s")[0] * square(1.0 - s); };
+  m.offset_cost = [](Expr s, const ParameterView& p) { return p("q_s")[0] * square(1.0 - s) + progress_reward(s, p); };
   m.stage_constraints = [](const Vec&, const Vec& u, const Vec& u_before, const ParameterView& p) {
     const Expr r_min = p("r_min")[0];
     return std::vector<Row>{

@@ -24,7 +24,8 @@ ShootingModel unicycle_accel_model() {
                   {"r_min", {0.5}},
                   {"quadratic_weight", {1e-3}},
                   {"distance_weight", {kDistanceWeight}},
-                  {"distance_smoothing", {kDistanceSmoothing_m}}};
+                  {"distance_smoothing", {kDistanceSmoothing_m}},
+                  {"progress_weight", {kProgressWeight}}};
 
   m.dynamics = [](const Vec& x, const Vec& u) {
     return Vec{x[3] * cos(x[2]), x[3] * sin(x[2]), x[4], u[0], u[1]};
@@ -38,7 +39,7 @@ ShootingModel unicycle_accel_model() {
     return square(state) + square(velocity) + p("quadratic_weight")[0] * (state + velocity) +
            distance_pull(ex, ey, p);
   };
-  m.offset_cost = [](Expr s, const ParameterView& p) { return p("q_s")[0] * square(1.0 - s); };
+  m.offset_cost = [](Expr s, const ParameterView& p) { return p("q_s")[0] * square(1.0 - s) + progress_reward(s, p); };
   m.stage_constraints = [](const Vec&, const Vec&, const Vec&, const ParameterView&) { return std::vector<Row>{}; };
   m.state_constraints = [](const Vec& x, const ParameterView& p) {
     const Expr r_min = p("r_min")[0];

@@ -138,7 +138,7 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   c.add_option("--cost", a.cost,
                "Stage cost: brake-late (the paper's with a pull toward p(s) of constant strength: full speed, "
                "braking as late as the rate limits allow) or paper (the paper's quartic costs, which crawl onto "
-               "every weed); --distance-weight overrides either")
+               "every weed); --distance-weight and --progress-weight override either")
       ->check(CLI::IsMember({"brake-late", "paper"}))
       ->capture_default_str();
   c.add_option("--quadratic-weight", a.quadratic_weight,
@@ -151,6 +151,10 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   c.add_option("--distance-smoothing", a.distance_smoothing_m,
                "Radius within which the distance pull is quadratic, metres (default 0.05)")
       ->check(kTerminalTolerance);
+  c.add_option("--progress-weight", a.progress_weight,
+               "Reward per metre of the segment left behind by s (default 100 with --cost brake-late; 0: the "
+               "paper's offset cost)")
+      ->check(kWeight);
   c.add_option("--du-max", a.du_max, "Largest input change per sample, e.g. 0.05,0.19 (m/s, rad/s)")
       ->delimiter(',')
       ->check(kInputChange);
@@ -261,6 +265,7 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
   s.tuning.terminal_tolerance = d.terminal_tolerance;
   s.tuning.quadratic_weight = d.quadratic_weight;
   if (d.distance_weight) s.tuning.distance_weight = d.distance_weight;
+  if (d.progress_weight) s.tuning.progress_weight = d.progress_weight;
   s.tuning.distance_smoothing_m = d.distance_smoothing_m;
   s.simulation.follower.dwell_s = d.dwell_s;
   s.simulation.follower.position_tolerance_m = d.tolerance_m;

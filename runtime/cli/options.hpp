@@ -35,7 +35,7 @@ struct DriveArgs {
   std::vector<double> Q, R, du_max, terminal_tolerance;
   std::optional<double> q_s;
   std::string cost = "brake-late";  // brake-late | paper
-  std::optional<double> quadratic_weight, distance_weight, distance_smoothing_m;
+  std::optional<double> quadratic_weight, distance_weight, distance_smoothing_m, progress_weight;
   double robot_radius_m = 0.3;
   double dwell_s = 1.0;
   double tolerance_m = 0.05;

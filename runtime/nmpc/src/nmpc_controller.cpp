@@ -156,6 +156,10 @@ void NmpcController::set_tuning(const Tuning& t) {
     if (!(*t.distance_smoothing_m > 0.0)) throw std::invalid_argument("NMPC: distance smoothing must be positive");
     write_block(layout_.distance_smoothing, std::span(&*t.distance_smoothing_m, 1), "distance_smoothing");
   }
+  if (t.progress_weight) {
+    if (!(*t.progress_weight >= 0.0)) throw std::invalid_argument("NMPC: progress weight must be >= 0");
+    write_block(layout_.progress_weight, std::span(&*t.progress_weight, 1), "progress_weight");
+  }
 }
 
 void NmpcController::set_last_input(std::span<const double> input) {

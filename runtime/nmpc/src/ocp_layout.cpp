@@ -79,6 +79,7 @@ OcpLayout resolve_layout(const rumex_nlp& nlp) {
   l.quadratic_weight = find_parameter_block(nlp, "quadratic_weight");
   l.distance_weight = find_parameter_block(nlp, "distance_weight");
   l.distance_smoothing = find_parameter_block(nlp, "distance_smoothing");
+  l.progress_weight = find_parameter_block(nlp, "progress_weight");
   return l;
 }
 

@@ -84,7 +84,10 @@ TEST_CASE("without noise the terminal slacks stay unused: every prediction ends 
       ++solves;
       const auto miss = terminal_miss(out, segment);
       INFO("segment from (" << segment.start.x_m << ", " << segment.start.y_m << "), step " << step << ", s " << out.s);
-      for (double m : miss) CHECK(m <= tolerance + 1e-8);
+      // 1 um of numerical slack: with the default cost (issue 17's progress
+      // reward) the optimum lies on the band's edge, where Ipopt's barrier
+      // leaves the slack at about 1e-5 tolerances (measured: 2.5e-8 m).
+      for (double m : miss) CHECK(m <= tolerance + 1e-6);
       if (out.s >= 0.999) break;
       state = sim::integrate(unicycle_nlp, state, out.input, UNICYCLE_NLP_DT_S, 10);
     }
@@ -171,7 +174,7 @@ TEST_CASE("on a straight segment the robot converges to the end and stops", "[si
     if (row.phase != nmpc::Phase::kDwelling) continue;
     CHECK(row.input[0] < settings.follower.stop_speed_mps);
     CHECK(row.state[0] >= previous_x);
-    CHECK(row.state[0] <= 3.0 + terminal_tolerance_m);
+    CHECK(row.state[0] <= 3.0 + terminal_tolerance_m + 1e-6);  // on the band's edge, to Ipopt's accuracy
     previous_x = row.state[0];
   }
 }

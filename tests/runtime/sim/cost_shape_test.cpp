@@ -1,6 +1,6 @@
-// The stage cost's distance pull (issue 17, models/ocp/distance_pull.hpp):
-// the module's default drives at the limits and brakes late; the paper's
-// cost, still an option, crawls onto every weed.
+// The cost's distance pull and progress reward (issue 17,
+// models/ocp/distance_pull.hpp): the module's default drives at the limits
+// and brakes late; the paper's cost, still an option, crawls onto every weed.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -42,9 +42,7 @@ void check_every_weed_every_solve(const sim::SimulationResult& r, std::size_t we
   test::check_applied_inputs(r);
 }
 
-// The objective at the module's start point, with one parameter changed.
-double objective(const std::vector<double>& x, std::vector<double> p, int index, double value) {
-  p[index] = value;
+double objective(const std::vector<double>& x, const std::vector<double>& p) {
   std::vector<double> work(unicycle_nlp.work_size);
   double f = 0.0;
   unicycle_nlp.f(x.data(), p.data(), &f, work.data());
@@ -53,12 +51,12 @@ double objective(const std::vector<double>& x, std::vector<double> p, int index,
 
 }  // namespace
 
-TEST_CASE("the distance pull is the only difference from the paper's cost, and its weight 0 removes it",
-          "[sim][cost]") {
+TEST_CASE("the distance pull and the progress reward are the only difference from the paper's cost", "[sim][cost]") {
   // A straight 2 m segment, the robot at its start, the predicted states
-  // scattered about it and s halfway: the objective with the pull, less the
-  // objective without it, is w_d sum_k (sqrt(|pos(k) - p(s)|^2 + d^2) - d)
-  // over k = 0..N-1, and without it the smoothing radius changes nothing.
+  // scattered about it and s halfway: the default objective less the paper's
+  // is w_d sum_k (sqrt(|pos(k) - p(s)|^2 + d^2) - d) over k = 0..N-1 plus
+  // w_p (1 - s) L, and with both weights 0 the smoothing radius changes
+  // nothing.
   const auto segment = dubins::shortest_path({0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, test::kTourRadius);
   std::vector<double> p(unicycle_nlp.p_default, unicycle_nlp.p_default + unicycle_nlp.np);
   const auto seg = nmpc::segment_parameters(segment);
@@ -80,14 +78,19 @@ TEST_CASE("the distance pull is the only difference from the paper's cost, and i
     const double py = k == 0 ? 0.0 : x[UNICYCLE_NLP_X_X1 + (k - 1) * stage + 1];
     pull += std::sqrt((px - target_x) * (px - target_x) + py * py + d * d) - d;
   }
-  const double with = objective(x, p, UNICYCLE_NLP_P_DISTANCE_WEIGHT, 3.0);
-  const double without = objective(x, p, UNICYCLE_NLP_P_DISTANCE_WEIGHT, 0.0);
-  CHECK(with - without == Approx(3.0 * pull).epsilon(1e-9));
-  p[UNICYCLE_NLP_P_DISTANCE_WEIGHT] = 0.0;
-  CHECK(objective(x, p, UNICYCLE_NLP_P_DISTANCE_SMOOTHING, 0.5) == without);
-  // The module's default is the pull; Tuning::paper_cost() sets it to 0.
-  CHECK(unicycle_nlp.p_default[UNICYCLE_NLP_P_DISTANCE_WEIGHT] > 0.0);
-  CHECK(nmpc::Tuning::paper_cost().distance_weight == 0.0);
+  const double w_d = unicycle_nlp.p_default[UNICYCLE_NLP_P_DISTANCE_WEIGHT];
+  const double w_p = unicycle_nlp.p_default[UNICYCLE_NLP_P_PROGRESS_WEIGHT];
+  REQUIRE(w_d > 0.0);  // the module's default is the new cost
+  REQUIRE(w_p > 0.0);
+  const double with = objective(x, p);
+  // Tuning::paper_cost() sets both weights to 0.
+  const nmpc::Tuning paper = nmpc::Tuning::paper_cost();
+  p[UNICYCLE_NLP_P_DISTANCE_WEIGHT] = *paper.distance_weight;
+  p[UNICYCLE_NLP_P_PROGRESS_WEIGHT] = *paper.progress_weight;
+  const double without = objective(x, p);
+  CHECK(with - without == Approx(w_d * pull + w_p * (1 - s) * segment.length_m()).epsilon(1e-9));
+  p[UNICYCLE_NLP_P_DISTANCE_SMOOTHING] = 0.5;
+  CHECK(objective(x, p) == without);
 }
 
 TEST_CASE("the default cost drives the ten-weed tour in less simulated time than the paper's, as well",
@@ -157,4 +160,23 @@ TEST_CASE("a via point on a straight line is passed at speed with the default co
   for (const auto& row : r.log)
     if (std::fabs(row.state[0] - 2.0) <= 0.3) slowest_near_joint = std::min(slowest_near_joint, row.input[0]);
   CHECK(slowest_near_joint >= 0.45);
+}
+
+TEST_CASE("on a long straight the progress reward keeps the pull from holding s short of the weed",
+          "[sim][closed-loop][cost]") {
+  // 25 m: the paper's offset cost pushes s on by 2 q_s (1 - s) / L per
+  // metre, too little against the pull's 60 near s = 1 (measured without the
+  // reward: 2.6 cm short at rest, then a crawl of 11 s).
+  const std::vector<dubins::Path> tour{
+      dubins::shortest_path({0.0, 0.0, 0.0}, {25.0, 0.0, 0.0}, test::kTourRadius)};
+  const auto with = drive(tour, {});
+  check_every_weed_every_solve(with, 1);
+  CHECK(with.visits.front().final_error_m <= 0.002);
+  CHECK(finished_at_s(with) <= 25.0 / 0.5 + 1.0 + 1.0 + 1.0);  // the floor, the dwell and 1 s
+
+  nmpc::Tuning pull_alone;
+  pull_alone.progress_weight = 0.0;
+  const auto without = drive(tour, pull_alone);
+  REQUIRE(without.visits.size() == 1);
+  CHECK(without.visits.front().final_error_m > 0.01);
 }

@@ -66,13 +66,19 @@ struct Tuning {
   // instead of crawling onto every weed (issue 17).
   std::optional<double> distance_weight;
   std::optional<double> distance_smoothing_m;
+  // The reward w_p (1 - s) L per metre of the segment left (>= 0; default
+  // 100, 0 the paper's offset cost), which keeps the pull from holding s
+  // short of 1 on long segments.
+  std::optional<double> progress_weight;
 
   // The paper's cost as rumex ran it before issue 17: the quartic stage and
-  // offset costs with the small quadratic term, no distance pull. Set
-  // quadratic_weight to 0 as well for the paper's cost exactly.
+  // offset costs with the small quadratic term, no distance pull and no
+  // progress reward. Set quadratic_weight to 0 as well for the paper's cost
+  // exactly.
   static Tuning paper_cost() {
     Tuning t;
     t.distance_weight = 0.0;
+    t.progress_weight = 0.0;
     return t;
   }
 };

@@ -37,7 +37,7 @@ struct OcpLayout {
   // In p: tuning blocks; absent ones have size 0.
   BlockRef Q, R, q_s, r_min, du_max;
   // In p: the cost's shape beside the paper's terms (models/ocp/distance_pull.hpp).
-  BlockRef quadratic_weight, distance_weight, distance_smoothing;
+  BlockRef quadratic_weight, distance_weight, distance_smoothing, progress_weight;
 
   int u(int k) const { return u0.offset + k * stage_size; }        // first element of u(k), k < N
   int x(int k) const { return x1.offset + (k - 1) * stage_size; }  // first element of x(k), 1 <= k <= N
