@@ -7,6 +7,7 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "rumex/dtsp/free_space_lengths.hpp"
 #include "rumex/dtsp/planner.hpp"
@@ -46,6 +47,14 @@ FieldShapes posts_among(const std::vector<Weed>& weeds, int count, double width_
 
 bool same_plans(const Plan& a, const Plan& b) {
   return a.order == b.order && a.headings_rad == b.headings_rad && a.length_m == b.length_m && a.closed == b.closed;
+}
+
+// The poses at both ends of the i-th edge of a closed plan.
+std::pair<Pose, Pose> edge_poses(const std::vector<Weed>& weeds, const Plan& plan, std::size_t i) {
+  const std::size_t n = plan.order.size(), j = (i + 1) % n;
+  const Weed& a = weeds[plan.order[i]];
+  const Weed& b = weeds[plan.order[j]];
+  return {{a.x_m, a.y_m, plan.headings_rad[i]}, {b.x_m, b.y_m, plan.headings_rad[j]}};
 }
 
 PlanOptions quick_options(int headings) {
@@ -131,9 +140,7 @@ TEST_CASE("among posts, every edge of a coupled plan has a free way and the plan
   std::size_t blocked = 0;
   const std::size_t n = plan.order.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Weed& a = weeds[plan.order[i]];
-    const Weed& b = weeds[plan.order[(i + 1) % n]];
-    const Pose from{a.x_m, a.y_m, plan.headings_rad[i]}, to{b.x_m, b.y_m, plan.headings_rad[(i + 1) % n]};
+    const auto [from, to] = edge_poses(weeds, plan, i);
     const auto chain = lengths->chain(from, to, rho_m);
     REQUIRE(chain.found());
     blocked += !lengths->space().is_free(rumex::dubins::shortest_path(from, to, rho_m));
@@ -170,10 +177,8 @@ TEST_CASE("refining the headings through free space keeps every edge free and ne
   auto blocked_edges = [&](const Plan& p) {
     int blocked = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Weed& a = weeds[p.order[i]];
-      const Weed& b = weeds[p.order[(i + 1) % n]];
-      blocked += !lengths->space().is_free(rumex::dubins::shortest_path(
-          {a.x_m, a.y_m, p.headings_rad[i]}, {b.x_m, b.y_m, p.headings_rad[(i + 1) % n]}, rho_m));
+      const auto [from, to] = edge_poses(weeds, p, i);
+      blocked += !lengths->space().is_free(rumex::dubins::shortest_path(from, to, rho_m));
     }
     return blocked;
   };
@@ -188,10 +193,8 @@ TEST_CASE("refining the headings through free space keeps every edge free and ne
   CHECK(blocked_edges(refined) <= blocked_edges(plan));
   double driven_m = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Weed& a = weeds[refined.order[i]];
-    const Weed& b = weeds[refined.order[(i + 1) % n]];
-    const auto chain = lengths->chain({a.x_m, a.y_m, refined.headings_rad[i]},
-                                      {b.x_m, b.y_m, refined.headings_rad[(i + 1) % n]}, rho_m);
+    const auto [from, to] = edge_poses(weeds, refined, i);
+    const auto chain = lengths->chain(from, to, rho_m);
     REQUIRE(chain.found());
     driven_m += chain.length_m;
   }
