@@ -10,7 +10,8 @@ namespace {
 
 constexpr sim::FaultKind kKinds[] = {sim::FaultKind::kDropout,         sim::FaultKind::kNonFinite,
                                      sim::FaultKind::kMeasurementJump, sim::FaultKind::kPoseJump,
-                                     sim::FaultKind::kSolverFailure,   sim::FaultKind::kSolverOverrun};
+                                     sim::FaultKind::kSolverFailure,   sim::FaultKind::kSolverOverrun,
+                                     sim::FaultKind::kSlowSolver};
 
 std::string quoted(const std::string& text) { return "'" + (text.size() > 40 ? text.substr(0, 40) + "..." : text) + "'"; }
 
@@ -50,7 +51,15 @@ sim::Fault parse_fault(const std::string& text) {
   if (!known) throw std::invalid_argument("--fault: unknown kind " + quoted(fields[0]) + " (one of " + names + ")");
   fault.from_s = number(fields[1], "FROM_S", 0.0, 1e6, 0.0);
   fault.duration_s = number(fields.size() > 2 ? fields[2] : "", "DURATION_S", 0.0, 3600.0, fault.duration_s);
-  fault.jump_m = number(fields.size() > 3 ? fields[3] : "", "JUMP_M", 0.0, 100.0, fault.jump_m);
+  const std::string size = fields.size() > 3 ? fields[3] : "";
+  if (fault.kind == sim::FaultKind::kSlowSolver) {
+    const double iterations = number(size, "ITERATIONS", 1.0, 1000.0, fault.iterations);
+    if (iterations != std::floor(iterations))
+      throw std::invalid_argument("--fault: ITERATIONS must be a whole number, got " + quoted(size));
+    fault.iterations = static_cast<int>(iterations);
+  } else {
+    fault.jump_m = number(size, "JUMP_M", 0.0, 100.0, fault.jump_m);
+  }
   return fault;
 }
 

@@ -191,7 +191,8 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
       ->capture_default_str();
   c.add_option("--fault", a.faults,
                "A fault to drive through, KIND:FROM_S[:DURATION_S[:JUMP_M]] (dropout, non_finite, measurement_jump, "
-               "pose_jump, solver_failure, solver_overrun; default 1 s, 0.5 m), repeatable");
+               "pose_jump, solver_failure, solver_overrun; default 1 s, 0.5 m), or slow_solver:FROM_S[:DURATION_S"
+               "[:ITERATIONS]] (every solve cut after ITERATIONS, default 4), repeatable");
   c.add_option("--noise-seed", a.noise_seed, "Seed of the noise")->capture_default_str();
   c.add_option("--max-time", a.max_time_s, "Stop the simulation after this, seconds (0: enough for the tour)")
       ->check(kMaxTime)

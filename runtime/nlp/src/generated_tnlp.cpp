@@ -102,11 +102,17 @@ bool GeneratedTnlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Nu
   return true;
 }
 
-bool GeneratedTnlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
-                                          Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+bool GeneratedTnlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number /*objective*/,
+                                          Ipopt::Number /*inf_pr*/, Ipopt::Number /*inf_du*/, Ipopt::Number mu,
+                                          Ipopt::Number, Ipopt::Number,
                                           Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                           Ipopt::IpoptCalculatedQuantities*) {
   state_.iterations = iter;
+  state_.barrier_mu = mu;
+  if (state_.iteration_budget > 0 && iter >= state_.iteration_budget) {
+    state_.budget_exceeded = true;
+    return false;
+  }
   if (state_.time_budget_s > 0.0) {
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - state_.solve_start).count();

@@ -18,6 +18,7 @@ struct TnlpState {
   PrimalDual warm_start;
   bool use_warm_start = false;
   double time_budget_s = 0.0;
+  int iteration_budget = 0;
 
   // Filled during a solve.
   std::chrono::steady_clock::time_point solve_start;
@@ -27,6 +28,7 @@ struct TnlpState {
   std::chrono::steady_clock::time_point last_iteration_end;
   double longest_iteration_s = 0.0;
   int iterations = 0;
+  double barrier_mu = 0.0;
   double eval_time_s = 0.0;
   SolveResult* result = nullptr;
 };

@@ -162,6 +162,8 @@ void IpoptSolver::clear_warm_start() {
 
 void IpoptSolver::set_time_budget(double seconds) { impl_->state.time_budget_s = seconds; }
 
+void IpoptSolver::set_iteration_budget(int iterations) { impl_->state.iteration_budget = iterations; }
+
 void IpoptSolver::set_option(const std::string& name, const std::string& value) {
   if (!impl_->app->Options()->SetStringValue(name, value))
     throw std::invalid_argument("Ipopt rejected option " + name + " = " + value);
@@ -182,6 +184,7 @@ SolveResult IpoptSolver::solve() {
   SolveResult result;
   s.result = &result;
   s.iterations = 0;
+  s.barrier_mu = 0.0;
   s.eval_time_s = 0.0;
   s.budget_exceeded = false;
   s.longest_iteration_s = 0.0;
@@ -203,10 +206,19 @@ SolveResult IpoptSolver::solve() {
   result.eval_time_s = s.eval_time_s;
   result.linear_solver_time_s = suitesparse_seconds_on_this_thread() - linear_solver_before;
   result.iterations = s.iterations;
+  result.barrier_mu = s.barrier_mu;
   result.status = classify(status, s.budget_exceeded);
   result.ipopt_status = ipopt_status_name(status);
   s.result = nullptr;
   return result;
+}
+
+void IpoptSolver::prepare() {
+  if (impl_->structure_known) return;
+  const double budget_s = impl_->state.time_budget_s;
+  impl_->state.time_budget_s = 1e-300;  // stops at the first check, after the set-up
+  solve();
+  impl_->state.time_budget_s = budget_s;
 }
 
 }  // namespace rumex::nlp

@@ -68,6 +68,8 @@ NmpcController::NmpcController(const rumex_nlp& model, const NmpcSettings& setti
   warm_.lambda_g.resize(model.m);
   warm_.z_lower.resize(model.n);
   warm_.z_upper.resize(model.n);
+  // A robot's first control step must meet its deadline like every other.
+  solver_.prepare();
 }
 
 void NmpcController::write_block(const BlockRef& block, std::span<const double> values, const char* what) {
@@ -271,6 +273,8 @@ void NmpcController::set_time_budget(double seconds) {
   solver_.set_time_budget(seconds);
 }
 
+void NmpcController::set_iteration_budget(int iterations) { solver_.set_iteration_budget(iterations); }
+
 void NmpcController::set_max_iterations(int iterations) {
   if (iterations < 0) throw std::invalid_argument("NMPC: the iteration limit must be >= 0");
   max_iterations_ = iterations;
@@ -303,10 +307,20 @@ StepResult NmpcController::step(std::span<const double> state) {
                                     : last_cut_                          ? &*last_cut_
                                                                          : nullptr;
   if (previous) {
-    shift_into_warm_start(*previous, 1);
+    const bool resuming_cut = !(warm_valid_ && steps_since_good_ == 0);
+    // The OCP does not depend on time (s is a decision variable): a robot
+    // that stood still since a cut solve poses the same problem again, and
+    // its iterate, unshifted, is where to go on from. A robot that moved
+    // took one stage of a prediction.
+    const bool stood_still = resuming_cut && ground_speed_mps(state, last_input_) == 0.0;
+    shift_into_warm_start(*previous, stood_still ? 0 : 1);
     if (warm_start_duals_) {
       solver_.set_warm_start(warm_);
-      solver_.set_option("mu_init", warm_start_mu_init_);
+      // A cut solve resumes at its own barrier parameter: its iterate is
+      // centred for that one, and a warm start at 1e-7 from it was seen to be
+      // cut again and again (a whole approach of infeasible iterates from
+      // rest at a segment's start, under a 2 ms budget).
+      solver_.set_option("mu_init", resuming_cut ? std::max(warm_start_mu_init_, last_cut_mu_) : warm_start_mu_init_);
     } else {
       solver_.set_initial_point(warm_.x);
       solver_.set_option("mu_init", cold_start_mu_init_);
@@ -362,8 +376,12 @@ StepResult NmpcController::step(std::span<const double> state) {
     ++failed_solves_;
     out.fallback = true;
     ++steps_since_good_;
-    if (r.status == nlp::SolveStatus::kTimeBudgetExceeded) last_cut_ = r.solution;
-    else last_cut_.reset();
+    if (r.status == nlp::SolveStatus::kTimeBudgetExceeded) {
+      last_cut_ = r.solution;
+      last_cut_mu_ = r.barrier_mu;
+    } else {
+      last_cut_.reset();
+    }
   }
   replay_last_prediction(state, out);
   last_input_ = out.input;

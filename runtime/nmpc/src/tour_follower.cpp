@@ -358,7 +358,13 @@ void TourFollower::control(std::span<const double> state, double t_s, Output& ou
   else
     out.step = controller_.step(state);
   last_s_ = out.step.s;
-  failures_in_a_row_ = out.step.fallback ? failures_in_a_row_ + 1 : 0;
+  // A solve cut by its deadline is no sign that the solver gave up: the next
+  // one resumes from its iterate, and a rejoin (a new path, a cold start)
+  // would throw that away. Under a 2 ms budget, counting cuts ended
+  // approaches in five rejoins from rest, and their weeds were missed. The
+  // approach's time allowance still bounds a run of cuts.
+  const bool cut = out.step.status == nlp::SolveStatus::kTimeBudgetExceeded;
+  if (!cut) failures_in_a_row_ = out.step.fallback ? failures_in_a_row_ + 1 : 0;
 
   if (phase_ == Phase::kDriving) {
     const bool resting = speed < settings_.stop_speed_mps && out.step.s >= 1.0 - kEndOfReference;

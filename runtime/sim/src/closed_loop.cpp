@@ -28,7 +28,7 @@ void check_settings(const SimulationSettings& s) {
   if (p.rk4_substeps < 1) throw std::invalid_argument("simulation: at least one RK4 substep per sample");
   if (!(s.max_dead_reckoning_s >= 0.0)) throw std::invalid_argument("simulation: max_dead_reckoning_s must be >= 0");
   for (const Fault& f : s.faults)
-    if (!std::isfinite(f.from_s) || !(f.duration_s >= 0.0) || !std::isfinite(f.jump_m))
+    if (!std::isfinite(f.from_s) || !(f.duration_s >= 0.0) || !std::isfinite(f.jump_m) || f.iterations < 1)
       throw std::invalid_argument(std::string("simulation: fault ") + to_string(f.kind) + " has a bad time or size");
 }
 
@@ -38,10 +38,14 @@ class SolverFaults {
   explicit SolverFaults(nmpc::NmpcController& c) : c_(c), budget_(c.time_budget_s()), iterations_(c.max_iterations()) {}
   void apply(const std::vector<Fault>& faults, double t_s) {
     bool fail = false, overrun = false;
+    int iteration_budget = 0;
     for (const Fault& f : faults) {
       fail = fail || (f.kind == FaultKind::kSolverFailure && f.active_at(t_s));
       overrun = overrun || (f.kind == FaultKind::kSolverOverrun && f.active_at(t_s));
+      if (f.kind == FaultKind::kSlowSolver && f.active_at(t_s)) iteration_budget = f.iterations;
     }
+    if (iteration_budget != iteration_budget_) c_.set_iteration_budget(iteration_budget);
+    iteration_budget_ = iteration_budget;
     if (fail != failing_) c_.set_max_iterations(fail ? 0 : iterations_);
     // A budget no solve can meet: stopped after Ipopt's initialisation.
     if (overrun != overrunning_) c_.set_time_budget(overrun ? 1e-9 : budget_);
@@ -54,6 +58,7 @@ class SolverFaults {
   double budget_;
   int iterations_;
   bool failing_ = false, overrunning_ = false;
+  int iteration_budget_ = 0;
 };
 
 void count(const nmpc::TourFollower::Output& out, estimation::MeasurementUse use, TroubleCounts& c) {
@@ -88,6 +93,7 @@ const char* to_string(FaultKind kind) {
     case FaultKind::kPoseJump: return "pose_jump";
     case FaultKind::kSolverFailure: return "solver_failure";
     case FaultKind::kSolverOverrun: return "solver_overrun";
+    case FaultKind::kSlowSolver: return "slow_solver";
   }
   return "";
 }

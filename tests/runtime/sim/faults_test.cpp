@@ -136,6 +136,27 @@ TEST_CASE("solves cut by their deadline for 1 s: the previous feasible predictio
   check_applied_inputs(r);
 }
 
+TEST_CASE("a computer too slow for its deadline (every solve of the tour cut after 4 iterations): every weed reached",
+          "[sim][fault][deadline]") {
+  // Unbudgeted, the solves of this tour take 7 iterations at the median and
+  // up to 60 where a segment starts from rest. Cut at 4, each resumes from
+  // where the last stopped; the previous feasible prediction is applied
+  // meanwhile. (Resumed at a barrier parameter of 1e-7 and counted as
+  // failures by the follower, the cut solves from rest never became
+  // feasible: rejoin after rejoin, weeds missed.)
+  sim::SimulationSettings settings = with_fault(sim::FaultKind::kSlowSolver, 0.0, 1e6);
+  settings.faults[0].iterations = 4;
+  settings.max_time_s = 1000.0;
+  const auto r = run(settings);
+  check_every_weed_treated(r);
+  CHECK(r.trouble.solves_cut > 0);
+  CHECK(r.trouble.solves_failed == 0);
+  CHECK(r.trouble.rejoins == 0);
+  CHECK(r.trouble.weeds_missed == 0);
+  for (const auto& row : r.log) CHECK(row.iterations <= 4);
+  check_applied_inputs(r);
+}
+
 TEST_CASE("an approach that ends beside the weed is retried from where the robot is, and reaches it",
           "[sim][recovery]") {
   // 25 cm left of a straight segment, 30 cm before its end: no path of

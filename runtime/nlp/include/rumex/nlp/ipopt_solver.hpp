@@ -57,6 +57,9 @@ struct SolveResult {
   SolveStatus status = SolveStatus::kFailed;
   std::string ipopt_status;  // Ipopt's own return code, for logs
   int iterations = 0;
+  // The barrier parameter of the last iterate: where a solve cut short
+  // resumes (a warm start at a smaller one would undo its centring).
+  double barrier_mu = 0.0;
   double objective = 0.0;
   PrimalDual solution;         // the last iterate, also when the solve failed
   std::vector<double> g;       // [m] constraint values at solution.x
@@ -95,6 +98,11 @@ class IpoptSolver {
   // Overshoot is then Ipopt's start-up plus one unusually long iteration.
   // 0 or less: no budget.
   void set_time_budget(double seconds);
+  // Stop a solve after this many iterations as if its time had run out
+  // (SolveStatus::kTimeBudgetExceeded): a deadline that does not depend on
+  // the machine's speed, for tests and to play a slower computer. Unlike
+  // Ipopt's max_iter, which ends a solve as failed. 0 or less: none.
+  void set_iteration_budget(int iterations);
 
   // Changes an Ipopt option between solves.
   void set_option(const std::string& name, const std::string& value);
@@ -102,6 +110,11 @@ class IpoptSolver {
   void set_option(const std::string& name, double value);
 
   SolveResult solve();
+  // What the first solve would pay once, done now: Ipopt's set-up of the
+  // problem's structure and the linear solver's ordering and analysis (2.5-3
+  // ms for the NMPC, more than a 2 ms deadline), by a solve from the current
+  // start stopped before its first iteration. Later solves are unchanged.
+  void prepare();
 
  private:
   struct Impl;

@@ -3,7 +3,9 @@
 // toward p(s) on the current Dubins segment and return the first input.
 //
 // Built once: the Ipopt application, its options and every buffer are created
-// in the constructor. Each step warm-starts from the previous solution shifted
+// in the constructor, and Ipopt's set-up of the problem's structure is done
+// there too (IpoptSolver::prepare), so that the first step costs no more
+// than the others. Each step warm-starts from the previous solution shifted
 // by one stage (primal and dual). Anytime: a solve cut by its time budget is
 // applied when its iterate satisfies every constraint, and otherwise it warm-
 // starts the next sample. A solve that runs out of iterations is tried once
@@ -166,6 +168,9 @@ class NmpcController {
   // Runtime knobs (also how faults are injected in simulation): the wall-time
   // budget per solve (<= 0: none) and Ipopt's iteration limit.
   void set_time_budget(double seconds);
+  // Solves cut after this many iterations, as by the time budget (<= 0:
+  // none; see nlp::IpoptSolver::set_iteration_budget).
+  void set_iteration_budget(int iterations);
   void set_max_iterations(int iterations);
   double time_budget_s() const { return time_budget_s_; }
   int max_iterations() const { return max_iterations_; }
@@ -206,6 +211,7 @@ class NmpcController {
   // A solve cut by the time budget stops near the optimum: its iterate is the
   // next sample's warm start (never applied: only last_good_ is).
   std::optional<nlp::PrimalDual> last_cut_;
+  double last_cut_mu_ = 0.0;              // its barrier parameter
   bool last_good_ends_at_rest_ = false;   // decided once per good solve
   int steps_since_good_ = 0;
   bool warm_valid_ = false;               // last_good_ belongs to the current segment

@@ -51,7 +51,8 @@ struct FollowerSettings {
   // its prediction (or the solver gave up on it); then the weed is missed.
   int max_rejoins = 5;
   // Pushed off: the robot is this far from where the last prediction put it,
-  // or the solver failed this many samples in a row.
+  // or the solver failed this many samples in a row (solves cut by their
+  // deadline not counted: the next one resumes where they stopped).
   double rejoin_distance_m = 0.25;
   int rejoin_after_failures = 10;
   // Stopping replays the last prediction while the robot stays this close to

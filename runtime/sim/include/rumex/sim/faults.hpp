@@ -15,6 +15,8 @@ enum class FaultKind {
   kPoseJump,          // at from_s the robot itself is displaced by jump_m (duration unused)
   kSolverFailure,     // every solve fails (Ipopt's iteration limit set to 0)
   kSolverOverrun,     // every solve is cut by its deadline before its first iteration
+  kSlowSolver,        // every solve is cut after `iterations` iterations, as on a
+                      // computer too slow for its deadline (the cut resumed next sample)
 };
 const char* to_string(FaultKind kind);
 
@@ -24,6 +26,7 @@ struct Fault {
   double duration_s = 1.0;
   double jump_m = 0.5;                                 // jumps only
   double jump_direction_rad = std::numbers::pi / 2;  // in the field frame
+  int iterations = 4;                                  // kSlowSolver only
   bool active_at(double t_s) const { return t_s >= from_s && t_s < from_s + duration_s; }
 };
 
