@@ -11,9 +11,14 @@
 // --tour drives the stops of a tour.csv (as `rumex plan` writes it) instead
 // of the ten-weed tour, from its first stop, with Dubins segments of --radius
 // (0.55 m). With --budget, the deadline figures: the wall time of every
-// whole control step (estimate to input, solve or not), its p99 and p100.
+// whole control step (estimate to input, solve or not), its p99 and p100, the
+// steps longer than the budget plus 0.5 ms, and then the machine's own
+// stalls: the longest gap between two clock reads of an empty loop on the
+// same core for as long as the run took (a virtual machine is descheduled
+// now and then; no controller can meet a deadline through that). The core is
+// kept busy for a second before a budgeted run.
 // --step-log writes every step of the (last) run as CSV: where the longest
-// steps are, by segment, phase, status and iterations.
+// steps are, by segment, phase, status, iterations and the follower's events.
 // --cost paper drives the paper's cost (no distance pull) instead of the
 // module's default (issue 17).
 // --linear-solver both runs MUMPS and ours one after the other in this
@@ -43,6 +48,16 @@
 using namespace rumex;
 
 namespace {
+
+constexpr const char* kUsage =
+    "usage: nmpc_bench [--json FILE] [--cpu K] [--linear-solver suitesparse|mumps|both]\n"
+    "                  [--processes 2 | --threads 2] [--ipopt-clock wallclock|stock]\n"
+    "                  [--warm-mu X] [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]\n"
+    "                  [--tour tour.csv [--radius M]] [--step-log FILE] [--cost brake-late|paper]\n"
+    "The closed loop over the ten-weed test tour (or --tour's stops) with the generated unicycle OCP:\n"
+    "per-step solve times, iterations, the share in generated code and in the linear solver. With\n"
+    "--budget, the deadline figures (every control step's wall time, the steps later than the budget\n"
+    "plus 0.5 ms, and the machine's own stalls measured after the run). Prints one JSON object.\n";
 
 struct Options {
   std::string json_path;
@@ -92,6 +107,7 @@ void pin_to(int cpu) {
 struct Run {
   std::string json;                  // the summary
   std::vector<double> applied;       // every applied input, in order, to compare runs
+  double wall_s = 0.0;
 };
 
 // The stops of a tour.csv (index,x,y,heading), joined by Dubins segments.
@@ -162,6 +178,8 @@ Run run_tour(nmpc::NmpcSettings settings, const nmpc::Tuning& tuning, const std:
     linear_s += row.linear_solver_time_s;
     overruns += row.status == "User_Requested_Stop";
   }
+  const double late_ms = settings.time_budget_s * 1e3 + 0.5;
+  const auto late = std::count_if(step_ms.begin(), step_ms.end(), [&](double t) { return t > late_ms; });
   double max_error = 0.0;
   int treated = 0;
   for (const auto& v : r.visits) {
@@ -174,14 +192,36 @@ Run run_tour(nmpc::NmpcSettings settings, const nmpc::Tuning& tuning, const std:
       "\"iterations_median\": {}, \"iterations_total\": {}, \"per_iteration_ms\": {:.4f}, \"eval_share\": {:.4f}, "
       "\"linear_solver_share\": {:.4f}, \"failures\": {}, "
       "\"budget_overruns\": {}, \"weeds_reached\": {}, \"weeds_total\": {}, \"max_final_error_m\": {:.4f}, "
-      "\"budget_s\": {}, \"step_p99_ms\": {:.3f}, \"step_max_ms\": {:.3f}, \"samples\": {}, \"wall_s\": {:.3f}}}",
+      "\"budget_s\": {}, \"step_p99_ms\": {:.3f}, \"step_max_ms\": {:.3f}, \"steps_over_budget_plus_0_5ms\": {}, "
+      "\"samples\": {}, \"wall_s\": {:.3f}}}",
       linear_solver, settings.ipopt.clock == nlp::IpoptClock::kStock ? "stock" : "wallclock", ms.size(),
       percentile(ms, 0.0), percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 0.99), percentile(ms, 1.0),
       percentile(iterations, 0.5), total_iterations, solve_s * 1e3 / total_iterations, eval_s / solve_s,
       linear_solver == "mumps" ? -1.0 : linear_s / solve_s, r.solver_failures, overruns,
       treated, r.weeds_total, max_error, settings.time_budget_s, percentile(step_ms, 0.99),
-      percentile(step_ms, 1.0), step_ms.size(), wall_s);
+      percentile(step_ms, 1.0), settings.time_budget_s > 0.0 ? late : 0, step_ms.size(), wall_s);
+  run.wall_s = wall_s;
   return run;
+}
+
+// The longest gap (ms) between two reads of the clock in an empty loop of
+// `seconds`, and how many gaps exceeded 0.5 ms: what the machine itself
+// takes from a thread that never waits.
+std::string machine_stalls(double seconds) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last = start;
+  double longest_s = 0.0;
+  int over_half_ms = 0;
+  while (std::chrono::duration<double>(last - start).count() < seconds) {
+    const auto now = Clock::now();
+    const double gap_s = std::chrono::duration<double>(now - last).count();
+    longest_s = std::max(longest_s, gap_s);
+    over_half_ms += gap_s > 0.5e-3;
+    last = now;
+  }
+  return fmt::format("\"machine_probe_s\": {:.1f}, \"machine_max_stall_ms\": {:.3f}, \"machine_stalls_over_0_5ms\": {}",
+                     seconds, longest_s * 1e3, over_half_ms);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -252,6 +292,10 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     try {
+      if (arg == "--help" || arg == "-h") {
+        std::cout << kUsage;
+        return 0;
+      }
       if (arg == "--json") o.json_path = value();
       else if (arg == "--cpu") o.cpu = std::stoi(value());
       else if (arg == "--processes") o.processes = std::stoi(value());
@@ -314,8 +358,17 @@ int main(int argc, char** argv) {
     json = two_threads(o);
   } else {
     pin_to(o.cpu < 0 ? 0 : o.cpu);
-    for (std::size_t k = 0; k < o.linear_solvers.size(); ++k)
-      json += (k ? ",\n " : "") + run_tour(o.settings, o.tuning, o.linear_solvers[k], o.tour, o.step_log_path).json;
+    for (std::size_t k = 0; k < o.linear_solvers.size(); ++k) {
+      // A core just out of idle ran the first 0.3 s of a run's steps up to
+      // 5 ms late on the 2-core VM, whatever ran on it (a warm-up tour of one
+      // segment did not help, one of five segments, 0.3 s, did, as does a
+      // busy second): a robot's computer that runs its loop is not idle when
+      // the mission starts.
+      if (o.settings.time_budget_s > 0.0) machine_stalls(1.0);
+      Run run = run_tour(o.settings, o.tuning, o.linear_solvers[k], o.tour, o.step_log_path);
+      if (o.settings.time_budget_s > 0.0) run.json.insert(run.json.size() - 1, ", " + machine_stalls(run.wall_s));
+      json += (k ? ",\n " : "") + run.json;
+    }
     if (o.linear_solvers.size() > 1) json = "[" + json + "]";
   }
   std::cout << json << "\n";
