@@ -190,14 +190,14 @@ Run run_tour(nmpc::NmpcSettings settings, const nmpc::Tuning& tuning, const std:
       "{{\"linear_solver\": \"{}\", \"ipopt_clock\": \"{}\", \"steps\": {}, \"min_ms\": {:.3f}, "
       "\"median_ms\": {:.3f}, \"p95_ms\": {:.3f}, \"p99_ms\": {:.3f}, \"max_ms\": {:.3f}, "
       "\"iterations_median\": {}, \"iterations_total\": {}, \"per_iteration_ms\": {:.4f}, \"eval_share\": {:.4f}, "
-      "\"linear_solver_share\": {:.4f}, \"failures\": {}, "
+      "\"linear_solver_share\": {:.4f}, \"failures\": {}, \"not_applied\": {}, "
       "\"budget_overruns\": {}, \"weeds_reached\": {}, \"weeds_total\": {}, \"max_final_error_m\": {:.4f}, "
       "\"budget_s\": {}, \"step_p99_ms\": {:.3f}, \"step_max_ms\": {:.3f}, \"steps_over_budget_plus_0_5ms\": {}, "
       "\"samples\": {}, \"wall_s\": {:.3f}}}",
       linear_solver, settings.ipopt.clock == nlp::IpoptClock::kStock ? "stock" : "wallclock", ms.size(),
       percentile(ms, 0.0), percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 0.99), percentile(ms, 1.0),
       percentile(iterations, 0.5), total_iterations, solve_s * 1e3 / total_iterations, eval_s / solve_s,
-      linear_solver == "mumps" ? -1.0 : linear_s / solve_s, r.solver_failures, overruns,
+      linear_solver == "mumps" ? -1.0 : linear_s / solve_s, r.trouble.solves_failed, r.solver_failures, overruns,
       treated, r.weeds_total, max_error, settings.time_budget_s, percentile(step_ms, 0.99),
       percentile(step_ms, 1.0), settings.time_budget_s > 0.0 ? late : 0, step_ms.size(), wall_s);
   run.wall_s = wall_s;

@@ -294,8 +294,14 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
                      "{:g} m/s; floor {:.1f} s ({:.2f} x); {:.0f} weeds per hour\n",
                      time.mission_s, time.driving_s, time.stopping_s, time.dwelling_s, time.slow_s, time.slow_speed_mps,
                      time.floor_s, time.floor_ratio(), time.weeds_per_hour());
-    t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed\n", m.solve_median_ms, m.solve_p99_ms,
-                     m.solver_failures);
+    // A solve cut by the budget before its iterate was feasible is no
+    // failure (the next one resumes it), but its prediction was not applied.
+    const int cut_unapplied = m.solver_failures - m.trouble.solves_failed;
+    t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed{}\n", m.solve_median_ms,
+                     m.solve_p99_ms, m.trouble.solves_failed,
+                     cut_unapplied > 0 ? fmt::format(", {} cut before they were feasible (the previous prediction "
+                                                     "applied)", cut_unapplied)
+                                       : std::string());
     t += fmt::format("constraints     {}\n", m.constraint_violations == 0
                                                  ? std::string("violations: none")
                                                  : fmt::format("violated at {} samples", m.constraint_violations));
