@@ -86,6 +86,7 @@ void NmpcController::set_segment(const dubins::Path& segment, double robot_headi
   segment_.start.heading_rad +=
       kTwoPi * std::round((robot_heading_rad - segment.start.heading_rad) / kTwoPi);
   write_block(layout_.segment, segment_parameters(segment_), "segment");
+  segment_set_ = true;
   warm_valid_ = false;
   last_cut_.reset();
 }
@@ -295,6 +296,7 @@ bool NmpcController::satisfies_constraints(const nlp::SolveResult& r) const {
 
 StepResult NmpcController::step(std::span<const double> state) {
   const OcpLayout& l = layout_;
+  if (!segment_set_) throw std::logic_error("NMPC: step() before set_segment(): no reference to drive toward");
   if (static_cast<int>(state.size()) != l.nx) throw std::invalid_argument("NMPC: state has the wrong size");
   require_finite(state, "state");
   std::copy(state.begin(), state.end(), p_.begin() + l.x0.offset);
@@ -384,8 +386,20 @@ StepResult NmpcController::step(std::span<const double> state) {
     }
   }
   replay_last_prediction(state, out);
+  if (last_good_ && warm_valid_ && steps_since_good_ < l.horizon) describe_terminal(*last_good_, out);
   last_input_ = out.input;
   return out;
+}
+
+void NmpcController::describe_terminal(const nlp::PrimalDual& prediction, StepResult& out) const {
+  const OcpLayout& l = layout_;
+  out.terminal_slack = 0.0;
+  for (int i = 0; i < l.terminal_slack.size; ++i)
+    out.terminal_slack = std::max(out.terminal_slack, prediction.x[l.terminal_slack.offset + i]);
+  const double s = std::clamp(prediction.x[l.s.offset], 0.0, 1.0);
+  const dubins::Pose reference = segment_.pose_at(s * segment_.length_m());
+  const double* end = prediction.x.data() + l.x(l.horizon);
+  out.terminal_distance_m = std::hypot(end[0] - reference.x_m, end[1] - reference.y_m);
 }
 
 }  // namespace rumex::nmpc

@@ -61,6 +61,7 @@ OcpLayout resolve_layout(const rumex_nlp& nlp) {
   l.u0 = require(nlp, nlp.x_blocks, nlp.n_x_blocks, "x", "u0", l.nu);
   l.x1 = require(nlp, nlp.x_blocks, nlp.n_x_blocks, "x", "x1", l.nx);
   l.s = require(nlp, nlp.x_blocks, nlp.n_x_blocks, "x", "s", 1);
+  l.terminal_slack = require(nlp, nlp.x_blocks, nlp.n_x_blocks, "x", "terminal_slack", l.terminal_slacks);
   l.x0 = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "x0", l.nx);
   l.u_prev = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "u_prev", l.nu);
   l.segment = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "segment", 9);

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <numbers>
+#include <stdexcept>
 
 #include "../../support/untimed_settings.hpp"
 #include "rumex/dubins/dubins.hpp"
@@ -70,4 +72,33 @@ TEST_CASE("a solve without iterations to spare fails plainly: no second attempt,
   CHECK(first.fallback);
   CHECK(controller.second_attempts() == 0);
   CHECK(first.input == std::vector<double>{0.0, 0.0});  // no prediction yet: brake from rest
+}
+
+TEST_CASE("step() before any segment is refused: there is nothing to drive toward") {
+  nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+  const std::array<double, 3> state{0.0, 0.0, 0.0};
+  REQUIRE_THROWS_AS(controller.step(state), std::logic_error);
+  controller.set_segment(dubins::shortest_path({0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, 0.55), 0.0);
+  CHECK(controller.step(state).status == nlp::SolveStatus::kSolved);
+}
+
+TEST_CASE("a step tells a prediction on track from one that converged but cannot reach its reference") {
+  const dubins::Path segment = dubins::shortest_path({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.55);
+  SECTION("on the segment's start: x(N) ends on p(s), no slack") {
+    nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+    controller.set_segment(segment, 0.0);
+    const nmpc::StepResult r = controller.step(std::array{0.0, 0.0, 0.0});
+    REQUIRE(r.status == nlp::SolveStatus::kSolved);
+    CHECK(r.reaches_reference());
+    CHECK(r.terminal_distance_m <= 1e-3 + 1e-6);  // the band's position tolerance
+  }
+  SECTION("3 m beside it, facing away: a horizon of 2 s at 0.5 m/s cannot get there") {
+    nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+    controller.set_segment(segment, 0.0);
+    const nmpc::StepResult r = controller.step(std::array{1.5, 3.0, std::numbers::pi / 2});
+    REQUIRE(r.status == nlp::SolveStatus::kSolved);
+    CHECK_FALSE(r.reaches_reference());
+    CHECK(r.terminal_slack > 100.0);        // in tolerances of 1 mm: metres off
+    CHECK(r.terminal_distance_m > 1.0);
+  }
 }

@@ -16,6 +16,7 @@
 // the rate limits.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
@@ -110,6 +111,15 @@ struct StepResult {
   double eval_time_s = 0.0;  // of which in generated code
   double linear_solver_time_s = 0.0;  // and in the linear solver (ours only)
   bool fallback = false;     // true: the solve failed, `input` is from an earlier prediction
+  // Where the prediction used ends against the reference: "converged, but
+  // cannot reach p(s)" (a robot pushed off, a weed behind a forward-only
+  // robot) against "on track". The largest slack of the terminal band, in
+  // tolerances (0: x(N) within the band; 2: two tolerances beyond it), and
+  // the distance from x(N) to p(s), metres. NaN when no prediction of this
+  // segment is at hand (a fallback that brakes).
+  double terminal_slack = NAN;
+  double terminal_distance_m = NAN;
+  bool reaches_reference(double slack_tolerance = 1e-3) const { return terminal_slack <= slack_tolerance; }
 };
 
 class NmpcController {
@@ -137,6 +147,10 @@ class NmpcController {
   // The input applied before the next step (u(-1) of the rate limits).
   void set_last_input(std::span<const double> input);
 
+  // One sample: solve from `state` [nx] and return the input to apply.
+  // Throws std::logic_error before the first set_segment (there is nothing
+  // to drive toward), std::invalid_argument for a state of the wrong size or
+  // not finite.
   StepResult step(std::span<const double> state);
 
   // Stand still without solving: the next input of the last prediction (which
@@ -194,6 +208,8 @@ class NmpcController {
   // Fills out.input and out.predicted_states from the last good prediction,
   // `steps_since_good_` samples after it was made (braking once used up).
   void replay_last_prediction(std::span<const double> state, StepResult& out) const;
+  // Fills out.terminal_slack and out.terminal_distance_m from `prediction`.
+  void describe_terminal(const nlp::PrimalDual& prediction, StepResult& out) const;
 
   const rumex_nlp& model_;
   OcpLayout layout_;
@@ -205,6 +221,7 @@ class NmpcController {
   // so that a step allocates nothing for them.
   mutable std::vector<double> ode_input_, ode_rate_, ode_work_;
   dubins::Path segment_;
+  bool segment_set_ = false;
 
   nlp::PrimalDual warm_;                  // scratch for the shifted start
   std::optional<nlp::PrimalDual> last_good_;

@@ -28,8 +28,9 @@ struct OcpLayout {
   int obstacle_slots = 0;
   int half_plane_slots = 0;  // 0 for a module without them
 
-  // In x: u(0), x(1) (later stages follow at stage_size strides) and s.
-  BlockRef u0, x1, s;
+  // In x: u(0), x(1) (later stages follow at stage_size strides), s and
+  // the terminal band's slacks (in tolerances).
+  BlockRef u0, x1, s, terminal_slack;
   // In p: common to every model of models/ocp.
   BlockRef x0, u_prev, segment, obstacles, half_planes, robot_radius;
   BlockRef terminal_tolerance;  // [position m, heading rad] of x(N) = p(s)
