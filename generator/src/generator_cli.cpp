@@ -1,6 +1,8 @@
 // rumex-gen: writes the C of one model, or of all, into a folder.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,9 +15,50 @@ namespace rumex::gen {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: rumex-gen MODEL --out DIR    write MODEL's C module and rumex_nlp.h into DIR\n"
+    "usage: rumex-gen MODEL [--horizon N] [--dt DT] [--name NAME] --out DIR\n"
+    "                                    write MODEL's C module and rumex_nlp.h into DIR\n"
     "       rumex-gen --all --out DIR    write every model (what generated/ holds)\n"
-    "       rumex-gen --list             list the models\n";
+    "       rumex-gen --list             list the models\n"
+    "  --horizon N   intervals of the prediction (1-500; the model's own if not given)\n"
+    "  --dt DT       seconds per interval (0 < DT <= 10)\n"
+    "  --name NAME   the module's C name: NAME_nlp.h, NAME_nlp.c and `const rumex_nlp NAME_nlp`\n"
+    "                (a C identifier; default the model's name)\n";
+
+// The value of option `option`, parsed whole, or a message.
+int parse_horizon(const std::string& text) {
+  std::size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || value < 1 || value > 500)
+    throw std::invalid_argument("--horizon must be a whole number from 1 to 500, got '" + text.substr(0, 40) + "'");
+  return value;
+}
+
+double parse_dt(const std::string& text) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !(value > 0.0 && value <= 10.0))
+    throw std::invalid_argument("--dt must be a number of seconds in (0, 10], got '" + text.substr(0, 40) + "'");
+  return value;
+}
+
+std::string parse_name(const std::string& text) {
+  const auto identifier_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  if (text.empty() || text.size() > 64 || std::isdigit(static_cast<unsigned char>(text[0])) ||
+      !std::all_of(text.begin(), text.end(), identifier_char))
+    throw std::invalid_argument("--name must be a C identifier of at most 64 letters, digits and _, got '" +
+                                text.substr(0, 40) + "'");
+  return text;
+}
 
 void write_atomically(const std::filesystem::path& dir, const EmittedFile& file) {
   const auto target = dir / file.name;
@@ -33,16 +76,30 @@ void write_atomically(const std::filesystem::path& dir, const EmittedFile& file)
 std::vector<EmittedFile> emit_catalog(const ModelCatalog& catalog) {
   std::vector<EmittedFile> files{abi_header()};
   for (const ModelEntry& model : catalog)
-    for (EmittedFile& f : model.emit()) files.push_back(std::move(f));
+    for (EmittedFile& f : model.emit({})) files.push_back(std::move(f));
   return files;
 }
 
 int run_generator_cli(int argc, const char* const* argv, const ModelCatalog& catalog) {
   std::string model, out_dir;
   bool all = false;
+  GenerationSettings settings;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
+    if (arg == "--horizon" || arg == "--dt" || arg == "--name") {
+      if (++i == argc) {
+        std::cerr << "rumex-gen: " << arg << " needs a value\n" << kUsage;
+        return 2;
+      }
+      try {
+        if (arg == "--horizon") settings.horizon = parse_horizon(argv[i]);
+        else if (arg == "--dt") settings.dt_s = parse_dt(argv[i]);
+        else settings.name = parse_name(argv[i]);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "rumex-gen: " << e.what() << "\n";
+        return 2;
+      }
+    } else if (arg == "--help" || arg == "-h") {
       std::cout << kUsage;
       return 0;
     } else if (arg == "--list") {
@@ -70,6 +127,11 @@ int run_generator_cli(int argc, const char* const* argv, const ModelCatalog& cat
     std::cerr << "rumex-gen: say which model (or --all) and --out DIR\n" << kUsage;
     return 2;
   }
+  const bool any_setting = settings.horizon || settings.dt_s || settings.name;
+  if (all && any_setting) {
+    std::cerr << "rumex-gen: --horizon, --dt and --name apply to one model, not to --all\n";
+    return 2;
+  }
 
   try {
     std::vector<EmittedFile> files;
@@ -81,7 +143,12 @@ int run_generator_cli(int argc, const char* const* argv, const ModelCatalog& cat
         std::cerr << "rumex-gen: unknown model '" << model << "' (rumex-gen --list shows the models)\n";
         return 2;
       }
-      files = it->emit();
+      if (any_setting && !it->takes_settings) {
+        std::cerr << "rumex-gen: model '" << model << "' takes no --horizon, --dt or --name (not an optimal-control "
+                     "problem)\n";
+        return 2;
+      }
+      files = it->emit(settings);
       files.insert(files.begin(), abi_header());
     }
     std::filesystem::create_directories(out_dir);

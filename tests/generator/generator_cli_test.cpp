@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "catalog.hpp"
+#include "rumex/gen/c_loader.hpp"
 
 namespace {
 
@@ -44,6 +45,46 @@ TEST_CASE("rumex-gen refuses unknown models and options and writes nothing", "[c
   CHECK(run({"hs071"}) == 2);                       // no --out
   CHECK(run({"--all", "hs071", "--out", folder.c_str()}) == 2);  // both
   CHECK(run({"hs071", "--out"}) == 2);
+  CHECK(std::filesystem::is_empty(folder));
+  std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("rumex-gen unicycle --horizon 10 --dt 0.05 --name unicycle_n10: a module of that horizon, which compiles",
+          "[cli][generator]") {
+  const auto folder = fresh_folder();
+  REQUIRE(run({"unicycle", "--horizon", "10", "--dt", "0.05", "--name", "unicycle_n10", "--out", folder.c_str()}) == 0);
+  std::vector<rumex::gen::EmittedFile> files;
+  for (const char* name : {"rumex_nlp.h", "unicycle_n10_nlp.h", "unicycle_n10_nlp.c"}) {
+    INFO(name);
+    REQUIRE(std::filesystem::exists(folder / name));
+    std::stringstream text;
+    text << std::ifstream(folder / name, std::ios::binary).rdbuf();
+    files.push_back({name, text.str()});
+  }
+  const std::string& header = files[1].text;
+  CHECK(header.find("#define UNICYCLE_N10_NLP_HORIZON 10\n") != std::string::npos);
+  CHECK(header.find("#define UNICYCLE_N10_NLP_DT_S 0.05") != std::string::npos);
+  // 10 stages of [u(k), x(k+1)] = 5 values, s, the 3 terminal slacks.
+  CHECK(header.find("in: x[54]") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(folder / "unicycle_nlp.h"));  // the catalog's module is not touched
+  const rumex::gen::LoadedCModule loaded(files);  // throws on any compiler diagnostic
+  CHECK(loaded.symbol("unicycle_n10_nlp") != nullptr);
+  std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("rumex-gen refuses generation settings that are malformed or do not apply, and writes nothing",
+          "[cli][generator][errors]") {
+  const auto folder = fresh_folder();
+  CHECK(run({"unicycle", "--horizon", "0", "--out", folder.c_str()}) == 2);
+  CHECK(run({"unicycle", "--horizon", "12.5", "--out", folder.c_str()}) == 2);
+  CHECK(run({"unicycle", "--horizon", "100000", "--out", folder.c_str()}) == 2);
+  CHECK(run({"unicycle", "--dt", "nan", "--out", folder.c_str()}) == 2);
+  CHECK(run({"unicycle", "--dt", "-0.1", "--out", folder.c_str()}) == 2);
+  CHECK(run({"unicycle", "--name", "9lives", "--out", folder.c_str()}) == 2);
+  CHECK(run({"unicycle", "--name", "a-b", "--out", folder.c_str()}) == 2);
+  CHECK(run({"unicycle", "--out", folder.c_str(), "--horizon"}) == 2);  // no value
+  CHECK(run({"hs071", "--horizon", "5", "--out", folder.c_str()}) == 2);  // no horizon to set
+  CHECK(run({"--all", "--dt", "0.2", "--out", folder.c_str()}) == 2);
   CHECK(std::filesystem::is_empty(folder));
   std::filesystem::remove_all(folder);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,10 +11,22 @@
 
 namespace rumex::gen {
 
+// Generation-time settings from rumex-gen's command line; unset ones keep
+// the model's own. The generator only checks their form: what a horizon or a
+// sampling time means is the model's business.
+struct GenerationSettings {
+  std::optional<int> horizon;       // --horizon N: intervals of the prediction
+  std::optional<double> dt_s;       // --dt DT: seconds per interval
+  std::optional<std::string> name;  // --name NAME: the module's C name (NAME_nlp)
+};
+
 struct ModelEntry {
   std::string name;         // what the user types: rumex-gen NAME --out DIR
   std::string description;  // one line for --list
-  std::function<std::vector<EmittedFile>()> emit;
+  std::function<std::vector<EmittedFile>(const GenerationSettings&)> emit;
+  // Whether the model takes --horizon, --dt and --name (an optimal-control
+  // problem); the others refuse them.
+  bool takes_settings = false;
 };
 
 using ModelCatalog = std::vector<ModelEntry>;
