@@ -87,6 +87,7 @@ rumex_add_test_executable(runtime_nmpc_tests
     runtime/nmpc/generated_reentrancy_test.cpp
     runtime/nmpc/nmpc_controller_test.cpp
     runtime/nmpc/tour_follower_test.cpp
+    runtime/nmpc/tour_follower_dwell_test.cpp
   THREADS "[threads]"
   LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex::freespace rumex_generated_dubins_segment rumex_generated_unicycle
     Threads::Threads)

@@ -313,6 +313,10 @@ Event TourFollower::decide(std::span<const double> state, double t_s, double pos
         current_.treated_at_s = t_s;
         current_.final_error_m = error;
         next_segment(state, t_s);
+      } else if (error <= tolerance && t_s - phase_start_s_ < settings_.dwell_s + settings_.confirm_dwell_s) {
+        // Likely on the weed, not yet sure: every fix of a standing robot
+        // narrows the estimate, and a few seconds more cost less than the
+        // loop of a retry.
       } else {
         event = replan(state, t_s, true);
       }

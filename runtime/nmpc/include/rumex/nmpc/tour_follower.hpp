@@ -36,6 +36,10 @@ struct FollowerSettings {
   double s_epsilon = 1e-3;             // reached needs s >= 1 - s_epsilon
   double stop_speed_mps = 0.01;        // "stopped" below this commanded speed
   double dwell_s = 1.0;                // time standing on each weed
+  // A robot whose estimate is within the tolerance but not yet sure enough
+  // of it at the end of the dwell (see update's position_std_m) stands up to
+  // this much longer before the weed is retried.
+  double confirm_dwell_s = 3.0;
   // A via point (a segment that ends on no weed, e.g. a detour around an
   // obstacle) is passed, not stopped on: the next segment starts once the
   // robot is this close to it with s >= 1 - via_s_epsilon.
