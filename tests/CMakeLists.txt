@@ -128,7 +128,7 @@ rumex_add_test_executable(runtime_io_tests
 
 rumex_add_test_executable(runtime_cli_tests
   SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp runtime/cli/bad_input_test.cpp
-    runtime/cli/output_folder_test.cpp runtime/cli/skip_unreachable_test.cpp
+    runtime/cli/output_folder_test.cpp runtime/cli/skip_unreachable_test.cpp runtime/cli/drive_settings_test.cpp
   THREADS "*"
   LIBRARIES rumex_cli rumex::geo
   DEFINITIONS "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -1,5 +1,6 @@
 #include "options.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -159,7 +160,8 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
       ->delimiter(',')
       ->check(kInputChange);
   c.add_option("--terminal-tolerance", a.terminal_tolerance,
-               "How closely the prediction must end on the reference: METRES,RADIANS (default 0.001,0.001)")
+               "How closely the prediction must end on the reference: METRES,RADIANS (default 0.001,0.001, "
+               "or half of --process-noise if more)")
       ->delimiter(',')
       ->expected(2)
       ->check(kTerminalTolerance);
@@ -264,6 +266,15 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
   s.tuning.q_s = d.q_s;
   s.tuning.du_max = d.du_max;
   s.tuning.terminal_tolerance = d.terminal_tolerance;
+  if (d.terminal_tolerance.empty() && d.process_noise > 0.0) {
+    // A band far finer than what slip undoes every sample only makes the
+    // solves harder: at slip 0.01 (1 cm a sample at full speed) the 1 mm
+    // band left 10-15 solves per meadow run at Ipopt's iteration limit,
+    // braking from full speed onto a weed the slip had moved closer; half the
+    // slip per sample left none or one, and every weed still within 5 cm.
+    const double band = std::max(1e-3, d.process_noise / 2);
+    s.tuning.terminal_tolerance = {band, band};
+  }
   s.tuning.quadratic_weight = d.quadratic_weight;
   if (d.distance_weight) s.tuning.distance_weight = d.distance_weight;
   if (d.progress_weight) s.tuning.progress_weight = d.progress_weight;

@@ -1,0 +1,24 @@
+// What `rumex run` makes of its drive options before it drives: the choices
+// it takes for the user where an option is left out.
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+#include "options.hpp"
+
+using rumex::cli::drive_settings;
+
+TEST_CASE("under slip the terminal band is half the slip per sample, unless given", "[cli][drive]") {
+  const rumex::cli::PlannerArgs planner;
+  rumex::cli::DriveArgs drive;
+  CHECK(drive_settings(drive, planner).tuning.terminal_tolerance.empty());  // noise-free: the module's 1 mm, 1 mrad
+  drive.measurement_noise = 0.02;
+  CHECK(drive_settings(drive, planner).tuning.terminal_tolerance.empty());  // the filter averages fixes out
+  drive.process_noise = 0.01;
+  CHECK(drive_settings(drive, planner).tuning.terminal_tolerance == std::vector{0.005, 0.005});
+  drive.process_noise = 0.001;
+  CHECK(drive_settings(drive, planner).tuning.terminal_tolerance == std::vector{0.001, 0.001});
+  drive.process_noise = 0.01;
+  drive.terminal_tolerance = {0.002, 0.003};
+  CHECK(drive_settings(drive, planner).tuning.terminal_tolerance == std::vector{0.002, 0.003});
+}
