@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -24,29 +25,27 @@ constexpr const char* kUsage =
     "  --name NAME   the module's C name: NAME_nlp.h, NAME_nlp.c and `const rumex_nlp NAME_nlp`\n"
     "                (a C identifier; default the model's name)\n";
 
-// The value of option `option`, parsed whole, or a message.
-int parse_horizon(const std::string& text) {
+// `text` as a number if all of it is one, else NaN.
+double entire_text_as_number(const std::string& text) {
   std::size_t used = 0;
-  int value = 0;
   try {
-    value = std::stoi(text, &used);
+    const double value = std::stod(text, &used);
+    if (used == text.size()) return value;
   } catch (const std::exception&) {
-    used = 0;
   }
-  if (used == 0 || used != text.size() || value < 1 || value > 500)
+  return NAN;
+}
+
+int parse_horizon(const std::string& text) {
+  const double value = entire_text_as_number(text);
+  if (!(value >= 1.0 && value <= 500.0) || value != std::floor(value))
     throw std::invalid_argument("--horizon must be a whole number from 1 to 500, got '" + text.substr(0, 40) + "'");
-  return value;
+  return static_cast<int>(value);
 }
 
 double parse_dt(const std::string& text) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !(value > 0.0 && value <= 10.0))
+  const double value = entire_text_as_number(text);
+  if (!(value > 0.0 && value <= 10.0))
     throw std::invalid_argument("--dt must be a number of seconds in (0, 10], got '" + text.substr(0, 40) + "'");
   return value;
 }
