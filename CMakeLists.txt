@@ -55,10 +55,21 @@ endfunction()
 
 add_subdirectory(generator)
 add_subdirectory(models)
-rumex_add_generated_module(rumex_generated_hs071 hs071_nlp)
-rumex_add_generated_module(rumex_generated_dubins_segment dubins_segment)
-rumex_add_generated_module(rumex_generated_unicycle unicycle_nlp)
-rumex_add_generated_module(rumex_generated_unicycle_accel unicycle_accel_nlp)
+# One library per checked-in module, rumex_generated_<name> for
+# generated/<name>_nlp.c (and generated/dubins_segment.c): a model added to
+# models/ and regenerated needs no line here. RUMEX_NLP_MODULES lists the
+# NLP modules, in name order, for the runtime's registry and the install.
+file(GLOB RUMEX_GENERATED_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/*.c)
+set(RUMEX_NLP_MODULES "")
+foreach(source IN LISTS RUMEX_GENERATED_SOURCES)
+  get_filename_component(stem ${source} NAME_WE)
+  string(REGEX REPLACE "_nlp$" "" name ${stem})
+  rumex_add_generated_module(rumex_generated_${name} ${stem})
+  if(NOT stem STREQUAL name)
+    list(APPEND RUMEX_NLP_MODULES ${name})
+  endif()
+endforeach()
+list(SORT RUMEX_NLP_MODULES)
 add_subdirectory(runtime)
 add_subdirectory(scripts)
 
@@ -69,11 +80,11 @@ add_custom_target(regenerate
   COMMENT "Regenerating generated/ from models/"
   VERBATIM)
 
-# The generated modules a robot program links (the paper's model and the
-# acceleration variant), and the package other CMake projects find.
+# Every generated NLP module, which a robot program links (e.g. the paper's
+# model, rumex::generated_unicycle), and the package other CMake projects find.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-foreach(module unicycle unicycle_accel)
+foreach(module IN LISTS RUMEX_NLP_MODULES)
   set_target_properties(rumex_generated_${module} PROPERTIES EXPORT_NAME generated_${module})
   install(TARGETS rumex_generated_${module} EXPORT rumexTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(FILES generated/${module}_nlp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rumex/generated)

@@ -4,7 +4,7 @@ target_link_libraries(generator_bench PRIVATE rumex::generator rumex_models)
 target_include_directories(generator_bench PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 
 add_executable(nmpc_bench nmpc_bench.cpp)
-target_link_libraries(nmpc_bench PRIVATE rumex::sim rumex_generated_unicycle fmt::fmt)
+target_link_libraries(nmpc_bench PRIVATE rumex::sim rumex::modules fmt::fmt)
 
 add_executable(dtsp_bench dtsp_bench.cpp)
 target_link_libraries(dtsp_bench PRIVATE rumex::dtsp fmt::fmt)

@@ -3,7 +3,7 @@
 // share of time in generated code, per-iteration cost by linear solver, and
 // the 2-core runs.
 //
-//   nmpc_bench [--json FILE] [--cpu K] [--linear-solver suitesparse|mumps|both]
+//   nmpc_bench [--model NAME] [--json FILE] [--cpu K] [--linear-solver suitesparse|mumps|both]
 //              [--processes 2 | --threads 2] [--ipopt-clock wallclock|stock]
 //              [--warm-mu X] [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]
 //              [--tour tour.csv [--radius M]] [--step-log FILE] [--cost brake-late|paper]
@@ -43,23 +43,25 @@
 
 #include "../tests/support/fixed_tour.hpp"
 #include "rumex/sim/closed_loop.hpp"
-#include "unicycle_nlp.h"
+#include "rumex/modules/registry.hpp"
 
 using namespace rumex;
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: nmpc_bench [--json FILE] [--cpu K] [--linear-solver suitesparse|mumps|both]\n"
+    "usage: nmpc_bench [--model NAME] [--json FILE] [--cpu K] [--linear-solver suitesparse|mumps|both]\n"
     "                  [--processes 2 | --threads 2] [--ipopt-clock wallclock|stock]\n"
     "                  [--warm-mu X] [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]\n"
     "                  [--tour tour.csv [--radius M]] [--step-log FILE] [--cost brake-late|paper]\n"
-    "The closed loop over the ten-weed test tour (or --tour's stops) with the generated unicycle OCP:\n"
+    "The closed loop over the ten-weed test tour (or --tour's stops) with a generated OCP (--model, of\n"
+    "this build's modules; default unicycle, the paper's):\n"
     "per-step solve times, iterations, the share in generated code and in the linear solver. With\n"
     "--budget, the deadline figures (every control step's wall time, the steps later than the budget\n"
     "plus 0.5 ms, and the machine's own stalls measured after the run). Prints one JSON object.\n";
 
 struct Options {
+  const rumex_nlp* model = rumex::modules::find("unicycle");
   std::string json_path;
   std::vector<dubins::Path> tour = test::fixed_tour();
   int cpu = -1;
@@ -149,10 +151,11 @@ void write_step_log(const std::string& path, const sim::SimulationResult& r) {
   if (!out) throw std::runtime_error(path + ": cannot write the step log");
 }
 
-Run run_tour(nmpc::NmpcSettings settings, const nmpc::Tuning& tuning, const std::string& linear_solver,
-             const std::vector<dubins::Path>& tour, const std::string& step_log_path = {}) {
+Run run_tour(const rumex_nlp& model, nmpc::NmpcSettings settings, const nmpc::Tuning& tuning,
+             const std::string& linear_solver, const std::vector<dubins::Path>& tour,
+             const std::string& step_log_path = {}) {
   settings.ipopt.linear_solver = linear_solver;
-  nmpc::NmpcController controller(unicycle_nlp, settings);
+  nmpc::NmpcController controller(model, settings);
   controller.set_tuning(tuning);
   const auto start = std::chrono::steady_clock::now();
   sim::SimulationSettings sim_settings;
@@ -187,14 +190,14 @@ Run run_tour(nmpc::NmpcSettings settings, const nmpc::Tuning& tuning, const std:
     treated += !v.missed && v.final_error_m <= 0.05;
   }
   run.json = fmt::format(
-      "{{\"linear_solver\": \"{}\", \"ipopt_clock\": \"{}\", \"steps\": {}, \"min_ms\": {:.3f}, "
+      "{{\"model\": \"{}\", \"linear_solver\": \"{}\", \"ipopt_clock\": \"{}\", \"steps\": {}, \"min_ms\": {:.3f}, "
       "\"median_ms\": {:.3f}, \"p95_ms\": {:.3f}, \"p99_ms\": {:.3f}, \"max_ms\": {:.3f}, "
       "\"iterations_median\": {}, \"iterations_total\": {}, \"per_iteration_ms\": {:.4f}, \"eval_share\": {:.4f}, "
       "\"linear_solver_share\": {:.4f}, \"failures\": {}, \"not_applied\": {}, "
       "\"budget_overruns\": {}, \"weeds_reached\": {}, \"weeds_total\": {}, \"max_final_error_m\": {:.4f}, "
       "\"budget_s\": {}, \"step_p99_ms\": {:.3f}, \"step_max_ms\": {:.3f}, \"steps_over_budget_plus_0_5ms\": {}, "
       "\"samples\": {}, \"wall_s\": {:.3f}}}",
-      linear_solver, settings.ipopt.clock == nlp::IpoptClock::kStock ? "stock" : "wallclock", ms.size(),
+      model.name, linear_solver, settings.ipopt.clock == nlp::IpoptClock::kStock ? "stock" : "wallclock", ms.size(),
       percentile(ms, 0.0), percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 0.99), percentile(ms, 1.0),
       percentile(iterations, 0.5), total_iterations, solve_s * 1e3 / total_iterations, eval_s / solve_s,
       linear_solver == "mumps" ? -1.0 : linear_s / solve_s, r.trouble.solves_failed, r.solver_failures, overruns,
@@ -238,7 +241,7 @@ std::string two_processes(const Options& o) {
     const pid_t pid = fork();
     if (pid == 0) {
       pin_to(p);
-      std::ofstream(files.back()) << run_tour(o.settings, o.tuning, o.linear_solvers.front(), o.tour).json;
+      std::ofstream(files.back()) << run_tour(*o.model, o.settings, o.tuning, o.linear_solvers.front(), o.tour).json;
       _exit(0);
     }
     children.push_back(pid);
@@ -258,7 +261,7 @@ std::string two_processes(const Options& o) {
 std::string two_threads(const Options& o) {
   const std::string& solver = o.linear_solvers.front();
   auto start = std::chrono::steady_clock::now();
-  const Run alone = run_tour(o.settings, o.tuning, solver, o.tour);
+  const Run alone = run_tour(*o.model, o.settings, o.tuning, solver, o.tour);
   const double alone_s = seconds_since(start);
 
   std::vector<Run> runs(2);
@@ -267,7 +270,7 @@ std::string two_threads(const Options& o) {
   for (int t = 0; t < 2; ++t)
     workers.emplace_back([&, t] {
       pin_to(t);
-      runs[t] = run_tour(o.settings, o.tuning, solver, o.tour);
+      runs[t] = run_tour(*o.model, o.settings, o.tuning, solver, o.tour);
     });
   for (auto& w : workers) w.join();
   const double both_s = seconds_since(start);
@@ -296,7 +299,15 @@ int main(int argc, char** argv) {
         std::cout << kUsage;
         return 0;
       }
-      if (arg == "--json") o.json_path = value();
+      if (arg == "--model") {
+        const std::string name = value();
+        o.model = modules::find(name);
+        if (!o.model) {
+          std::string names;
+          for (const auto& m : modules::all()) names += std::string(names.empty() ? "" : ", ") + m.name;
+          throw std::invalid_argument("no module named '" + name + "' in this build (" + names + ")");
+        }
+      } else if (arg == "--json") o.json_path = value();
       else if (arg == "--cpu") o.cpu = std::stoi(value());
       else if (arg == "--processes") o.processes = std::stoi(value());
       else if (arg == "--threads") o.threads = std::stoi(value());
@@ -365,7 +376,7 @@ int main(int argc, char** argv) {
       // busy second): a robot's computer that runs its loop is not idle when
       // the mission starts.
       if (o.settings.time_budget_s > 0.0) machine_stalls(1.0);
-      Run run = run_tour(o.settings, o.tuning, o.linear_solvers[k], o.tour, o.step_log_path);
+      Run run = run_tour(*o.model, o.settings, o.tuning, o.linear_solvers[k], o.tour, o.step_log_path);
       if (o.settings.time_budget_s > 0.0) run.json.insert(run.json.size() - 1, ", " + machine_stalls(run.wall_s));
       json += (k ? ",\n " : "") + run.json;
     }

@@ -1,5 +1,22 @@
 # The runtime: Ipopt and robots, never symbols. One library per pipeline stage.
 
+# The build's generated modules by name (rumex/modules/registry.hpp): the
+# table is written from RUMEX_NLP_MODULES (the top-level CMakeLists.txt).
+set(RUMEX_MODULE_INCLUDES "")
+set(RUMEX_MODULE_ENTRIES "")
+foreach(module IN LISTS RUMEX_NLP_MODULES)
+  string(APPEND RUMEX_MODULE_INCLUDES "#include \"${module}_nlp.h\"\n")
+  string(APPEND RUMEX_MODULE_ENTRIES "    {\"${module}\", &${module}_nlp},\n")
+endforeach()
+configure_file(modules/src/module_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/modules/module_table.cpp @ONLY)
+add_library(rumex_modules STATIC modules/src/registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/modules/module_table.cpp)
+target_include_directories(rumex_modules PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/modules/include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
+  $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/rumex/generated>)
+list(TRANSFORM RUMEX_NLP_MODULES PREPEND rumex_generated_ OUTPUT_VARIABLE RUMEX_NLP_MODULE_TARGETS)
+target_link_libraries(rumex_modules PUBLIC ${RUMEX_NLP_MODULE_TARGETS})
+add_library(rumex::modules ALIAS rumex_modules)
+
 # Sparse LDL^T on SuiteSparse (AMD + LDL), speaking MA27's contract; knows no Ipopt.
 find_path(SUITESPARSE_INCLUDE_DIR ldl.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(SUITESPARSE_LDL_LIBRARY ldl REQUIRED)
@@ -162,18 +179,18 @@ add_library(rumex_cli STATIC
 target_include_directories(rumex_cli PUBLIC cli)
 target_link_libraries(rumex_cli
   PUBLIC rumex::io rumex::mission rumex::report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE rumex_generated_unicycle rumex_generated_unicycle_accel)
+  PRIVATE rumex::modules)
 add_executable(rumex cli/rumex_main.cpp)
 target_link_libraries(rumex PRIVATE rumex_cli)
 
 # What `cmake --install` puts in place for robot software: the controller and
 # the planner with what they need, the generated paper model, and the tools.
 include(GNUInstallDirs)
-foreach(lib linsolve ipopt_timers nlp dubins freespace detour nmpc estimation sim dtsp)
+foreach(lib linsolve ipopt_timers nlp dubins freespace detour nmpc estimation sim dtsp modules)
   set_target_properties(rumex_${lib} PROPERTIES EXPORT_NAME ${lib})
   install(DIRECTORY ${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
-install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_freespace rumex_detour rumex_nmpc rumex_estimation rumex_sim rumex_dtsp
+install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_freespace rumex_detour rumex_nmpc rumex_estimation rumex_sim rumex_dtsp rumex_modules
   EXPORT rumexTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -80,6 +80,11 @@ rumex_add_test_executable(runtime_detour_tests
   THREADS "[threads]"
   LIBRARIES rumex::detour Threads::Threads)
 
+rumex_add_test_executable(runtime_modules_tests
+  SOURCES runtime/modules/registry_test.cpp
+  LIBRARIES rumex::modules
+  DEFINITIONS "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+
 rumex_add_test_executable(runtime_nmpc_tests
   SOURCES
     runtime/nmpc/dubins_reference_test.cpp

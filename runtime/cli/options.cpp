@@ -1,7 +1,8 @@
 #include "options.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <limits>
@@ -10,8 +11,7 @@
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/nmpc/ocp_layout.hpp"
 
-#include "unicycle_accel_nlp.h"
-#include "unicycle_nlp.h"
+#include "rumex/modules/registry.hpp"
 
 namespace rumex::cli {
 
@@ -122,9 +122,25 @@ void add_skip_option(CLI::App& c, PlannerArgs& a) {
              "reach of any forward path) in plan.json and on stderr, instead of refusing the field");
 }
 
+std::vector<std::string> drivable_models() {
+  return modules::names_where([](const rumex_nlp& nlp) {
+    try {
+      (void)nmpc::resolve_layout(nlp);
+      return true;
+    } catch (const std::invalid_argument&) {
+      return false;  // not an optimal-control module (e.g. hs071)
+    }
+  });
+}
+
 void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
-  c.add_option("--model", a.model, "Generated model to drive: unicycle (the paper's) or unicycle_accel")
-      ->check(CLI::IsMember({"unicycle", "unicycle_accel"}))
+  const std::vector<std::string> models = drivable_models();
+  std::string listed;
+  for (const std::string& m : models) listed += (listed.empty() ? "" : ", ") + m;
+  c.add_option("--model", a.model,
+               "Generated model to drive, one of this build's optimal-control modules: " + listed +
+                   " (unicycle is the paper's)")
+      ->check(CLI::IsMember(models))
       ->capture_default_str();
   if (with_start) add_start_option(c, a.start);
   c.add_flag("--closed", a.closed, "Drive the closing segment back to the first weed too");
@@ -300,7 +316,9 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
 }
 
 const rumex_nlp& model_named(const std::string& name) {
-  return name == "unicycle_accel" ? unicycle_accel_nlp : unicycle_nlp;
+  const rumex_nlp* nlp = modules::find(name);
+  if (!nlp) throw std::invalid_argument("--model: this build has no module named '" + name + "'");
+  return *nlp;
 }
 
 }  // namespace rumex::cli

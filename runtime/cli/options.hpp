@@ -72,6 +72,11 @@ void add_common_options(CLI::App& command, CommonArgs& args);
 mission::PlanSettings plan_settings(const PlannerArgs& args);
 // Throws std::invalid_argument for a plan radius below r_min.
 mission::DriveSettings drive_settings(const DriveArgs& drive, const PlannerArgs& planner);
+// The build's module of this name (rumex::modules); throws
+// std::invalid_argument naming --model for another.
 const rumex_nlp& model_named(const std::string& name);
+// The modules --model accepts: those of the build that are optimal-control
+// problems the controller can drive (nmpc::resolve_layout accepts them).
+std::vector<std::string> drivable_models();
 
 }  // namespace rumex::cli
