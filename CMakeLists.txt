@@ -38,11 +38,6 @@ set(RUMEX_GENERATED_C_FLAGS -std=c99 -Wall -Wextra -pedantic -Werror -O2)
 
 # A library from one checked-in generated module, generated/<stem>.c.
 function(rumex_add_generated_module target stem)
-  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/generated/${stem}.c)
-    # A model just added to models/: generate it first, then configure again.
-    message(WARNING "generated/${stem}.c does not exist yet: build the regenerate target, then re-run cmake")
-    return()
-  endif()
   add_library(${target} STATIC ${PROJECT_SOURCE_DIR}/generated/${stem}.c)
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
                                               $<INSTALL_INTERFACE:include/rumex/generated>)
