@@ -160,8 +160,12 @@ Run run_tour(const rumex_nlp& model, nmpc::NmpcSettings settings, const nmpc::Tu
   const auto start = std::chrono::steady_clock::now();
   sim::SimulationSettings sim_settings;
   sim_settings.max_time_s = 36000.0;
-  const auto r = sim::simulate(controller, tour, {tour[0].start.x_m, tour[0].start.y_m, tour[0].start.heading_rad},
-                               sim_settings);
+  // At rest on the first stop: the pose, then the model's other states at 0.
+  std::vector<double> initial(static_cast<std::size_t>(controller.layout().nx), 0.0);
+  initial[0] = tour[0].start.x_m;
+  initial[1] = tour[0].start.y_m;
+  initial[2] = tour[0].start.heading_rad;
+  const auto r = sim::simulate(controller, tour, initial, sim_settings);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!step_log_path.empty()) write_step_log(step_log_path, r);
 
@@ -362,6 +366,12 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  try {  // a module that is no optimal-control problem is refused by the controller
+    (void)nmpc::resolve_layout(*o.model);
+  } catch (const std::exception& e) {
+    std::cerr << "nmpc_bench: " << e.what() << "\n";
+    return 2;
+  }
   std::string json;
   if (o.processes == 2) {
     json = two_processes(o);
