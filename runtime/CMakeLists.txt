@@ -131,7 +131,8 @@ add_library(rumex_mission STATIC
   mission/src/half_planes.cpp
   mission/src/throughput.cpp
   mission/src/metrics.cpp)
-target_include_directories(rumex_mission PUBLIC mission/include)
+target_include_directories(rumex_mission PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mission/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(rumex_mission PUBLIC rumex::dtsp rumex::sim rumex::freespace PRIVATE fmt::fmt)
 add_library(rumex::mission ALIAS rumex_mission)
 
@@ -186,11 +187,11 @@ target_link_libraries(rumex PRIVATE rumex_cli)
 # What `cmake --install` puts in place for robot software: the controller and
 # the planner with what they need, the generated paper model, and the tools.
 include(GNUInstallDirs)
-foreach(lib linsolve ipopt_timers nlp dubins freespace detour nmpc estimation sim dtsp modules)
+foreach(lib linsolve ipopt_timers nlp dubins freespace detour nmpc estimation sim dtsp modules mission)
   set_target_properties(rumex_${lib} PROPERTIES EXPORT_NAME ${lib})
   install(DIRECTORY ${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
-install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_freespace rumex_detour rumex_nmpc rumex_estimation rumex_sim rumex_dtsp rumex_modules
+install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_freespace rumex_detour rumex_nmpc rumex_estimation rumex_sim rumex_dtsp rumex_modules rumex_mission
   EXPORT rumexTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
