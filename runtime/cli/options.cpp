@@ -3,15 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <limits>
 
 #include "fault_option.hpp"
 #include "rumex/dtsp/planner.hpp"
-#include "rumex/nmpc/ocp_layout.hpp"
-
 #include "rumex/modules/registry.hpp"
+#include "rumex/nmpc/ocp_layout.hpp"
 
 namespace rumex::cli {
 
