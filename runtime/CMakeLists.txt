@@ -166,6 +166,7 @@ add_library(rumex::io ALIAS rumex_io)
 # The rumex command line.
 add_library(rumex_cli STATIC
   cli/rumex_cli.cpp
+  cli/arguments.cpp
   cli/options.cpp
   cli/fault_option.cpp
   cli/progress.cpp

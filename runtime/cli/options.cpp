@@ -2,14 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 
-#include "fault_option.hpp"
 #include "rumex/dtsp/planner.hpp"
-#include "rumex/modules/registry.hpp"
-#include "rumex/nmpc/ocp_layout.hpp"
 
 namespace rumex::cli {
 
@@ -120,17 +115,6 @@ void add_skip_option(CLI::App& c, PlannerArgs& a) {
              "reach of any forward path) in plan.json and on stderr, instead of refusing the field");
 }
 
-std::vector<std::string> drivable_models() {
-  return modules::names_where([](const rumex_nlp& nlp) {
-    try {
-      (void)nmpc::resolve_layout(nlp);
-      return true;
-    } catch (const std::invalid_argument&) {
-      return false;  // not an optimal-control module (e.g. hs071)
-    }
-  });
-}
-
 void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   const std::vector<std::string> models = drivable_models();
   std::string listed;
@@ -225,98 +209,6 @@ void add_common_options(CLI::App& c, CommonArgs& a) {
   c.add_option("--out", a.out_dir, "Output folder: created, or replaced whole if empty or written by rumex (it holds .rumex-output); any other "
                  "folder is refused")->required();
   c.add_flag("--quiet", a.quiet, "No progress on stderr (it is off anyway when stderr is not a terminal)");
-}
-
-mission::PlanSettings plan_settings(const PlannerArgs& a) {
-  mission::PlanSettings s;
-  s.planner.turning_radius_m = a.radius_m;
-  s.planner.headings = a.headings;
-  s.planner.seed = a.seed;
-  s.planner.rounds = a.rounds;
-  s.planner.removal_rounds = a.removal_rounds;
-  s.planner.time_limit_s = a.time_limit_s;
-  s.refine_headings = a.refine;
-  if (a.open) {
-    if (a.start.empty()) throw std::invalid_argument("--open needs --start X,Y,HEADING: where the path begins");
-    s.planner.open = dtsp::OpenEnds{{a.start[0], a.start[1], a.start[2]}, std::nullopt};
-  }
-  return s;
-}
-
-namespace {
-
-// A list option's count against the model's block, so that the message names
-// the option (the controller, later, knows only the block).
-void check_count(const std::vector<double>& values, const nmpc::BlockRef& block, const char* option,
-                 const std::string& model) {
-  if (!values.empty() && static_cast<int>(values.size()) != block.size)
-    throw std::invalid_argument(fmt::format("{}: model {} takes {} value{}, got {}", option, model, block.size,
-                                            block.size == 1 ? "" : "s", values.size()));
-}
-
-}  // namespace
-
-mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) {
-  const nmpc::OcpLayout layout = nmpc::resolve_layout(model_named(d.model));
-  check_count(d.Q, layout.Q, "--Q", d.model);
-  check_count(d.R, layout.R, "--R", d.model);
-  check_count(d.du_max, layout.du_max, "--du-max", d.model);
-  if (p.radius_m < d.r_min_m)
-    throw std::invalid_argument(fmt::format("--radius {} m is tighter than the robot's --r-min {} m: the controller "
-                                            "could not follow the plan",
-                                            p.radius_m, d.r_min_m));
-  mission::DriveSettings s;
-  const std::vector<double>& start = !p.start.empty() ? p.start : d.start;
-  if (!start.empty()) s.start = dubins::Pose{start[0], start[1], start[2]};
-  s.closed = d.closed;
-  s.turning_radius_m = p.radius_m;
-  s.nmpc.robot_radius_m = d.robot_radius_m;
-  s.nmpc.time_budget_s = d.time_budget_s;
-  s.nmpc.ipopt.linear_solver = d.linear_solver;
-  if (d.cost == "paper") s.tuning = nmpc::Tuning::paper_cost();
-  s.tuning.r_min_m = d.r_min_m;
-  s.tuning.Q = d.Q;
-  s.tuning.R = d.R;
-  s.tuning.q_s = d.q_s;
-  s.tuning.du_max = d.du_max;
-  s.tuning.terminal_tolerance = d.terminal_tolerance;
-  if (d.terminal_tolerance.empty() && d.process_noise > 0.0) {
-    // A band far finer than what slip undoes every sample only makes the
-    // solves harder: at slip 0.01 (1 cm a sample at full speed) the 1 mm
-    // band left 10-15 solves per meadow run at Ipopt's iteration limit,
-    // braking from full speed onto a weed the slip had moved closer; half the
-    // slip per sample left none or one, and every weed still within 5 cm.
-    const double band = std::max(1e-3, d.process_noise / 2);
-    s.tuning.terminal_tolerance = {band, band};
-  }
-  s.tuning.quadratic_weight = d.quadratic_weight;
-  if (d.distance_weight) s.tuning.distance_weight = d.distance_weight;
-  if (d.progress_weight) s.tuning.progress_weight = d.progress_weight;
-  s.tuning.distance_smoothing_m = d.distance_smoothing_m;
-  s.simulation.follower.dwell_s = d.dwell_s;
-  s.simulation.follower.position_tolerance_m = d.tolerance_m;
-  s.simulation.follower.aim_tolerance_m = d.tolerance_m / 2;
-  s.simulation.plant.process_noise_std = d.process_noise;
-  s.simulation.plant.measurement_noise_std = d.measurement_noise;
-  s.simulation.plant.seed = d.noise_seed;
-  s.simulation.follower.turning_radius_m = p.radius_m;
-  s.simulation.follower.max_tries = d.max_tries;
-  for (const std::string& fault : d.faults) s.simulation.faults.push_back(parse_fault(fault));
-  const bool noisy = d.process_noise > 0.0 || d.measurement_noise > 0.0;
-  if (d.estimator == "kalman" || (d.estimator == "auto" && noisy)) {
-    // Tuned to the simulated noise; a filter needs some measurement noise.
-    s.simulation.estimator.kind = estimation::EstimatorKind::kKalman;
-    s.simulation.estimator.measurement_std = d.measurement_noise > 0.0 ? d.measurement_noise : 1e-3;
-    s.simulation.estimator.process_std = d.process_noise;
-  }
-  s.simulation.max_time_s = d.max_time_s;
-  return s;
-}
-
-const rumex_nlp& model_named(const std::string& name) {
-  const rumex_nlp* nlp = modules::find(name);
-  if (!nlp) throw std::invalid_argument("--model: this build has no module named '" + name + "'");
-  return *nlp;
 }
 
 }  // namespace rumex::cli

@@ -1,58 +1,15 @@
 // The options `plan`, `simulate` and `run` share, registered on a subcommand
-// with their units and defaults, and turned into the library's settings.
+// with their units and defaults (the values land in arguments.hpp's structs).
 #pragma once
 
 #include <CLI/CLI.hpp>
 
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "rumex/mission/drive.hpp"
-#include "rumex/mission/plan.hpp"
+#include "arguments.hpp"
 
 namespace rumex::cli {
-
-struct PlannerArgs {
-  std::string method = "coupled";  // coupled | decoupled | both | euclidean | exact
-  double radius_m = 0.55;
-  int headings = 10;
-  std::uint64_t seed = 1;
-  int rounds = 200;
-  int removal_rounds = -1;
-  double time_limit_s = 5.0;
-  int refine = 80;
-  std::vector<double> start;  // x, y, heading; empty: none
-  bool open = false;          // an open path from start instead of the closed tour
-  bool skip_unreachable = false;  // plan the weeds the robot can visit, list the rest (plan and run only)
-};
-
-struct DriveArgs {
-  std::string model = "unicycle";
-  std::vector<double> start;  // simulate only (run and plan take the planner's): x, y, heading
-  bool closed = false;
-  double r_min_m = 0.5;
-  std::vector<double> Q, R, du_max, terminal_tolerance;
-  std::optional<double> q_s;
-  std::string cost = "brake-late";  // brake-late | paper
-  std::optional<double> quadratic_weight, distance_weight, distance_smoothing_m, progress_weight;
-  double robot_radius_m = 0.3;
-  double dwell_s = 1.0;
-  double tolerance_m = 0.05;
-  double process_noise = 0.0, measurement_noise = 0.0;
-  std::string estimator = "auto";  // auto | kalman | none
-  int max_tries = 3;
-  std::vector<std::string> faults;  // --fault, see fault_option.hpp
-  std::uint64_t noise_seed = 1;
-  double max_time_s = 0.0;
-  double time_budget_s = 0.1;
-  std::string linear_solver = "suitesparse";
-};
-
-struct CommonArgs {
-  std::string out_dir;
-  bool quiet = false;
-};
 
 // The range of each numeric option, checked on its text (finite, within
 // bounds, the option named in the message) and shown in --help.
@@ -67,16 +24,5 @@ void add_start_option(CLI::App& command, std::vector<double>& start);
 // --skip-unreachable, for the commands that plan (plan and run).
 void add_skip_option(CLI::App& command, PlannerArgs& args);
 void add_common_options(CLI::App& command, CommonArgs& args);
-
-// Throws std::invalid_argument for --open without --start.
-mission::PlanSettings plan_settings(const PlannerArgs& args);
-// Throws std::invalid_argument for a plan radius below r_min.
-mission::DriveSettings drive_settings(const DriveArgs& drive, const PlannerArgs& planner);
-// The build's module of this name (rumex::modules); throws
-// std::invalid_argument naming --model for another.
-const rumex_nlp& model_named(const std::string& name);
-// The modules --model accepts: those of the build that are optimal-control
-// problems the controller can drive (nmpc::resolve_layout accepts them).
-std::vector<std::string> drivable_models();
 
 }  // namespace rumex::cli

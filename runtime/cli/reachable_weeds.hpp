@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "options.hpp"
+#include "arguments.hpp"
 #include "rumex/io/field_file.hpp"
 
 namespace rumex::cli {

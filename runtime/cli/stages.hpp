@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "options.hpp"
+#include "arguments.hpp"
 #include "output_folder.hpp"
 #include "progress.hpp"
 #include "reachable_weeds.hpp"

@@ -102,12 +102,17 @@ bool GeneratedTnlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Nu
   return true;
 }
 
-bool GeneratedTnlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number /*objective*/,
+bool GeneratedTnlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number /*objective*/,
                                           Ipopt::Number /*inf_pr*/, Ipopt::Number /*inf_du*/, Ipopt::Number mu,
                                           Ipopt::Number, Ipopt::Number,
                                           Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                           Ipopt::IpoptCalculatedQuantities*) {
   state_.iterations = iter;
+  if (mode == Ipopt::RestorationPhaseMode) ++state_.restoration_iterations;
+  // Also the restoration phase's own barrier (of order 1 where the main
+  // problem's was 1e-7): a solve cut there resumes better at it, recentred,
+  // than at the main problem's (every solve cut after 4 iterations: the
+  // small field took 121.7 s that way, 91.2 s this way).
   state_.barrier_mu = mu;
   if (state_.iteration_budget > 0 && iter >= state_.iteration_budget) {
     state_.budget_exceeded = true;

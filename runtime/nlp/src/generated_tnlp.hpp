@@ -28,6 +28,7 @@ struct TnlpState {
   std::chrono::steady_clock::time_point last_iteration_end;
   double longest_iteration_s = 0.0;
   int iterations = 0;
+  int restoration_iterations = 0;
   double barrier_mu = 0.0;
   double eval_time_s = 0.0;
   SolveResult* result = nullptr;

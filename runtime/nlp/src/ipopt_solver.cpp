@@ -184,6 +184,7 @@ SolveResult IpoptSolver::solve() {
   SolveResult result;
   s.result = &result;
   s.iterations = 0;
+  s.restoration_iterations = 0;
   s.barrier_mu = 0.0;
   s.eval_time_s = 0.0;
   s.budget_exceeded = false;
@@ -206,6 +207,7 @@ SolveResult IpoptSolver::solve() {
   result.eval_time_s = s.eval_time_s;
   result.linear_solver_time_s = suitesparse_seconds_on_this_thread() - linear_solver_before;
   result.iterations = s.iterations;
+  result.restoration_iterations = s.restoration_iterations;
   result.barrier_mu = s.barrier_mu;
   result.status = classify(status, s.budget_exceeded);
   result.ipopt_status = ipopt_status_name(status);

@@ -353,6 +353,7 @@ StepResult NmpcController::step(std::span<const double> state) {
     r.eval_time_s += first.eval_time_s;
     r.linear_solver_time_s += first.linear_solver_time_s;
     r.iterations += first.iterations;
+    r.restoration_iterations += first.restoration_iterations;
     ++second_attempts_;
   }
 
@@ -360,6 +361,7 @@ StepResult NmpcController::step(std::span<const double> state) {
   out.status = r.status;
   out.ipopt_status = r.ipopt_status;
   out.iterations = r.iterations;
+  out.restoration_iterations = r.restoration_iterations;
   out.solve_time_s = r.wall_time_s;
   out.eval_time_s = r.eval_time_s;
   out.linear_solver_time_s = r.linear_solver_time_s;

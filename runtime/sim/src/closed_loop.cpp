@@ -178,6 +178,7 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
     row.eval_time_s = out.step.eval_time_s;
     row.linear_solver_time_s = out.step.linear_solver_time_s;
     row.iterations = out.step.iterations;
+    row.restoration_iterations = out.step.restoration_iterations;
     row.status = out.step.ipopt_status;
     row.fallback = out.step.fallback;
     row.measurement = use;

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "options.hpp"
+#include "arguments.hpp"
 
 using rumex::cli::drive_settings;
 

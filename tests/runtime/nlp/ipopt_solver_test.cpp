@@ -27,6 +27,22 @@ TEST_CASE("HS071 reaches its known optimum through the generated module", "[nlp]
   CHECK(r.eval_time_s < r.wall_time_s);
 }
 
+TEST_CASE("iterations in the restoration phase are counted apart", "[nlp][restoration]") {
+  IpoptSolver plain(hs071_nlp);
+  const SolveResult direct = plain.solve();
+  REQUIRE(direct.status == SolveStatus::kSolved);
+  CHECK(direct.restoration_iterations == 0);  // HS071 from its standard start needs none
+
+  IpoptOptions options;
+  options.string_options = {{"start_with_resto", "yes"}};  // Ipopt's own way to force the phase
+  IpoptSolver restored(hs071_nlp, options);
+  const SolveResult r = restored.solve();
+  REQUIRE(r.status == SolveStatus::kSolved);
+  CHECK(r.restoration_iterations > 0);
+  CHECK(r.restoration_iterations < r.iterations);  // it came back to the problem itself
+  CHECK(r.objective == Approx(direct.objective).epsilon(1e-8));
+}
+
 TEST_CASE("Ipopt's second-order derivative checker finds no error in HS071", "[nlp][hs071][derivative-test]") {
   const auto log = std::filesystem::temp_directory_path() / "rumex_hs071_derivative_test.txt";
   IpoptOptions options;

@@ -57,6 +57,10 @@ struct SolveResult {
   SolveStatus status = SolveStatus::kFailed;
   std::string ipopt_status;  // Ipopt's own return code, for logs
   int iterations = 0;
+  // Of those, iterations in Ipopt's restoration phase (it minimises the
+  // constraint violation when the line search finds no acceptable step): a
+  // sign the solve struggled, and an entry far dearer than an iteration.
+  int restoration_iterations = 0;
   // The barrier parameter of the last iterate: where a solve cut short
   // resumes (a warm start at a smaller one would undo its centring).
   double barrier_mu = 0.0;

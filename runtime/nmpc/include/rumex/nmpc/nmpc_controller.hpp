@@ -107,6 +107,7 @@ struct StepResult {
   nlp::SolveStatus status = nlp::SolveStatus::kFailed;
   std::string ipopt_status;
   int iterations = 0;
+  int restoration_iterations = 0;  // of which in Ipopt's restoration phase
   double solve_time_s = 0.0;
   double eval_time_s = 0.0;  // of which in generated code
   double linear_solver_time_s = 0.0;  // and in the linear solver (ours only)

@@ -66,6 +66,7 @@ struct LogRow {
   double eval_time_s = 0.0;
   double linear_solver_time_s = 0.0;
   int iterations = 0;
+  int restoration_iterations = 0;
   std::string status;
   bool fallback = false;
   estimation::MeasurementUse measurement = estimation::MeasurementUse::kFused;
