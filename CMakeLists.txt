@@ -93,10 +93,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rumexConfig.cmake ${CMAKE_CURRENT_BINA
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rumex)
 
 include(CTest)
-if(RUMEX_SANITIZE STREQUAL "fuzzer")
-  add_subdirectory(tests/fuzz)  # the fuzz build runs only the fuzzers (the ASan build runs the suite)
-elseif(BUILD_TESTING)
+if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(RUMEX_SANITIZE STREQUAL "fuzzer")
+  add_subdirectory(tests/fuzz)  # the fuzzer build also runs the suite, under clang's ASan + UBSan
 endif()
 # Benchmarks measure speed, which an instrumented build does not have.
 if(NOT RUMEX_SANITIZE)

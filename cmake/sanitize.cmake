@@ -1,11 +1,13 @@
-# Sanitizer builds: -DRUMEX_SANITIZE=address (ASan + UBSan), thread (TSan) or
-# fuzzer (clang only: ASan + UBSan + libFuzzer's coverage, for tests/fuzz/).
-# Each is a build directory of its own; scripts/run-tests.sh builds all three
+# Sanitizer builds: -DRUMEX_SANITIZE=address (ASan + UBSan, g++ or clang),
+# thread (TSan) or fuzzer (clang only: ASan + UBSan for the whole suite, plus
+# libFuzzer's coverage where the harnesses of tests/fuzz/ look). Each is a
+# build directory of its own; scripts/run-tests.sh builds fuzzer and thread
 # after the Release suite. Every target of the tree is instrumented, except what
 # RUMEX_SANITIZE_GENERATED leaves out; Ipopt, MUMPS and the other system
 # libraries are not (Debian ships them uninstrumented), which
 # tests/sanitizer_suppressions/ accounts for, entry by entry.
-set(RUMEX_SANITIZE "" CACHE STRING "Sanitizer build: empty (none), address (ASan + UBSan), thread (TSan) or fuzzer")
+set(RUMEX_SANITIZE "" CACHE STRING
+  "Sanitizer build: empty (none), address (ASan + UBSan), thread (TSan) or fuzzer (clang: ASan + UBSan, the suite and the libFuzzer harnesses)")
 set_property(CACHE RUMEX_SANITIZE PROPERTY STRINGS "" address thread fuzzer)
 option(RUMEX_SANITIZE_GENERATED
   "Instrument generated/*.c too (13-16k lines each: slow to compile instrumented, and they only do arithmetic on caller-sized arrays)"
@@ -17,6 +19,18 @@ option(RUMEX_SANITIZE_GENERATED
 # prefix that sets it (`cmake -E env ...`), empty in a normal build.
 set(RUMEX_SANITIZER_ENVIRONMENT "")
 set(RUMEX_SANITIZER_LAUNCHER "")
+set(RUMEX_FUZZ_COVERAGE_FLAGS "")
+
+# rumex_fuzz_coverage(TARGET...): in the fuzzer build, libFuzzer's coverage
+# hooks on these targets only: the code the harnesses explore (the readers,
+# the option parser). Everywhere else they only slowed the suite (the
+# coupled search's comparisons 3x under trace-cmp); that code still runs
+# under ASan + UBSan inside the harnesses, unguided.
+function(rumex_fuzz_coverage)
+  foreach(target IN LISTS ARGN)
+    target_compile_options(${target} PRIVATE ${RUMEX_FUZZ_COVERAGE_FLAGS})
+  endforeach()
+endfunction()
 
 if(RUMEX_SANITIZE STREQUAL "")
   return()
@@ -40,9 +54,13 @@ elseif(RUMEX_SANITIZE STREQUAL "fuzzer")
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "RUMEX_SANITIZE=fuzzer needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
   endif()
-  # The libraries get coverage hooks (fuzzer-no-link); only the harnesses
-  # link libFuzzer's main (tests/fuzz/CMakeLists.txt).
-  set(RUMEX_SANITIZER_FLAGS -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  # One build for the whole suite under ASan + UBSan and for the fuzzers:
+  # the libraries named with rumex_fuzz_coverage get coverage hooks
+  # (fuzzer-no-link); only the harnesses link libFuzzer's main
+  # (tests/fuzz/CMakeLists.txt).
+  set(RUMEX_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  set(RUMEX_FUZZ_COVERAGE_FLAGS -fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=fuzzer-no-link)
   set(RUMEX_SANITIZER_ENVIRONMENT ${address_environment})
 else()
   message(FATAL_ERROR "RUMEX_SANITIZE must be empty, address, thread or fuzzer, not '${RUMEX_SANITIZE}'")

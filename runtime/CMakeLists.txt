@@ -198,3 +198,6 @@ install(TARGETS rumex_linsolve rumex_ipopt_timers rumex_nlp rumex_dubins rumex_f
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rumex RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# What the fuzzers explore (tests/fuzz): coverage-guided in the fuzzer build.
+rumex_fuzz_coverage(rumex_io rumex_geo rumex_cli)

@@ -137,7 +137,14 @@ std::vector<dtsp::Weed> paddock_weeds(const Paddock& paddock) {
     placed += add_if_free(tx + distance * std::cos(angle), ty + distance * std::sin(angle));
   }
   // Scattered over the rest.
-  for (int placed = 0; placed < 45;) placed += add_if_free(random.uniform(0, 40), random.uniform(0, 35));
+  // The two draws in sequence: as arguments of one call their order was
+  // unspecified (g++ drew y first, clang x, and the field differed). y first
+  // keeps data/paddock.geojson as g++ wrote it.
+  for (int placed = 0; placed < 45;) {
+    const double y = random.uniform(0, 35);
+    const double x = random.uniform(0, 40);
+    placed += add_if_free(x, y);
+  }
   return weeds;
 }
 

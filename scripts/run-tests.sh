@@ -2,17 +2,19 @@
 # The README's test command: install what is missing, then build and run the
 # tests, each step through ctest:
 #   release  build/       Release, the whole suite
-#   asan     build-asan/  AddressSanitizer + UBSan (g++), the whole suite
+#   asan     build-asan/  AddressSanitizer + UBSan (clang-14), the whole suite
+#                         and a short run of each libFuzzer harness: one
+#                         instrumented build for both (a build of its own for
+#                         the fuzzers took 4 of CI's 29 minutes)
 #   tsan     build-tsan/  ThreadSanitizer (g++), every test that runs threads
-#   fuzz     build-fuzz/  libFuzzer harnesses (clang-14), a short run of each
-# `bash scripts/run-tests.sh asan fuzz` runs only those steps. Every step runs
+# `bash scripts/run-tests.sh asan` runs only that step. Every step runs
 # even when one before it failed; the exit code is non-zero if any failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
 
 steps=("$@")
-((${#steps[@]})) || steps=(release asan tsan fuzz)
+((${#steps[@]})) || steps=(release asan tsan)
 
 # build_and_test DIR TARGET CMAKE_ARGS...: configure, build TARGET, run ctest.
 build_and_test() {
@@ -29,14 +31,13 @@ for step in "${steps[@]}"; do
   echo "=== run-tests: $step" >&2
   case $step in
     release) build_and_test build all ;;
-    asan) build_and_test build-asan all -DRUMEX_SANITIZE=address ;;
-    tsan) build_and_test build-tsan rumex_test_executables -DRUMEX_SANITIZE=thread ;;
-    fuzz)
+    asan)
       # clang and its runtime (libFuzzer) only for this step.
       bash scripts/setup-debian.sh clang-14 libclang-rt-14-dev &&
-        build_and_test build-fuzz rumex_fuzzers -DRUMEX_SANITIZE=fuzzer \
+        build_and_test build-asan all -DRUMEX_SANITIZE=fuzzer \
           -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 ;;
-    *) echo "run-tests: unknown step '$step' (release, asan, tsan, fuzz)" >&2; false ;;
+    tsan) build_and_test build-tsan rumex_test_executables -DRUMEX_SANITIZE=thread ;;
+    *) echo "run-tests: unknown step '$step' (release, asan, tsan)" >&2; false ;;
   esac || failed+=("$step")
   echo "=== run-tests: $step took $((SECONDS - start)) s" >&2
 done

@@ -155,4 +155,5 @@ list(JOIN RUMEX_SANITIZER_FLAGS " " embedding_flags)
 add_test(NAME "embedding: a separate CMake project finds the installed rumex and drives a robot loop"
   COMMAND ${RUMEX_SANITIZER_LAUNCHER} ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedding/robot_loop
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/embedding "-DFLAGS=${embedding_flags}"
+          -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DC_COMPILER=${CMAKE_C_COMPILER}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embedding/check_embedding.cmake)

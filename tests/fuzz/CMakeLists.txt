@@ -13,6 +13,7 @@ function(rumex_add_fuzzer name)
   cmake_parse_arguments(arg "" "MAX_LEN" "LIBRARIES" ${ARGN})
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
   target_link_libraries(${name}_fuzz PRIVATE ${arg_LIBRARIES})
+  rumex_fuzz_coverage(${name}_fuzz)
   target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
   add_dependencies(rumex_fuzzers ${name}_fuzz)
   add_test(NAME "fuzz ${name}: ${RUMEX_FUZZ_RUNS} inputs grown from tests/fuzz/corpus/${name}, no finding"
