@@ -140,7 +140,8 @@ rumex_add_test_executable(runtime_cli_tests
 
 # The two tests below run no threads of their own (TSan builds skip them); in
 # the ASan build they run through the sanitizer launcher, and the embedding
-# project links with the same sanitizer flags as the installed libraries.
+# project builds with the same compilers and sanitizer flags as the installed
+# libraries.
 if(RUMEX_SANITIZE STREQUAL "thread")
   return()
 endif()

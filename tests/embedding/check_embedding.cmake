@@ -1,7 +1,8 @@
 # Installs rumex into WORK/prefix, builds the robot_loop example against the
 # installed package as a separate project, and runs it. FLAGS: the sanitizer
 # flags of a sanitizer build, which the installed static libraries need at
-# compile and link time (empty otherwise).
+# compile and link time (empty otherwise); CXX_COMPILER, C_COMPILER: the
+# build's, whose sanitizer runtime those libraries were made for.
 file(REMOVE_RECURSE ${WORK})
 function(run)
   execute_process(COMMAND ${ARGV} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
