@@ -146,8 +146,8 @@ void write_step_log(const std::string& path, const sim::SimulationResult& r) {
   out << "t_s,step_ms,solve_ms,iterations,restoration_iterations,status,fallback,event,segment,phase,s\n";
   for (const auto& row : r.log)
     out << fmt::format("{:.2f},{:.3f},{:.3f},{},{},{},{},{},{},{},{:.6f}\n", row.t_s, row.step_time_s * 1e3,
-                       row.solve_time_s * 1e3, row.iterations, row.restoration_iterations, row.status, row.fallback ? 1 : 0,
-                       nmpc::to_string(row.event), row.segment, phase_name(row.phase), row.s);
+                       row.solve_time_s * 1e3, row.iterations, row.restoration_iterations, row.status,
+                       row.fallback ? 1 : 0, nmpc::to_string(row.event), row.segment, phase_name(row.phase), row.s);
   if (!out) throw std::runtime_error(path + ": cannot write the step log");
 }
 
