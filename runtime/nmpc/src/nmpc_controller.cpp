@@ -18,6 +18,20 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kColdStartMuInit = 1e-3;
 // The second attempt's, whatever the settings chose for the first.
 constexpr double kSecondAttemptMuInit = 1e-3;
+// And its price of leaving the terminal band, per tolerance (the model's
+// default is 1e2). Noise can leave the band reachable only just, with the
+// robot braking at every limit: at full speed on the tightest turn (v = v_max
+// and v = r_min |omega| both active) the hard-constrained optimum is a corner
+// where the active rows are linearly dependent, and Ipopt cycles there for
+// all its iterations, from any start and barrier (replayed: the meadow's
+// failures at slip 0.01 / 2 cm fixes). At this price the pose may miss the
+// band by millimetres instead, which is a regular problem; the next step
+// solves the usual one again.
+constexpr double kSecondAttemptSlackWeight = 1.0;
+
+bool iteration_failure(const nlp::SolveResult& r) {
+  return r.status == nlp::SolveStatus::kMaxIterations || r.status == nlp::SolveStatus::kFailed;
+}
 
 void require_finite(std::span<const double> values, const char* what) {
   for (double v : values)
@@ -294,6 +308,82 @@ bool NmpcController::satisfies_constraints(const nlp::SolveResult& r) const {
   return true;
 }
 
+void NmpcController::start_from(const nlp::PrimalDual* previous, std::span<const double> state) {
+  if (!previous) {
+    prepare_start(state);
+    solver_.set_option("mu_init", cold_start_mu_init_);
+    return;
+  }
+  const bool resuming_cut = !(warm_valid_ && steps_since_good_ == 0);
+  // The OCP does not depend on time (s is a decision variable): a robot
+  // that stood still since a cut solve poses the same problem again, and
+  // its iterate, unshifted, is where to go on from. A robot that moved
+  // took one stage of a prediction.
+  const bool stood_still = resuming_cut && ground_speed_mps(state, last_input_) == 0.0;
+  shift_into_warm_start(*previous, stood_still ? 0 : 1);
+  if (warm_start_duals_) {
+    solver_.set_warm_start(warm_);
+    // A cut solve resumes at its own barrier parameter: its iterate is
+    // centred for that one, and a warm start at 1e-7 from it was seen to be
+    // cut again and again (a whole approach of infeasible iterates from
+    // rest at a segment's start, under a 2 ms budget).
+    solver_.set_option("mu_init", resuming_cut ? std::max(warm_start_mu_init_, last_cut_mu_) : warm_start_mu_init_);
+  } else {
+    solver_.set_initial_point(warm_.x);
+    solver_.set_option("mu_init", cold_start_mu_init_);
+  }
+}
+
+// Ipopt's filter line search can cycle for all its iterations: from a robot
+// at rest on a short segment (a cold start's barrier too large), and where
+// noise left the terminal band reachable only just (see
+// kSecondAttemptSlackWeight). Up to two more attempts in the same step, each
+// within what is left of the budget and with the softer band: a cold start
+// (the inputs held, the states rolled out) with a small starting barrier,
+// then the first attempt's own start again. Replayed on the meadow's 27
+// failed first attempts (slip 0.01, 2 cm fixes, five seeds), the cold start
+// rescued 26, the warm start 25, one or the other all of them.
+nlp::SolveResult NmpcController::solve_again(const nlp::PrimalDual* previous, std::span<const double> state,
+                                             const nlp::SolveResult& first) {
+  const BlockRef& weight = layout_.terminal_slack_weight;
+  const bool soften = weight.size > 0 && p_[weight.offset] > kSecondAttemptSlackWeight;
+  if (soften) {
+    std::vector<double> softened = p_;
+    softened[weight.offset] = kSecondAttemptSlackWeight;
+    solver_.set_parameters(softened);
+  }
+  nlp::SolveResult r = first;
+  const int extra_before = extra_solves_;
+  // (A cold first attempt is tried cold again only if something differs:
+  // the same problem from the same start would fail the same way.)
+  const bool cold_differs = previous || soften || cold_start_mu_init_ != kSecondAttemptMuInit;
+  const bool warm_again = previous && soften;
+  for (int attempt = 0; attempt < 2 && iteration_failure(r); ++attempt) {
+    if (attempt == 0 ? !cold_differs : !warm_again) continue;
+    const double left_s = time_budget_s_ - r.wall_time_s;
+    if (time_budget_s_ > 0.0 && left_s <= 0.0) break;
+    if (attempt == 0) {
+      prepare_start(state);
+      solver_.set_option("mu_init", kSecondAttemptMuInit);
+    } else {
+      start_from(previous, state);
+    }
+    if (time_budget_s_ > 0.0) solver_.set_time_budget(left_s);
+    nlp::SolveResult next = solver_.solve();
+    solver_.set_time_budget(time_budget_s_);
+    next.wall_time_s += r.wall_time_s;
+    next.eval_time_s += r.eval_time_s;
+    next.linear_solver_time_s += r.linear_solver_time_s;
+    next.iterations += r.iterations;
+    next.restoration_iterations += r.restoration_iterations;
+    r = std::move(next);
+    ++extra_solves_;
+  }
+  if (soften) solver_.set_parameters(p_);
+  if (extra_solves_ > extra_before) ++second_attempts_;
+  return r;
+}
+
 StepResult NmpcController::step(std::span<const double> state) {
   const OcpLayout& l = layout_;
   if (!segment_set_) throw std::logic_error("NMPC: step() before set_segment(): no reference to drive toward");
@@ -308,54 +398,9 @@ StepResult NmpcController::step(std::span<const double> state) {
   const nlp::PrimalDual* previous = warm_valid_ && steps_since_good_ == 0 ? &*last_good_
                                     : last_cut_                          ? &*last_cut_
                                                                          : nullptr;
-  if (previous) {
-    const bool resuming_cut = !(warm_valid_ && steps_since_good_ == 0);
-    // The OCP does not depend on time (s is a decision variable): a robot
-    // that stood still since a cut solve poses the same problem again, and
-    // its iterate, unshifted, is where to go on from. A robot that moved
-    // took one stage of a prediction.
-    const bool stood_still = resuming_cut && ground_speed_mps(state, last_input_) == 0.0;
-    shift_into_warm_start(*previous, stood_still ? 0 : 1);
-    if (warm_start_duals_) {
-      solver_.set_warm_start(warm_);
-      // A cut solve resumes at its own barrier parameter: its iterate is
-      // centred for that one, and a warm start at 1e-7 from it was seen to be
-      // cut again and again (a whole approach of infeasible iterates from
-      // rest at a segment's start, under a 2 ms budget).
-      solver_.set_option("mu_init", resuming_cut ? std::max(warm_start_mu_init_, last_cut_mu_) : warm_start_mu_init_);
-    } else {
-      solver_.set_initial_point(warm_.x);
-      solver_.set_option("mu_init", cold_start_mu_init_);
-    }
-  } else {
-    prepare_start(state);
-    solver_.set_option("mu_init", cold_start_mu_init_);
-  }
+  start_from(previous, state);
   nlp::SolveResult r = solver_.solve();
-  // Ipopt's filter line search can cycle for all its iterations (seen from a
-  // robot at rest on a short segment, and near a segment's end). One more
-  // attempt per step, within what is left of the budget: a cold start (the
-  // inputs held, the states rolled out) with a small starting barrier.
-  const bool iteration_failure =
-      r.status == nlp::SolveStatus::kMaxIterations || r.status == nlp::SolveStatus::kFailed;
-  const double left_s = time_budget_s_ - r.wall_time_s;
-  // (From a cold start already, only if the barrier differs: the same start
-  // would fail the same way.)
-  const bool different_start = previous || cold_start_mu_init_ != kSecondAttemptMuInit;
-  if (iteration_failure && different_start && max_iterations_ > 0 && (time_budget_s_ <= 0.0 || left_s > 0.0)) {
-    const nlp::SolveResult first = r;
-    prepare_start(state);
-    solver_.set_option("mu_init", kSecondAttemptMuInit);
-    if (time_budget_s_ > 0.0) solver_.set_time_budget(left_s);
-    r = solver_.solve();
-    solver_.set_time_budget(time_budget_s_);
-    r.wall_time_s += first.wall_time_s;
-    r.eval_time_s += first.eval_time_s;
-    r.linear_solver_time_s += first.linear_solver_time_s;
-    r.iterations += first.iterations;
-    r.restoration_iterations += first.restoration_iterations;
-    ++second_attempts_;
-  }
+  if (iteration_failure(r) && max_iterations_ > 0) r = solve_again(previous, state, r);
 
   StepResult out;
   out.status = r.status;

@@ -82,6 +82,8 @@ TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path>
     throw std::invalid_argument("tour follower: radius, crawl speed and tolerance must be positive, dwell >= 0");
   if (!(settings_.aim_tolerance_m > 0.0 && settings_.aim_tolerance_m <= settings_.position_tolerance_m))
     throw std::invalid_argument("tour follower: aim_tolerance_m must be in (0, position_tolerance_m]");
+  if (!(settings_.treated_confidence_sigmas >= 0.0 && settings_.treated_confidence_sigmas <= 10.0))
+    throw std::invalid_argument("tour follower: treated_confidence_sigmas must be in [0, 10]");
   path_ = tour_[0];
   if (settings_.keep_within && settings_.detour_min_radius_m > 0.0 &&
       settings_.detour_min_radius_m < settings_.keep_within->robot_radius_m())
@@ -309,7 +311,7 @@ Event TourFollower::decide(std::span<const double> state, double t_s, double pos
     } else if (t_s - phase_start_s_ >= settings_.dwell_s) {
       // Judged at the end of the dwell, when the standing robot's fixes have
       // been averaged: the best the estimate will be.
-      if (error + 2 * position_std_m <= tolerance) {
+      if (error + settings_.treated_confidence_sigmas * position_std_m <= tolerance) {
         current_.treated_at_s = t_s;
         current_.final_error_m = error;
         next_segment(state, t_s);

@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
 #include "../../support/untimed_settings.hpp"
+#include "degenerate_band_approach.hpp"
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/nmpc/nmpc_controller.hpp"
 #include "unicycle_nlp.h"
@@ -60,6 +62,29 @@ TEST_CASE("a solve that runs out of iterations is solved again from a cold start
     CHECK_FALSE(first.fallback);
     CHECK(first.iterations > settings.ipopt.max_iter);  // both attempts counted
   }
+}
+
+TEST_CASE("a terminal band that noise left reachable only just is solved with a softer band in the same step") {
+  // The band as `rumex run` sets it for slip 0.01: half the slip a sample.
+  nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+  nmpc::Tuning tuning;
+  tuning.terminal_tolerance = {0.005, 0.005};
+  controller.set_tuning(tuning);
+  controller.set_segment(test::degenerate_band_retry_loop(), test::kEstimatesOnTheLoop[0][2]);
+  controller.set_last_input(test::kInputBeforeTheLoop);
+  nmpc::StepResult last;
+  for (const auto& estimate : test::kEstimatesOnTheLoop) last = controller.step(estimate);
+  // The hard-banded problem at the last state is the degenerate one (its
+  // first solve ran out of iterations), and the step still returns a solved
+  // prediction, not a fallback.
+  CHECK(controller.second_attempts() == 1);
+  CHECK(last.iterations > nmpc::NmpcSettings::default_ipopt_options().max_iter);
+  CHECK(last.status == nlp::SolveStatus::kSolved);
+  CHECK_FALSE(last.fallback);
+  CHECK(controller.failed_solves() == 0);
+  // Within every limit: at most the top speed, no tighter than r_min.
+  CHECK(last.input[0] <= 0.5);
+  CHECK(last.input[0] >= 0.5 * std::fabs(last.input[1]) - 1e-8);
 }
 
 TEST_CASE("a solve without iterations to spare fails plainly: no second attempt, the last prediction replayed") {

@@ -25,10 +25,10 @@ struct DwellRun {
 };
 
 template <class StdAt>
-DwellRun stand_on_weed(StdAt std_at, double until_s) {
+DwellRun stand_on_weed(StdAt std_at, double until_s, const nmpc::FollowerSettings& settings = {}) {
   nmpc::NmpcController controller(unicycle_nlp, test::untimed());
   const dubins::Path segment = dubins::shortest_path({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 0.55);
-  nmpc::TourFollower follower(controller, {segment});
+  nmpc::TourFollower follower(controller, {segment}, settings);
   std::vector<double> state{0.0, 0.0, 0.0};
   DwellRun run;
   constexpr double kDt = 0.1;
@@ -77,4 +77,22 @@ TEST_CASE("never sure enough, the robot stands a bounded time more, then retries
   const double stood_s = run.retried_at_s - run.dwell_began_s;
   CHECK(stood_s >= defaults.dwell_s + defaults.confirm_dwell_s - 1e-9);
   CHECK(stood_s <= defaults.dwell_s + defaults.confirm_dwell_s + 0.1 + 1e-9);
+}
+
+TEST_CASE("treated needs the estimate within the tolerance by three of its standard deviations", "[nmpc][follower][dwell]") {
+  // 2 cm of standard deviation on a robot a millimetre from the weed:
+  // 1 mm + 2 x 2 cm is within the 5 cm, 1 mm + 3 x 2 cm is not.
+  const auto two_cm = [](double) { return 0.02; };
+  SECTION("the default, three: not sure enough, the weed is retried") {
+    const DwellRun run = stand_on_weed(two_cm, 60.0);
+    CHECK(run.retried);
+  }
+  SECTION("two, as before: the weed counts as treated at the dwell's end") {
+    nmpc::FollowerSettings two_sigmas;
+    two_sigmas.treated_confidence_sigmas = 2.0;
+    const DwellRun run = stand_on_weed(two_cm, 60.0, two_sigmas);
+    CHECK_FALSE(run.retried);
+    CHECK_FALSE(run.visit.missed);
+    CHECK(run.visit.treated_at_s == Approx(run.dwell_began_s + two_sigmas.dwell_s).margin(0.1 + 1e-9));
+  }
 }

@@ -192,14 +192,19 @@ class NmpcController {
 
   int failed_solves() const { return failed_solves_; }
   // Steps whose first solve ran out of iterations (or failed otherwise) and
-  // that solved again from a cold start within the same step and budget;
-  // counted whether or not the second attempt succeeded (failed_solves()
-  // counts those that did not).
+  // that solved again within the same step and budget (a cold start, then
+  // the first start again, both with a softer terminal band); counted
+  // whether or not that succeeded (failed_solves() counts those that did
+  // not). extra_solves(): the solves those steps added, one or two each.
   int second_attempts() const { return second_attempts_; }
+  int extra_solves() const { return extra_solves_; }
 
  private:
   void write_block(const BlockRef& block, std::span<const double> values, const char* what);
   void prepare_start(std::span<const double> state);
+  void start_from(const nlp::PrimalDual* previous, std::span<const double> state);
+  nlp::SolveResult solve_again(const nlp::PrimalDual* previous, std::span<const double> state,
+                               const nlp::SolveResult& first);
   void shift_into_warm_start(const nlp::PrimalDual& from, int stages);
   bool ends_at_rest(const nlp::PrimalDual& prediction) const;
   // Every bound and row of the OCP holds at the solve's last iterate.
@@ -235,6 +240,7 @@ class NmpcController {
   bool warm_valid_ = false;               // last_good_ belongs to the current segment
   int failed_solves_ = 0;
   int second_attempts_ = 0;
+  int extra_solves_ = 0;
   double time_budget_s_;
   int max_iterations_;
   double warm_start_mu_init_;

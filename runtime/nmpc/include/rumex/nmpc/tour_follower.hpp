@@ -40,6 +40,13 @@ struct FollowerSettings {
   // of it at the end of the dwell (see update's position_std_m) stands up to
   // this much longer before the weed is retried.
   double confirm_dwell_s = 3.0;
+  // How sure "treated" must be: the estimate's distance to the weed plus
+  // this many of its standard deviations (its widest direction) within the
+  // tolerance. What decides is the estimate's error along the line to the
+  // weed, one-sided: 2 sigmas let 2.3 % of the weeds judged at the margin
+  // through beyond it (measured: 1 weed a run at 5.1-5.3 cm on the meadow
+  // at 2 cm fixes), 3 let 0.13 %.
+  double treated_confidence_sigmas = 3.0;
   // A via point (a segment that ends on no weed, e.g. a detour around an
   // obstacle) is passed, not stopped on: the next segment starts once the
   // robot is this close to it with s >= 1 - via_s_epsilon.
@@ -125,8 +132,8 @@ class TourFollower {
   // estimate, or the measurement); returns the input to apply. `trusted`
   // false (e.g. no localisation for too long): brake, and decide nothing.
   // `position_std_m`, the estimate's uncertainty: a weed counts as treated
-  // only if the estimate is within the tolerance less twice that, so that
-  // the truth is too.
+  // only if the estimate is within the tolerance less
+  // treated_confidence_sigmas of that, so that the truth is too.
   Output update(std::span<const double> state, double t_s, bool trusted = true, double position_std_m = 0.0);
 
   bool done() const { return phase_ == Phase::kDone; }
