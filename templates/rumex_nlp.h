@@ -17,7 +17,7 @@ extern "C" {
 #endif
 
 /* Bumped whenever a field below changes meaning, moves or is added. */
-#define RUMEX_NLP_ABI_VERSION 2
+#define RUMEX_NLP_ABI_VERSION 3
 
 /* Evaluates one output at (x, p).
  *   x    [n]          decision variables, read only
@@ -97,6 +97,19 @@ typedef struct rumex_nlp {
   rumex_ode_fn ode;
   int ode_nx; /* states of the ode */
   int ode_nu; /* inputs of the ode */
+
+  /* What each row of g is, in words ("dynamics", "turning radius", "input
+   * rate", "obstacle clearance", "fence", "terminal band", ...), so that a
+   * caller can evaluate the rows of one kind (e.g. check the limits an applied
+   * input kept) without knowing the model; "" for a row the model left
+   * unnamed. NULL when it named none. */
+  const char* const* g_kinds; /* [m] */
+  /* Optimal-control modules: names and units of the ode's states and inputs
+   * (e.g. "v", "m/s"), for logs and figures; NULL when the model gave none. */
+  const char* const* state_names; /* [ode_nx] */
+  const char* const* state_units; /* [ode_nx] */
+  const char* const* input_names; /* [ode_nu] */
+  const char* const* input_units; /* [ode_nu] */
 } rumex_nlp;
 
 #ifdef __cplusplus

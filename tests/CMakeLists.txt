@@ -116,17 +116,17 @@ rumex_add_test_executable(runtime_dtsp_tests
 rumex_add_test_executable(runtime_mission_tests
   SOURCES runtime/mission/drive_test.cpp runtime/mission/plan_test.cpp runtime/mission/reachability_test.cpp
     runtime/mission/half_planes_test.cpp
-    runtime/mission/geometry_test.cpp runtime/mission/throughput_test.cpp
+    runtime/mission/geometry_test.cpp runtime/mission/throughput_test.cpp runtime/mission/constraint_check_test.cpp
   THREADS "*"
-  LIBRARIES rumex::mission rumex_generated_unicycle)
+  LIBRARIES rumex::mission rumex_generated_unicycle rumex_generated_unicycle_accel)
 
 rumex_add_test_executable(runtime_geo_tests
   SOURCES runtime/geo/local_frame_test.cpp
   LIBRARIES rumex::geo)
 
 rumex_add_test_executable(runtime_io_tests
-  SOURCES runtime/io/field_file_test.cpp
-  LIBRARIES rumex::io
+  SOURCES runtime/io/field_file_test.cpp runtime/io/log_csv_test.cpp
+  LIBRARIES rumex::io rumex_generated_unicycle rumex_generated_unicycle_accel
   # The polygon checks are tested on their own, through the library's internal header.
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/io/src
   DEFINITIONS "RUMEX_BUNDLED_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\"")

@@ -28,6 +28,23 @@ std::uint64_t combine(std::uint64_t h, const std::vector<double>& values) {
   return combine(h, values.size());
 }
 
+// Names and kinds end up in C string literals and CSV headers: printable
+// ASCII without quotes, backslashes or commas.
+void require_label(const std::string& text, const std::string& what) {
+  for (unsigned char c : text)
+    if (c < 0x20 || c > 0x7e || c == '"' || c == '\\' || c == ',')
+      throw std::invalid_argument(
+          fmt::format("{}: \"{}\" is not printable ASCII without quotes, backslashes and commas", what, text));
+}
+
+std::uint64_t combine(std::uint64_t h, const std::vector<std::string>& texts) {
+  for (const std::string& t : texts) {
+    for (unsigned char c : t) h = combine(h, c);
+    h = combine(h, t.size());
+  }
+  return combine(h, texts.size());
+}
+
 // A pointer field of the descriptor: the array's name, or NULL when it is empty.
 std::string array_ref(const std::string& name, std::size_t size) { return size == 0 ? "NULL" : name; }
 
@@ -54,11 +71,14 @@ void NlpProblem::set_variable(std::size_t i, double lower, double upper, double 
   x_init_[i] = initial;
 }
 
-std::size_t NlpProblem::add_constraint(Expr g, double lower, double upper) {
-  check_bounds(lower, upper, fmt::format("model {}: constraint g[{}]", name_, constraints_.size()));
+std::size_t NlpProblem::add_constraint(Expr g, double lower, double upper, std::string kind) {
+  const std::string what = fmt::format("model {}: constraint g[{}]", name_, constraints_.size());
+  check_bounds(lower, upper, what);
+  require_label(kind, what + " kind");
   constraints_.push_back(g);
   g_lower_.push_back(lower);
   g_upper_.push_back(upper);
+  g_kinds_.push_back(std::move(kind));
   return constraints_.size() - 1;
 }
 
@@ -102,6 +122,23 @@ std::string constant_table(const std::string& name, const std::vector<std::pair<
   return text + "};\n";
 }
 
+// `static const char* const NAME[] = {...};`, or nothing when every text is
+// empty (the descriptor then has NULL).
+std::string string_table(const std::string& name, const std::vector<std::string>& texts) {
+  bool any = false;
+  for (const std::string& t : texts) any = any || !t.empty();
+  if (!any) return {};
+  std::string text = fmt::format("static const char* const {}[{}] = {{\n", name, texts.size());
+  for (const std::string& t : texts) text += fmt::format("  \"{}\",\n", t);
+  return text + "};\n";
+}
+
+bool any_text(const std::vector<std::string>& texts) {
+  for (const std::string& t : texts)
+    if (!t.empty()) return true;
+  return false;
+}
+
 std::string block_macros(const std::string& prefix, const char* vector, const std::vector<NlpProblem::Block>& blocks) {
   std::string text;
   for (const auto& b : blocks) {
@@ -124,6 +161,15 @@ void NlpProblem::name_parameters(const std::string& name, std::size_t offset, st
 void NlpProblem::set_ode(Ode ode) {
   if (ode.xdot.size() != ode.state.size())
     throw std::invalid_argument("model " + name_ + ": the ode needs one derivative per state");
+  const std::pair<const std::vector<std::string>*, std::size_t> labels[] = {{&ode.state_names, ode.state.size()},
+                                                                           {&ode.state_units, ode.state.size()},
+                                                                           {&ode.input_names, ode.input.size()},
+                                                                           {&ode.input_units, ode.input.size()}};
+  for (const auto& [texts, size] : labels) {
+    if (!texts->empty() && texts->size() != size)
+      throw std::invalid_argument("model " + name_ + ": the ode's names and units come one per state and input");
+    for (const std::string& t : *texts) require_label(t, "model " + name_ + ": ode label");
+  }
   ode_ = std::move(ode);
 }
 
@@ -149,8 +195,12 @@ std::uint64_t NlpProblem::definition_hash() const {
     for (unsigned char c : name) h = combine(h, c);
     h = combine(h, std::bit_cast<std::uint64_t>(value));
   }
-  if (ode_)
+  h = combine(h, g_kinds_);
+  if (ode_) {
     for (Expr e : ode_->xdot) h = combine(h, e.node()->hash);
+    for (const auto* texts : {&ode_->state_names, &ode_->state_units, &ode_->input_names, &ode_->input_units})
+      h = combine(h, *texts);
+  }
   return combine(h, p_.size());
 }
 
@@ -223,6 +273,19 @@ EmittedModule emit_nlp_module(const NlpProblem& problem) {
   fields["p_blocks"] = array_ref(prefix + "_p_blocks", problem.parameter_blocks().size());
   fields["n_constants"] = std::to_string(problem.constants().size());
   fields["constants"] = array_ref(prefix + "_constants", problem.constants().size());
+  data += string_table(prefix + "_g_kinds", problem.g_kinds());
+  fields["g_kinds"] = any_text(problem.g_kinds()) ? prefix + "_g_kinds" : "NULL";
+  const auto* ode = problem.ode() ? &*problem.ode() : nullptr;
+  const std::vector<std::string> none;
+  const std::pair<const char*, const std::vector<std::string>*> labels[] = {
+      {"state_names", ode ? &ode->state_names : &none},
+      {"state_units", ode ? &ode->state_units : &none},
+      {"input_names", ode ? &ode->input_names : &none},
+      {"input_units", ode ? &ode->input_units : &none}};
+  for (const auto& [field, texts] : labels) {
+    data += string_table(prefix + "_" + field, *texts);
+    fields[field] = any_text(*texts) ? prefix + "_" + field : "NULL";
+  }
   fields["ode"] = problem.ode() ? prefix + "_ode" : "NULL";
   fields["ode_nx"] = std::to_string(problem.ode() ? problem.ode()->state.size() : 0);
   fields["ode_nu"] = std::to_string(problem.ode() ? problem.ode()->input.size() : 0);

@@ -107,11 +107,11 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
     Vec next = xk;
     for (int sub = 0; sub < settings.rk4_substeps; ++sub)
       next = rk4_step(model.dynamics, next, uk, settings.dt_s / settings.rk4_substeps);
-    for (std::size_t i = 0; i < nx; ++i) nlp.add_constraint(x_next[i] - next[i], 0.0, 0.0);
+    for (std::size_t i = 0; i < nx; ++i) nlp.add_constraint(x_next[i] - next[i], 0.0, 0.0, "dynamics");
     for (const Row& r : model.stage_constraints(xk, uk, k == 0 ? p("u_prev") : u(k - 1), p))
-      nlp.add_constraint(r.value, r.lower, r.upper);
+      nlp.add_constraint(r.value, r.lower, r.upper, r.kind);
     if (model.state_constraints)
-      for (const Row& r : model.state_constraints(x_next, p)) nlp.add_constraint(r.value, r.lower, r.upper);
+      for (const Row& r : model.state_constraints(x_next, p)) nlp.add_constraint(r.value, r.lower, r.upper, r.kind);
     // Obstacles, on the predicted positions x(1..N), as clearance in metres:
     // |pos - c| - (r + r_robot) >= 0. The squared form has the same feasible
     // set, but its values and gradients grow with the distance, which hurts
@@ -121,7 +121,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
     for (std::size_t j = 0; j < slots; ++j) {
       const Expr cx = obstacles[4 * j], cy = obstacles[4 * j + 1], r = obstacles[4 * j + 2], on = obstacles[4 * j + 3];
       const Expr distance = sqrt(square(x_next[0] - cx) + square(x_next[1] - cy));
-      nlp.add_constraint(on * (distance - (r + p("robot_radius")[0])) + (1.0 - on), 0.0, kInfinity);
+      nlp.add_constraint(on * (distance - (r + p("robot_radius")[0])) + (1.0 - on), 0.0, kInfinity, "obstacle clearance");
     }
     // Half-planes, on x(1..N), in metres: n . pos - offset - r_robot >= 0
     // with n a unit normal into the free side. Each slot is [n_x, n_y,
@@ -133,7 +133,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
       const Expr normal_x = half_planes[4 * j], normal_y = half_planes[4 * j + 1], offset = half_planes[4 * j + 2],
                  on = half_planes[4 * j + 3];
       const Expr clearance = normal_x * x_next[0] + normal_y * x_next[1] - offset - p("robot_radius")[0];
-      nlp.add_constraint(on * clearance + (1.0 - on), 0.0, kInfinity);
+      nlp.add_constraint(on * clearance + (1.0 - on), 0.0, kInfinity, "fence");
     }
     stage_rows = nlp.constraints().size() - rows_before;
   }
@@ -163,11 +163,12 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
                                                (x_end[2] - reference.heading) / tolerance[1]};
   for (std::size_t i = 0; i < kTerminalSlacks; ++i) {
     const Expr slack = nlp.x()[slack_index + i];
-    nlp.add_constraint(miss[i] + slack, -1.0, kInfinity);
-    nlp.add_constraint(miss[i] - slack, -kInfinity, 1.0);
+    nlp.add_constraint(miss[i] + slack, -1.0, kInfinity, "terminal band");
+    nlp.add_constraint(miss[i] - slack, -kInfinity, 1.0, "terminal band");
     cost += p("terminal_slack_weight")[0] * slack;
   }
-  for (const Row& r : model.terminal_constraints(x_end, u(N - 1), p)) nlp.add_constraint(r.value, r.lower, r.upper);
+  for (const Row& r : model.terminal_constraints(x_end, u(N - 1), p))
+    nlp.add_constraint(r.value, r.lower, r.upper, r.kind);
   nlp.set_objective(cost);
 
   nlp.define_constant("horizon", static_cast<double>(N));
@@ -182,7 +183,8 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   nlp.define_constant("terminal_slacks", static_cast<double>(kTerminalSlacks));
 
   const rumex::gen::SymbolVector state("state", nx), input("input", nu);
-  nlp.set_ode({state, input, model.dynamics(state.elements(), input.elements())});
+  nlp.set_ode({state, input, model.dynamics(state.elements(), input.elements()), model.state_names, model.state_units,
+               model.input_names, model.input_units});
   return nlp;
 }
 

@@ -40,11 +40,14 @@ struct ParameterBlock {
   std::vector<double> defaults;  // its size is the block's size
 };
 
-// One constraint row: lower <= value <= upper.
+// One constraint row: lower <= value <= upper, and what it is in words
+// ("turning radius", "input rate", ...): the module's g_kinds, by which the
+// runtime checks an applied input against the model's own limits.
 struct Row {
   rumex::gen::Expr value;
   double lower;
   double upper;
+  std::string kind;
 };
 
 struct ShootingSettings {
@@ -61,6 +64,8 @@ struct ShootingModel {
   std::size_t nu = 0;
   std::vector<double> input_lower, input_upper;  // [nu]
   std::vector<double> state_lower, state_upper;  // [nx], also on x(N)
+  // For logs and figures, one per state and input: "v", "m/s".
+  std::vector<std::string> state_names, state_units, input_names, input_units;
   std::vector<ParameterBlock> parameters;        // the model's own
   std::function<Vec(const Vec& x, const Vec& u)> dynamics;  // dx/dt
   // l(x(k), u(k)) given the reference pose p(s); k = 0..N-1.

@@ -19,6 +19,10 @@ ShootingModel unicycle_model() {
   m.input_upper = {0.5, 1.9};
   m.state_lower = {-kInfinity, -kInfinity, -kInfinity};
   m.state_upper = {kInfinity, kInfinity, kInfinity};
+  m.state_names = {"x", "y", "heading"};
+  m.state_units = {"m", "m", "rad"};
+  m.input_names = {"v", "omega"};
+  m.input_units = {"m/s", "rad/s"};
   m.parameters = {{"Q", {0.1, 0.1, 0.01}},
                   {"R", {0.1, 1.0}},
                   {"q_s", {1e4}},
@@ -51,17 +55,18 @@ ShootingModel unicycle_model() {
     const Expr r_min = p("r_min")[0];
     return std::vector<Row>{
         // v >= r_min |omega| as two smooth rows.
-        {u[0] - r_min * u[1], 0.0, kInfinity},
-        {u[0] + r_min * u[1], 0.0, kInfinity},
+        {u[0] - r_min * u[1], 0.0, kInfinity, "turning radius"},
+        {u[0] + r_min * u[1], 0.0, kInfinity, "turning radius"},
         // |u(k) - u(k-1)| <= du_max, scaled so the bounds are constants.
-        {(u[0] - u_before[0]) / p("du_max")[0], -1.0, 1.0},
-        {(u[1] - u_before[1]) / p("du_max")[1], -1.0, 1.0},
+        {(u[0] - u_before[0]) / p("du_max")[0], -1.0, 1.0, "input rate"},
+        {(u[1] - u_before[1]) / p("du_max")[1], -1.0, 1.0, "input rate"},
     };
   };
   // |u(N-1)| <= du_max: the robot can come to rest at p(s) within the rate
   // limits at the next step, so the OCP stays feasible at rest.
   m.terminal_constraints = [](const Vec&, const Vec& u_last, const ParameterView& p) {
-    return std::vector<Row>{{u_last[0] / p("du_max")[0], -1.0, 1.0}, {u_last[1] / p("du_max")[1], -1.0, 1.0}};
+    return std::vector<Row>{{u_last[0] / p("du_max")[0], -1.0, 1.0, "stop within a sample"},
+                            {u_last[1] / p("du_max")[1], -1.0, 1.0, "stop within a sample"}};
   };
   return m;
 }

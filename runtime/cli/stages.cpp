@@ -236,7 +236,7 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
   }
   json["visits"] = visits;
   out.add("metrics.json", json.dump(2) + "\n");
-  out.add("log.csv", io::log_csv(stage.drive.result));
+  out.add("log.csv", io::log_csv(stage.drive.result, stage.limits.model));
   out.add("drive_path.csv", io::path_csv(stage.drive.segments));
   if (plan.loaded.frame) out.add("trajectory.geojson", io::trajectory_geojson(stage.drive.result, *plan.loaded.frame));
   const mission::PlannedTour& main = plan.tours.front();

@@ -31,3 +31,30 @@ TEST_CASE("a problem refuses inconsistent definitions, naming what is wrong", "[
   CHECK_THROWS_WITH(nlp.name_parameters("q", 1, 2), Catch::Contains("does not fit"));
   CHECK_THROWS_WITH(NlpProblem("not valid", 1, 0), Catch::Contains("not a C identifier"));
 }
+
+TEST_CASE("rows say what they are, and an ode names its states and inputs, in the module's descriptor",
+          "[nlp][layout]") {
+  NlpProblem nlp("kinds", 2, 0);
+  nlp.set_objective(square(nlp.x()[0]));
+  nlp.add_constraint(nlp.x()[0] - nlp.x()[1], 0.0, 0.0, "dynamics");
+  nlp.add_constraint(nlp.x()[1], 0.0, 1.0);  // left unnamed
+  const SymbolVector state("state", 1), input("input", 1);
+  nlp.set_ode({state, input, {input[0]}, {"v"}, {"m/s"}, {"a"}, {"m/s^2"}});
+  const std::string source = emit_nlp_module(nlp).source.text;
+  CHECK_THAT(source, Catch::Contains("static const char* const kinds_nlp_g_kinds[2] = {\n  \"dynamics\",\n  \"\",\n};"));
+  CHECK_THAT(source, Catch::Contains(".g_kinds = kinds_nlp_g_kinds,"));
+  CHECK_THAT(source, Catch::Contains(".input_units = kinds_nlp_input_units,"));
+
+  NlpProblem unnamed("unnamed", 1, 0);
+  unnamed.add_constraint(unnamed.x()[0], 0.0, 1.0);
+  CHECK_THAT(emit_nlp_module(unnamed).source.text, Catch::Contains(".g_kinds = NULL,"));
+}
+
+TEST_CASE("a row's kind and an ode's names are checked before they reach C", "[nlp][errors]") {
+  NlpProblem nlp("bad_labels", 2, 0);
+  CHECK_THROWS_WITH(nlp.add_constraint(nlp.x()[0], 0.0, 1.0, "say \"hi\""), Catch::Contains("g[0] kind"));
+  CHECK_THROWS_WITH(nlp.add_constraint(nlp.x()[0], 0.0, 1.0, "a,b"), Catch::Contains("commas"));
+  const SymbolVector state("state", 2), input("input", 1);
+  CHECK_THROWS_WITH(nlp.set_ode({state, input, {input[0], input[0]}, {"x"}, {}, {}, {}}),
+                    Catch::Contains("one per state and input"));
+}

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 #include "rumex/freespace/free_space.hpp"
 #include "rumex/mission/geometry.hpp"
@@ -28,6 +30,8 @@ std::vector<double> parameter_or(const rumex_nlp& model, const nmpc::BlockRef& b
 InputLimits input_limits(const rumex_nlp& model, const nmpc::Tuning& tuning) {
   const nmpc::OcpLayout layout = nmpc::resolve_layout(model);
   InputLimits limits;
+  limits.model = &model;
+  limits.parameters = nmpc::tuned_parameters(model, tuning);
   limits.lower.assign(model.x_lower + layout.u0.offset, model.x_lower + layout.u0.offset + layout.nu);
   limits.upper.assign(model.x_upper + layout.u0.offset, model.x_upper + layout.u0.offset + layout.nu);
   limits.du_max = parameter_or(model, layout.du_max, tuning.du_max);
@@ -40,19 +44,38 @@ InputLimits input_limits(const rumex_nlp& model, const nmpc::Tuning& tuning) {
 }
 
 int constraint_violations(const sim::SimulationResult& run, const InputLimits& limits, double tol) {
+  if (!limits.model) throw std::invalid_argument("constraint check: no model given");
+  const rumex_nlp& model = *limits.model;
+  const nmpc::OcpLayout layout = nmpc::resolve_layout(model);
+  if (static_cast<int>(limits.parameters.size()) != model.np)
+    throw std::invalid_argument("constraint check: the parameters do not fit the model");
+  std::vector<bool> checked(static_cast<std::size_t>(layout.stage_rows), false);
+  if (model.g_kinds)
+    for (int j = 0; j < layout.stage_rows; ++j) {
+      const std::string kind = model.g_kinds[j];
+      checked[j] = kind != "dynamics" && kind != "obstacle clearance" && kind != "fence";
+    }
+  std::vector<double> x(model.x_init, model.x_init + model.n), p = limits.parameters;
+  std::vector<double> g(static_cast<std::size_t>(model.m)), work(static_cast<std::size_t>(std::max(model.work_size, 1)));
+  std::vector<double> before(static_cast<std::size_t>(layout.nu), 0.0);  // a run starts at rest
+  const auto outside = [tol](double value, double lower, double upper) {
+    return !(value >= lower - tol && value <= upper + tol);
+  };
   int violations = 0;
-  std::vector<double> before(limits.lower.size(), 0.0);
-  for (const auto& row : run.log) {
+  for (std::size_t k = 0; k < run.log.size(); ++k) {
+    const sim::LogRow& row = run.log[k];
+    const std::vector<double>& next = k + 1 < run.log.size() ? run.log[k + 1].state : row.state;
+    std::copy(row.input.begin(), row.input.end(), x.begin() + layout.u0.offset);
+    std::copy(next.begin(), next.end(), x.begin() + layout.x1.offset);
+    std::copy(row.state.begin(), row.state.end(), p.begin() + layout.x0.offset);
+    std::copy(before.begin(), before.end(), p.begin() + layout.u_prev.offset);
+    model.g(x.data(), p.data(), g.data(), work.data());
     bool bad = false;
-    for (std::size_t i = 0; i < row.input.size() && i < limits.lower.size(); ++i) {
-      bad = bad || row.input[i] < limits.lower[i] - tol || row.input[i] > limits.upper[i] + tol;
-      if (!limits.du_max.empty()) bad = bad || std::fabs(row.input[i] - before[i]) > limits.du_max[i] + tol;
-    }
-    if (limits.r_min_m > 0.0) {
-      const double v = limits.turning_on_states ? row.state[3] : row.input[0];
-      const double w = limits.turning_on_states ? row.state[4] : row.input[1];
-      bad = bad || v < limits.r_min_m * std::fabs(w) - tol;
-    }
+    for (int j = 0; j < layout.stage_rows && !bad; ++j)
+      bad = checked[j] && outside(g[j], model.g_lower[j], model.g_upper[j]);
+    for (const nmpc::BlockRef& block : {layout.u0, layout.x1})
+      for (int i = block.offset; i < block.offset + block.size && !bad; ++i)
+        bad = outside(x[i], model.x_lower[i], model.x_upper[i]);
     violations += bad ? 1 : 0;
     before = row.input;
   }

@@ -45,6 +45,16 @@ void shift_stages(std::vector<double>& v, int first, int stride, int stages, int
     std::copy_n(v.begin() + first + std::min(k + by, stages - 1) * stride, stride, v.begin() + first + k * stride);
 }
 
+void write_parameters(const rumex_nlp& model, std::vector<double>& p, const BlockRef& block,
+                      std::span<const double> values, const char* what) {
+  if (!block.present()) throw std::invalid_argument(std::string("NMPC: model ") + model.name + " has no " + what);
+  if (static_cast<int>(values.size()) != block.size)
+    throw std::invalid_argument(std::string("NMPC: ") + what + " needs " + std::to_string(block.size) +
+                                " values, got " + std::to_string(values.size()));
+  require_finite(values, what);
+  std::copy(values.begin(), values.end(), p.begin() + block.offset);
+}
+
 }  // namespace
 
 nlp::IpoptOptions NmpcSettings::default_ipopt_options() {
@@ -87,12 +97,7 @@ NmpcController::NmpcController(const rumex_nlp& model, const NmpcSettings& setti
 }
 
 void NmpcController::write_block(const BlockRef& block, std::span<const double> values, const char* what) {
-  if (!block.present()) throw std::invalid_argument(std::string("NMPC: model ") + model_.name + " has no " + what);
-  if (static_cast<int>(values.size()) != block.size)
-    throw std::invalid_argument(std::string("NMPC: ") + what + " needs " + std::to_string(block.size) +
-                                " values, got " + std::to_string(values.size()));
-  require_finite(values, what);
-  std::copy(values.begin(), values.end(), p_.begin() + block.offset);
+  write_parameters(model_, p_, block, values, what);
 }
 
 void NmpcController::set_segment(const dubins::Path& segment, double robot_heading_rad) {
@@ -142,7 +147,12 @@ void NmpcController::set_robot_radius(double radius_m) {
   write_block(layout_.robot_radius, std::span(&radius_m, 1), "robot_radius");
 }
 
-void NmpcController::set_tuning(const Tuning& t) {
+namespace {
+
+void write_tuning(const rumex_nlp& model, const OcpLayout& layout_, const Tuning& t, std::vector<double>& p) {
+  const auto write_block = [&](const BlockRef& block, std::span<const double> values, const char* what) {
+    write_parameters(model, p, block, values, what);
+  };
   if (!t.Q.empty()) write_block(layout_.Q, t.Q, "Q");
   if (!t.R.empty()) write_block(layout_.R, t.R, "R");
   if (t.q_s) write_block(layout_.q_s, std::span(&*t.q_s, 1), "q_s");
@@ -177,6 +187,16 @@ void NmpcController::set_tuning(const Tuning& t) {
     if (!(*t.progress_weight >= 0.0)) throw std::invalid_argument("NMPC: progress weight must be >= 0");
     write_block(layout_.progress_weight, std::span(&*t.progress_weight, 1), "progress_weight");
   }
+}
+
+}  // namespace
+
+void NmpcController::set_tuning(const Tuning& t) { write_tuning(model_, layout_, t, p_); }
+
+std::vector<double> tuned_parameters(const rumex_nlp& model, const Tuning& tuning) {
+  std::vector<double> p(model.p_default, model.p_default + model.np);
+  write_tuning(model, resolve_layout(model), tuning, p);
+  return p;
 }
 
 void NmpcController::set_last_input(std::span<const double> input) {

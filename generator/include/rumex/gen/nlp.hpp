@@ -28,7 +28,10 @@ class NlpProblem {
 
   void set_objective(Expr f) { objective_ = f; }
   void set_variable(std::size_t i, double lower, double upper, double initial);
-  std::size_t add_constraint(Expr g, double lower, double upper);  // returns its row
+  // Returns its row. `kind` says what the row is ("dynamics", "turning
+  // radius", ...; words, no quotes), emitted as the descriptor's g_kinds so
+  // that a runtime can evaluate the rows of a kind without knowing the model.
+  std::size_t add_constraint(Expr g, double lower, double upper, std::string kind = {});
   void set_parameter_default(std::size_t i, double value);
 
   // Names a stretch of x or p, so that the module's header tells a runtime
@@ -48,6 +51,8 @@ class NlpProblem {
     SymbolVector state;
     SymbolVector input;
     std::vector<Expr> xdot;
+    // Optional, one each per state and input (or none): e.g. "v", "m/s".
+    std::vector<std::string> state_names, state_units, input_names, input_units;
   };
   void set_ode(Ode ode);
   const std::optional<Ode>& ode() const { return ode_; }
@@ -65,6 +70,7 @@ class NlpProblem {
   const std::vector<double>& x_init() const { return x_init_; }
   const std::vector<double>& g_lower() const { return g_lower_; }
   const std::vector<double>& g_upper() const { return g_upper_; }
+  const std::vector<std::string>& g_kinds() const { return g_kinds_; }
   const std::vector<double>& p_default() const { return p_default_; }
 
   // Changes whenever anything above changes; independent of build history.
@@ -77,6 +83,7 @@ class NlpProblem {
   Expr objective_;
   std::vector<Expr> constraints_;
   std::vector<double> x_lower_, x_upper_, x_init_, g_lower_, g_upper_, p_default_;
+  std::vector<std::string> g_kinds_;
   std::vector<Block> variable_blocks_, parameter_blocks_;
   std::vector<std::pair<std::string, double>> constants_;
   std::optional<Ode> ode_;

@@ -8,6 +8,7 @@
 #include "rumex/geo/local_frame.hpp"
 #include "rumex/mission/drive.hpp"
 #include "rumex/mission/plan.hpp"
+#include "rumex_nlp.h"
 
 namespace rumex::io {
 
@@ -32,7 +33,9 @@ TourStops read_tour_csv(const std::filesystem::path& path, const mission::Field&
 std::string path_csv(const std::vector<dubins::Path>& segments, double step_m = 0.05);
 
 // One row per sample of the closed loop.
-std::string log_csv(const sim::SimulationResult& run);
+// Columns named by the module's states and inputs where it names them (NULL:
+// x, y, heading, v, omega, as for the unicycle).
+std::string log_csv(const sim::SimulationResult& run, const rumex_nlp* model = nullptr);
 
 // GeoJSON in lon/lat: the weeds in visiting order (sequence, heading) and the
 // planned path as a LineString sampled every step_m.

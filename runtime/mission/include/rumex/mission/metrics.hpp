@@ -12,9 +12,12 @@
 
 namespace rumex::mission {
 
-// The limits the applied inputs are checked against, read from the module
-// (input bounds, r_min, du_max defaults) and the tuning in effect.
+// The limits a run is checked against: the module itself, with the
+// parameters of the tuning in effect; and, for figures and throughput, the
+// input box, rate and r_min read from them.
 struct InputLimits {
+  const rumex_nlp* model = nullptr;
+  std::vector<double> parameters;    // [np], nmpc::tuned_parameters
   std::vector<double> lower, upper;  // [nu] box
   std::vector<double> du_max;        // [nu] per sample, empty: no rate limit
   double r_min_m = 0.0;              // v >= r_min |omega| on (v, omega); 0: none
@@ -23,7 +26,14 @@ struct InputLimits {
 
 InputLimits input_limits(const rumex_nlp& model, const nmpc::Tuning& tuning);
 
-// Samples at which an applied input broke a limit by more than tol.
+// Samples at which the applied input, or the state it led to, broke one of
+// the model's own limits by more than tol: the module's first-stage rows
+// evaluated on (state, input, the input before, the next state), all but
+// the kinds that are about something else ("dynamics": the plant is not the
+// prediction; "obstacle clearance" and "fence": measure() checks the true
+// path against the whole field, the module sees the nearest shapes only),
+// and the bounds of the first input and state. A module whose rows are
+// unnamed (g_kinds NULL) is checked on its bounds alone.
 int constraint_violations(const sim::SimulationResult& run, const InputLimits& limits, double tol = 1e-6);
 
 struct Metrics {

@@ -86,6 +86,12 @@ struct Tuning {
   }
 };
 
+// The module's parameter vector [np] with `tuning` applied over its
+// defaults: what a controller set up with that tuning solves with, for a
+// caller that evaluates the module's rows itself (e.g. checking a run's
+// applied inputs against the model's own limits). Throws as set_tuning.
+std::vector<double> tuned_parameters(const rumex_nlp& model, const Tuning& tuning);
+
 struct NmpcSettings {
   nlp::IpoptOptions ipopt = default_ipopt_options();
   double time_budget_s = 0.1;  // per solve: the paper's sample time; <= 0: none
