@@ -23,9 +23,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -41,6 +43,12 @@
 using namespace rumex;
 
 namespace {
+
+void write_log(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("noise_sweep: cannot write " + path);
+}
 
 struct Noise {
   double process = 0.0, measurement = 0.0;
@@ -149,6 +157,9 @@ int main(int argc, char** argv) {
       } else throw std::invalid_argument("unknown option " + arg);
     }
     if (seeds < 1 || threads < 1 || threads > 2) throw std::invalid_argument("--seeds >= 1, --threads 1 or 2");
+    // Made here, so that a folder that cannot be is an error now, not a run
+    // of lost logs.
+    if (!logs_dir.empty()) std::filesystem::create_directories(logs_dir);
   } catch (const std::exception& e) {
     std::cerr << "noise_sweep: " << e.what() << "\n";
     return 2;
@@ -172,8 +183,8 @@ int main(int argc, char** argv) {
     const cli::DriveStage calm = cli::drive_stage(plans[k], cli::DriveArgs{}, planner, quiet);
     quiet_time_s.push_back(calm.metrics.sim_time_s);
     if (!logs_dir.empty()) {
-      std::ofstream(logs_dir + "/" + std::to_string(k) + "_log.csv") << io::log_csv(calm.drive.result);
-      std::ofstream(logs_dir + "/" + std::to_string(k) + "_drive_path.csv") << io::path_csv(calm.drive.segments);
+      write_log(logs_dir + "/" + std::to_string(k) + "_log.csv", io::log_csv(calm.drive.result));
+      write_log(logs_dir + "/" + std::to_string(k) + "_drive_path.csv", io::path_csv(calm.drive.segments));
     }
     std::cerr << fmt::format("{}: noise-free {}/{} weeds in {:.1f} s, max error {:.3f} m, {} failed solves, {} "
                              "violations, {} samples outside the fence or in an obstacle's clearance\n",
@@ -202,8 +213,8 @@ int main(int argc, char** argv) {
       const cli::DriveStage run = cli::drive_stage(plans[job.field], drive, planner, quiet);
       const mission::Metrics& m = run.metrics;
       if (!logs_dir.empty())
-        std::ofstream(fmt::format("{}/{}_noise{}_seed{}_log.csv", logs_dir, job.field, job.noise, job.seed))
-            << io::log_csv(run.drive.result);
+        write_log(fmt::format("{}/{}_noise{}_seed{}_log.csv", logs_dir, job.field, job.noise, job.seed),
+                  io::log_csv(run.drive.result));
       std::lock_guard guard(lock);
       Row& row = rows[job.field * noises.size() + job.noise];
       ++row.seeds;
