@@ -51,6 +51,7 @@ static double rumex_sinc_derivative(int order, double x)
 
 void dubins_segment_pose(const double* s, const double* segment, double* pose, double* w)
 {
+  double* const pose_to = pose ? pose : w + 19;
   w[0] = segment[6] + segment[4];
   w[1] = w[0] + segment[8];
   w[1] = w[1] * s[0];
@@ -102,7 +103,7 @@ void dubins_segment_pose(const double* s, const double* segment, double* pose, d
   w[17] = w[17] + segment[0];
   w[18] = (w[1] <= segment[4] ? 1.0 : 0.0);
   w[8] = (w[18] != 0.0 ? w[17] : w[8]);
-  if (pose) pose[0] = w[8];
+  pose_to[0] = w[8];
   w[7] = sin(w[7]);
   w[4] = w[7] * w[4];
   w[7] = sin(w[10]);
@@ -120,7 +121,7 @@ void dubins_segment_pose(const double* s, const double* segment, double* pose, d
   w[7] = w[7] * w[9];
   w[7] = segment[1] + w[7];
   w[4] = (w[18] != 0.0 ? w[7] : w[4]);
-  if (pose) pose[1] = w[4];
+  pose_to[1] = w[4];
   w[3] = w[3] * segment[7];
   w[3] = w[6] + w[3];
   w[2] = w[2] * segment[5];
@@ -129,11 +130,12 @@ void dubins_segment_pose(const double* s, const double* segment, double* pose, d
   w[1] = w[1] * segment[3];
   w[1] = segment[2] + w[1];
   w[0] = (w[18] != 0.0 ? w[1] : w[0]);
-  if (pose) pose[2] = w[0];
+  pose_to[2] = w[0];
 }
 
 void dubins_segment_tangent(const double* s, const double* segment, double* tangent, double* w)
 {
+  double* const tangent_to = tangent ? tangent : w + 28;
   w[0] = segment[6] + segment[4];
   w[1] = w[0] + segment[8];
   w[2] = w[1] * s[0];
@@ -208,7 +210,7 @@ void dubins_segment_tangent(const double* s, const double* segment, double* tang
   w[24] = w[13] * w[24];
   w[11] = w[11] + w[24];
   w[11] = w[1] * w[11];
-  if (tangent) tangent[0] = w[11];
+  tangent_to[0] = w[11];
   w[8] = w[8] * w[12];
   w[4] = w[8] * w[4];
   w[4] = w[15] * w[4];
@@ -236,12 +238,12 @@ void dubins_segment_tangent(const double* s, const double* segment, double* tang
   w[2] = w[2] * w[13];
   w[2] = w[3] + w[2];
   w[2] = w[1] * w[2];
-  if (tangent) tangent[1] = w[2];
+  tangent_to[1] = w[2];
   w[0] = w[0] * segment[5];
   w[2] = w[12] * segment[7];
   w[0] = w[0] + w[2];
   w[2] = w[10] * segment[3];
   w[0] = w[0] + w[2];
   w[0] = w[1] * w[0];
-  if (tangent) tangent[2] = w[0];
+  tangent_to[2] = w[0];
 }

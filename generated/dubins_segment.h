@@ -9,11 +9,11 @@ extern "C" {
 #endif
 
 /* Doubles of scratch that every function below needs in its argument w. */
-#define DUBINS_SEGMENT_WORK_SIZE 28
+#define DUBINS_SEGMENT_WORK_SIZE 31
 
-/* in: s[1], segment[9]; out: pose[3]; w[19]. */
+/* in: s[1], segment[9]; out: pose[3]; w[22]. */
 void dubins_segment_pose(const double* s, const double* segment, double* pose, double* w);
-/* in: s[1], segment[9]; out: tangent[3]; w[28]. */
+/* in: s[1], segment[9]; out: tangent[3]; w[31]. */
 void dubins_segment_tangent(const double* s, const double* segment, double* tangent, double* w);
 
 #ifdef __cplusplus

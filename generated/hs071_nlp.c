@@ -45,37 +45,40 @@ static const double hs071_nlp_x_init[4] = {
 void hs071_nlp_f(const double* x, const double* p, double* f, double* w)
 {
   (void)p;
+  double* const f_to = f ? f : w + 2;
   w[0] = x[0] + x[1];
   w[0] = w[0] + x[2];
   w[1] = x[0] * x[3];
   w[0] = w[0] * w[1];
   w[0] = w[0] + x[2];
-  if (f) f[0] = w[0];
+  f_to[0] = w[0];
 }
 
 void hs071_nlp_grad_f(const double* x, const double* p, double* grad_f, double* w)
 {
   (void)p;
+  double* const grad_f_to = grad_f ? grad_f : w + 3;
   w[0] = x[0] + x[1];
   w[0] = w[0] + x[2];
   w[1] = x[3] * w[0];
   w[2] = x[0] * x[3];
-  if (grad_f) grad_f[1] = w[2];
+  grad_f_to[1] = w[2];
   w[1] = w[1] + w[2];
-  if (grad_f) grad_f[0] = w[1];
+  grad_f_to[0] = w[1];
   w[1] = w[2] + 1.0;
-  if (grad_f) grad_f[2] = w[1];
+  grad_f_to[2] = w[1];
   w[0] = x[0] * w[0];
-  if (grad_f) grad_f[3] = w[0];
+  grad_f_to[3] = w[0];
 }
 
 void hs071_nlp_g(const double* x, const double* p, double* g, double* w)
 {
   (void)p;
+  double* const g_to = g ? g : w + 2;
   w[0] = x[0] * x[1];
   w[0] = w[0] * x[2];
   w[0] = w[0] * x[3];
-  if (g) g[0] = w[0];
+  g_to[0] = w[0];
   w[0] = x[1] * x[1];
   w[1] = x[0] * x[0];
   w[0] = w[0] + w[1];
@@ -83,52 +86,54 @@ void hs071_nlp_g(const double* x, const double* p, double* g, double* w)
   w[0] = w[1] + w[0];
   w[1] = x[3] * x[3];
   w[0] = w[0] + w[1];
-  if (g) g[1] = w[0];
+  g_to[1] = w[0];
 }
 
 void hs071_nlp_jac_g(const double* x, const double* p, double* jac_g, double* w)
 {
   (void)p;
+  double* const jac_g_to = jac_g ? jac_g : w + 2;
   w[0] = x[3] * x[2];
   w[1] = w[0] * x[1];
-  if (jac_g) jac_g[0] = w[1];
+  jac_g_to[0] = w[1];
   w[0] = x[0] * w[0];
-  if (jac_g) jac_g[1] = w[0];
+  jac_g_to[1] = w[0];
   w[0] = x[0] * x[1];
   w[1] = x[3] * w[0];
-  if (jac_g) jac_g[2] = w[1];
+  jac_g_to[2] = w[1];
   w[0] = w[0] * x[2];
-  if (jac_g) jac_g[3] = w[0];
+  jac_g_to[3] = w[0];
   w[0] = x[0] * 2.0;
-  if (jac_g) jac_g[4] = w[0];
+  jac_g_to[4] = w[0];
   w[0] = x[1] * 2.0;
-  if (jac_g) jac_g[5] = w[0];
+  jac_g_to[5] = w[0];
   w[0] = x[2] * 2.0;
-  if (jac_g) jac_g[6] = w[0];
+  jac_g_to[6] = w[0];
   w[0] = x[3] * 2.0;
-  if (jac_g) jac_g[7] = w[0];
+  jac_g_to[7] = w[0];
 }
 
 void hs071_nlp_hess_l(const double* x, const double* p, const double* sigma, const double* lam_g, double* hess_l, double* w)
 {
   (void)p;
+  double* const hess_l_to = hess_l ? hess_l : w + 4;
   w[0] = sigma[0] * x[3];
   w[1] = w[0] + w[0];
   w[2] = lam_g[1] * 2.0;
-  if (hess_l) hess_l[2] = w[2];
-  if (hess_l) hess_l[5] = w[2];
-  if (hess_l) hess_l[9] = w[2];
+  hess_l_to[2] = w[2];
+  hess_l_to[5] = w[2];
+  hess_l_to[9] = w[2];
   w[1] = w[2] + w[1];
-  if (hess_l) hess_l[0] = w[1];
+  hess_l_to[0] = w[1];
   w[1] = x[3] * lam_g[0];
   w[2] = x[2] * w[1];
   w[2] = w[0] + w[2];
-  if (hess_l) hess_l[1] = w[2];
+  hess_l_to[1] = w[2];
   w[2] = x[1] * w[1];
   w[0] = w[0] + w[2];
-  if (hess_l) hess_l[3] = w[0];
+  hess_l_to[3] = w[0];
   w[0] = x[0] * w[1];
-  if (hess_l) hess_l[4] = w[0];
+  hess_l_to[4] = w[0];
   w[0] = x[0] + x[1];
   w[0] = w[0] + x[2];
   w[0] = sigma[0] * w[0];
@@ -137,14 +142,14 @@ void hs071_nlp_hess_l(const double* x, const double* p, const double* sigma, con
   w[2] = x[2] * lam_g[0];
   w[3] = w[2] * x[1];
   w[0] = w[0] + w[3];
-  if (hess_l) hess_l[6] = w[0];
+  hess_l_to[6] = w[0];
   w[0] = x[0] * w[2];
   w[0] = w[1] + w[0];
-  if (hess_l) hess_l[7] = w[0];
+  hess_l_to[7] = w[0];
   w[0] = x[0] * x[1];
   w[0] = w[0] * lam_g[0];
   w[0] = w[1] + w[0];
-  if (hess_l) hess_l[8] = w[0];
+  hess_l_to[8] = w[0];
 }
 
 const rumex_nlp hs071_nlp = {

@@ -9,21 +9,21 @@ extern "C" {
 #endif
 
 /* Doubles of scratch that every function below needs in its argument w. */
-#define HS071_NLP_WORK_SIZE 4
+#define HS071_NLP_WORK_SIZE 14
 
-/* in: x[4], p[0]; out: f[1]; w[2]. */
+/* in: x[4], p[0]; out: f[1]; w[3]. */
 void hs071_nlp_f(const double* x, const double* p, double* f, double* w);
-/* in: x[4], p[0]; out: grad_f[4]; w[3]. */
+/* in: x[4], p[0]; out: grad_f[4]; w[7]. */
 void hs071_nlp_grad_f(const double* x, const double* p, double* grad_f, double* w);
-/* in: x[4], p[0]; out: g[2]; w[2]. */
+/* in: x[4], p[0]; out: g[2]; w[4]. */
 void hs071_nlp_g(const double* x, const double* p, double* g, double* w);
-/* in: x[4], p[0]; out: jac_g[8] (sparse); w[2]. */
+/* in: x[4], p[0]; out: jac_g[8] (sparse); w[10]. */
 void hs071_nlp_jac_g(const double* x, const double* p, double* jac_g, double* w);
 /* Sparsity of hs071_nlp_jac_g: nonzero count and 0-based (row, col) of each value. */
 int hs071_nlp_jac_g_nnz(void);
 const int* hs071_nlp_jac_g_rows(void);
 const int* hs071_nlp_jac_g_cols(void);
-/* in: x[4], p[0], sigma[1], lam_g[2]; out: hess_l[10] (sparse); w[4]. */
+/* in: x[4], p[0], sigma[1], lam_g[2]; out: hess_l[10] (sparse); w[14]. */
 void hs071_nlp_hess_l(const double* x, const double* p, const double* sigma, const double* lam_g, double* hess_l, double* w);
 /* Sparsity of hs071_nlp_hess_l: nonzero count and 0-based (row, col) of each value. */
 int hs071_nlp_hess_l_nnz(void);

@@ -9,27 +9,27 @@ extern "C" {
 #endif
 
 /* Doubles of scratch that every function below needs in its argument w. */
-#define UNICYCLE_ACCEL_NLP_WORK_SIZE 212
+#define UNICYCLE_ACCEL_NLP_WORK_SIZE 920
 
-/* in: x[144], p[63]; out: f[1]; w[21]. */
+/* in: x[144], p[63]; out: f[1]; w[22]. */
 void unicycle_accel_nlp_f(const double* x, const double* p, double* f, double* w);
-/* in: x[144], p[63]; out: grad_f[144]; w[89]. */
+/* in: x[144], p[63]; out: grad_f[144]; w[233]. */
 void unicycle_accel_nlp_grad_f(const double* x, const double* p, double* grad_f, double* w);
-/* in: x[144], p[63]; out: g[308]; w[20]. */
+/* in: x[144], p[63]; out: g[308]; w[328]. */
 void unicycle_accel_nlp_g(const double* x, const double* p, double* g, double* w);
-/* in: x[144], p[63]; out: jac_g[888] (sparse); w[32]. */
+/* in: x[144], p[63]; out: jac_g[888] (sparse); w[920]. */
 void unicycle_accel_nlp_jac_g(const double* x, const double* p, double* jac_g, double* w);
 /* Sparsity of unicycle_accel_nlp_jac_g: nonzero count and 0-based (row, col) of each value. */
 int unicycle_accel_nlp_jac_g_nnz(void);
 const int* unicycle_accel_nlp_jac_g_rows(void);
 const int* unicycle_accel_nlp_jac_g_cols(void);
-/* in: x[144], p[63], sigma[1], lam_g[308]; out: hess_l[405] (sparse); w[212]. */
+/* in: x[144], p[63], sigma[1], lam_g[308]; out: hess_l[405] (sparse); w[617]. */
 void unicycle_accel_nlp_hess_l(const double* x, const double* p, const double* sigma, const double* lam_g, double* hess_l, double* w);
 /* Sparsity of unicycle_accel_nlp_hess_l: nonzero count and 0-based (row, col) of each value. */
 int unicycle_accel_nlp_hess_l_nnz(void);
 const int* unicycle_accel_nlp_hess_l_rows(void);
 const int* unicycle_accel_nlp_hess_l_cols(void);
-/* in: state[5], input[2]; out: xdot[5]; w[1]. */
+/* in: state[5], input[2]; out: xdot[5]; w[6]. */
 void unicycle_accel_nlp_ode(const double* state, const double* input, double* xdot, double* w);
 /* Settings the module was generated with. */
 #define UNICYCLE_ACCEL_NLP_HORIZON 20

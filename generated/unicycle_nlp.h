@@ -9,27 +9,27 @@ extern "C" {
 #endif
 
 /* Doubles of scratch that every function below needs in its argument w. */
-#define UNICYCLE_NLP_WORK_SIZE 212
+#define UNICYCLE_NLP_WORK_SIZE 785
 
-/* in: x[104], p[63]; out: f[1]; w[21]. */
+/* in: x[104], p[63]; out: f[1]; w[22]. */
 void unicycle_nlp_f(const double* x, const double* p, double* f, double* w);
-/* in: x[104], p[63]; out: grad_f[104]; w[89]. */
+/* in: x[104], p[63]; out: grad_f[104]; w[193]. */
 void unicycle_nlp_grad_f(const double* x, const double* p, double* grad_f, double* w);
-/* in: x[104], p[63]; out: g[308]; w[19]. */
+/* in: x[104], p[63]; out: g[308]; w[327]. */
 void unicycle_nlp_g(const double* x, const double* p, double* g, double* w);
-/* in: x[104], p[63]; out: jac_g[753] (sparse); w[32]. */
+/* in: x[104], p[63]; out: jac_g[753] (sparse); w[785]. */
 void unicycle_nlp_jac_g(const double* x, const double* p, double* jac_g, double* w);
 /* Sparsity of unicycle_nlp_jac_g: nonzero count and 0-based (row, col) of each value. */
 int unicycle_nlp_jac_g_nnz(void);
 const int* unicycle_nlp_jac_g_rows(void);
 const int* unicycle_nlp_jac_g_cols(void);
-/* in: x[104], p[63], sigma[1], lam_g[308]; out: hess_l[273] (sparse); w[212]. */
+/* in: x[104], p[63], sigma[1], lam_g[308]; out: hess_l[273] (sparse); w[485]. */
 void unicycle_nlp_hess_l(const double* x, const double* p, const double* sigma, const double* lam_g, double* hess_l, double* w);
 /* Sparsity of unicycle_nlp_hess_l: nonzero count and 0-based (row, col) of each value. */
 int unicycle_nlp_hess_l_nnz(void);
 const int* unicycle_nlp_hess_l_rows(void);
 const int* unicycle_nlp_hess_l_cols(void);
-/* in: state[3], input[2]; out: xdot[3]; w[1]. */
+/* in: state[3], input[2]; out: xdot[3]; w[4]. */
 void unicycle_nlp_ode(const double* state, const double* input, double* xdot, double* w);
 /* Settings the module was generated with. */
 #define UNICYCLE_NLP_HORIZON 20

@@ -22,7 +22,9 @@ extern "C" {
 /* Evaluates one output at (x, p).
  *   x    [n]          decision variables, read only
  *   p    [np]         parameters, read only (may be NULL when np == 0)
- *   out  [len]        written; NULL skips the output (the work is still done)
+ *   out  [len]        written; NULL discards the output (it is written into
+ *                     scratch in w: one pointer check per call, no branch per
+ *                     element; the work is done either way)
  *   w    [work_size]  caller-owned scratch, contents irrelevant on entry
  * Reentrant: no globals, no allocation; distinct w allow concurrent calls. */
 typedef void (*rumex_nlp_eval_fn)(const double* x, const double* p, double* out, double* w);

@@ -41,15 +41,31 @@ std::string function_doc(const Function& f, std::size_t work_size) {
   return fmt::format("in: {}; out: {}; w[{}].", fmt::join(ins, ", "), fmt::join(outs, ", "), work_size);
 }
 
+// The longest output: an output the caller does not want (NULL) is written
+// into that much scratch after the tape's slots instead, so that its pointer
+// is checked once per call, not once per element, and the stores stay where
+// the tape put them (each frees its slot at once, which keeps w small).
+std::size_t discard_size(const Function& f) {
+  std::size_t longest = 0;
+  for (const auto& out : f.outputs()) longest = std::max(longest, out.values.size());
+  return longest;
+}
+
+std::size_t function_work_size(const Function& f, const Tape& tape) { return tape.work_size + discard_size(f); }
+
 std::string function_body(const Function& f, const Tape& tape) {
   std::string body;
   for (std::size_t i = 0; i < f.inputs().size(); ++i)
     if (!tape.input_used[i]) body += fmt::format("  (void){};\n", f.inputs()[i].name());
-  if (tape.work_size == 0) body += "  (void)w;\n";
+  if (function_work_size(f, tape) == 0) body += "  (void)w;\n";
+  for (const auto& out : f.outputs()) {
+    if (out.values.empty()) body += fmt::format("  (void){};\n", out.name);
+    else body += fmt::format("  double* const {0}_to = {0} ? {0} : w + {1};\n", out.name, tape.work_size);
+  }
   for (const Step& s : tape.steps) {
     if (s.kind == Step::Kind::kStore) {
       const std::string& out = f.outputs()[s.output].name;
-      body += fmt::format("  if ({0}) {0}[{1}] = {2};\n", out, s.element, operand_text(s.args[0], f));
+      body += fmt::format("  {}_to[{}] = {};\n", out, s.element, operand_text(s.args[0], f));
       continue;
     }
     std::array<std::string, 3> args;
@@ -104,9 +120,9 @@ EmittedModule emit_c_module(const CModuleSpec& spec) {
   std::vector<std::string> patterns, definitions;
   for (const Function& f : spec.functions) {
     const Tape tape = record_tape(f);
-    module.work_size = std::max(module.work_size, tape.work_size);
+    module.work_size = std::max(module.work_size, function_work_size(f, tape));
     special = special || tape.uses_special_functions;
-    declarations += fill_template("function_declaration.h.in", {{"doc", function_doc(f, tape.work_size)},
+    declarations += fill_template("function_declaration.h.in", {{"doc", function_doc(f, function_work_size(f, tape))},
                                                                 {"name", f.name()},
                                                                 {"parameters", parameter_list(f)}});
     definitions.push_back(fill_template("function.c.in", {{"name", f.name()},

@@ -2,6 +2,8 @@
 // interpreter computes, and is byte-for-byte deterministic.
 #include <catch2/catch.hpp>
 
+#include <cstring>
+
 #include <random>
 
 #include "expression_cases.hpp"
@@ -61,13 +63,20 @@ TEST_CASE("generated C compiles with -std=c99 -pedantic -Werror and matches the 
   }
 }
 
-TEST_CASE("a NULL output is skipped", "[emit][c]") {
+TEST_CASE("a NULL output is skipped, and the others come out the same to the bit", "[emit][c]") {
   const auto c = rumex::test::expression_cases().front();
   const EmittedModule module = emit_c_module({"null_outputs", "Test module.", {derivative_function(c, "f")}, "", "", ""});
   const LoadedCModule loaded({abi_header(), module.header, module.source});
-  std::vector<double> point(c.inputs, 0.5), y(2, 0.0), work(module.work_size);
-  loaded.function<GeneratedFn>("f")(point.data(), y.data(), nullptr, nullptr, work.data());
-  CHECK(y[0] != 0.0);
+  const auto f = loaded.function<GeneratedFn>("f");
+  std::vector<double> point(c.inputs, 0.5), work(module.work_size);
+  std::vector<double> y_all(2, 0.0), gradient(64, 0.0), hessian(64, 0.0), y_alone(2, 0.0);
+  f(point.data(), y_all.data(), gradient.data(), hessian.data(), work.data());
+  // The work array is exactly as long as the header says: the discarded
+  // outputs go into it (AddressSanitizer would catch an overrun of a shorter one).
+  std::vector<double> exact_work(module.work_size);
+  f(point.data(), y_alone.data(), nullptr, nullptr, exact_work.data());
+  CHECK(y_alone[0] != 0.0);
+  CHECK(std::memcmp(y_alone.data(), y_all.data(), sizeof(double) * y_all.size()) == 0);
 }
 
 TEST_CASE("emission is deterministic and independent of what was built before", "[emit][determinism]") {
@@ -95,14 +104,17 @@ TEST_CASE("a tiny function emits the expected C", "[emit][golden]") {
   const SymbolVector u("u", 2);
   const Function f("tiny", {u}, {FunctionOutput::dense("y", {sin(u[0]) + 2.0, u[1]})});
   const EmittedModule module = emit_c_module({"tiny_module", "Test.", {f}, "", "", ""});
+  // One check of y per call: a NULL y is written into w after the tape's
+  // one slot, and discarded.
   CHECK_THAT(module.source.text, Catch::Contains("void tiny(const double* u, double* y, double* w)\n"
                                                  "{\n"
-                                                 "  if (y) y[1] = u[1];\n"
+                                                 "  double* const y_to = y ? y : w + 1;\n"
+                                                 "  y_to[1] = u[1];\n"
                                                  "  w[0] = sin(u[0]);\n"
                                                  "  w[0] = w[0] + 2.0;\n"
-                                                 "  if (y) y[0] = w[0];\n"
+                                                 "  y_to[0] = w[0];\n"
                                                  "}\n"));
-  CHECK_THAT(module.header.text, Catch::Contains("#define TINY_MODULE_WORK_SIZE 1"));
+  CHECK_THAT(module.header.text, Catch::Contains("#define TINY_MODULE_WORK_SIZE 3"));
 }
 
 TEST_CASE("templates and their callers cannot drift apart", "[emit][templates]") {
