@@ -1,6 +1,7 @@
 # Models written with the generator API, and the rumex-gen command over them.
 add_library(rumex_models STATIC
   catalog.cpp
+  bicycle/bicycle.cpp
   hs071/hs071.cpp
   ocp/dubins_reference.cpp
   ocp/multiple_shooting.cpp

@@ -1,6 +1,7 @@
 // The list of models; each entry says how to build its C files.
 #include "catalog.hpp"
 
+#include "bicycle/bicycle.hpp"
 #include "dubins_segment/dubins_segment.hpp"
 #include "hs071/hs071.hpp"
 #include "unicycle/unicycle.hpp"
@@ -44,6 +45,8 @@ rumex::gen::ModelCatalog catalog() {
        true},
       {"unicycle_accel", "the same NMPC with v, omega as states and accelerations as inputs",
        ocp(unicycle_accel_model), true},
+      {"bicycle", "a car-like robot: kinematic bicycle, steering angle as a state, its rate as an input",
+       ocp(bicycle_model), true},
   };
 }
 

@@ -52,14 +52,21 @@ void check_count(const std::vector<double>& values, const nmpc::BlockRef& block,
 }  // namespace
 
 mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) {
-  const nmpc::OcpLayout layout = nmpc::resolve_layout(model_named(d.model));
+  const rumex_nlp& model = model_named(d.model);
+  const nmpc::OcpLayout layout = nmpc::resolve_layout(model);
   check_count(d.Q, layout.Q, "--Q", d.model);
   check_count(d.R, layout.R, "--R", d.model);
   check_count(d.du_max, layout.du_max, "--du-max", d.model);
-  if (p.radius_m < d.r_min_m)
-    throw std::invalid_argument(fmt::format("--radius {} m is tighter than the robot's --r-min {} m: the controller "
-                                            "could not follow the plan",
-                                            p.radius_m, d.r_min_m));
+  if (d.r_min_m && !layout.r_min.present())
+    throw std::invalid_argument(fmt::format("--r-min: model {} has no turning radius (no parameter r_min)", d.model));
+  // The robot's own limit, checked before any planning: a plan tighter than
+  // it leaves the controller failing solve after solve.
+  const std::optional<double> r_min =
+      d.r_min_m ? d.r_min_m : layout.r_min.present() ? std::optional(model.p_default[layout.r_min.offset]) : std::nullopt;
+  if (r_min && p.radius_m < *r_min)
+    throw std::invalid_argument(fmt::format("--radius {} m is tighter than the robot's minimum turning radius {} m "
+                                            "({}): the controller could not follow the plan",
+                                            p.radius_m, *r_min, d.r_min_m ? "--r-min" : "model " + d.model));
   mission::DriveSettings s;
   const std::vector<double>& start = !p.start.empty() ? p.start : d.start;
   if (!start.empty()) s.start = dubins::Pose{start[0], start[1], start[2]};
@@ -69,7 +76,7 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
   s.nmpc.time_budget_s = d.time_budget_s;
   s.nmpc.ipopt.linear_solver = d.linear_solver;
   if (d.cost == "paper") s.tuning = nmpc::Tuning::paper_cost();
-  s.tuning.r_min_m = d.r_min_m;
+  s.tuning.r_min_m = d.r_min_m;  // unset: the module's default
   s.tuning.Q = d.Q;
   s.tuning.R = d.R;
   s.tuning.q_s = d.q_s;

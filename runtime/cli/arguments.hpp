@@ -31,7 +31,9 @@ struct DriveArgs {
   std::string model = "unicycle";
   std::vector<double> start;  // simulate only (run and plan take the planner's): x, y, heading
   bool closed = false;
-  double r_min_m = 0.5;
+  // Given: the robot's minimum turning radius for a model that has one (its
+  // r_min parameter); not given: the model's own default.
+  std::optional<double> r_min_m;
   std::vector<double> Q, R, du_max, terminal_tolerance;
   std::optional<double> q_s;
   std::string cost = "brake-late";  // brake-late | paper
@@ -56,7 +58,9 @@ struct CommonArgs {
 
 // Throws std::invalid_argument for --open without --start.
 mission::PlanSettings plan_settings(const PlannerArgs& args);
-// Throws std::invalid_argument for a plan radius below r_min.
+// Throws std::invalid_argument for a plan radius below the model's minimum
+// turning radius (--r-min, else the module's r_min default), and for --r-min
+// given to a model without a turning radius.
 mission::DriveSettings drive_settings(const DriveArgs& drive, const PlannerArgs& planner);
 // The build's module of this name (rumex::modules); throws
 // std::invalid_argument naming --model for another.

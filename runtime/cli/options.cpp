@@ -126,9 +126,9 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
       ->capture_default_str();
   if (with_start) add_start_option(c, a.start);
   c.add_flag("--closed", a.closed, "Drive the closing segment back to the first weed too");
-  c.add_option("--r-min", a.r_min_m, "Minimum turning radius of the robot, metres")
-      ->check(kRadius)
-      ->capture_default_str();
+  c.add_option("--r-min", a.r_min_m,
+               "Minimum turning radius of the robot, metres (default: the model's, 0.5 for the unicycle)")
+      ->check(kRadius);
   c.add_option("--Q", a.Q, "State weights Q (x, y, heading), e.g. 0.1,0.1,0.01 (default: the paper's)")
       ->delimiter(',')
       ->check(kWeight);

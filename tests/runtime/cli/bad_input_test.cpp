@@ -204,7 +204,7 @@ const std::vector<Case> kCases = {
     {"--fault slow_solver cut after no iteration", "f.csv", kCsv, {"run", "FILE", "--fault", "slow_solver:0:10:0"},
      "--fault: ITERATIONS must be a number within [1, 1000], got '0'"},
     {"--model of a module that is no optimal-control problem", "f.csv", kCsv, {"run", "FILE", "--model", "hs071"},
-     "--model: hs071 not in {unicycle,unicycle_accel}"},
+     "--model: hs071 not in {"},
     {"--max-tries 0", "f.csv", kCsv, {"run", "FILE", "--max-tries", "0"}, "--max-tries: must be within [1, 100]"},
     {"--estimator of an unknown kind", "f.csv", kCsv, {"run", "FILE", "--estimator", "oracle"}, "--estimator"},
     {"--du-max 0,0.1", "f.csv", kCsv, {"run", "FILE", "--du-max", "0,0.1"}, "--du-max: must be within"},

@@ -1,0 +1,78 @@
+#include "bicycle.hpp"
+
+#include "ocp/distance_pull.hpp"
+
+namespace rumex::models {
+
+using rumex::gen::Expr;
+using rumex::gen::kInfinity;
+
+namespace {
+
+// Rear axle to front axle. A constant, not a parameter: the ODE, which
+// simulators integrate, takes only the state and the input.
+constexpr double kWheelbase_m = 1.0;
+
+}  // namespace
+
+ShootingModel bicycle_model() {
+  ShootingModel m;
+  m.name = "bicycle";
+  m.nx = 4;
+  m.nu = 2;
+  // Forward only, at most 0.5 m/s; the steering angle turns at most
+  // 0.5 rad/s (a full lock of 0.59 rad, below, takes 1.2 s).
+  m.input_lower = {0.0, -0.5};
+  m.input_upper = {0.5, 0.5};
+  // The turning rows bound tan(steer), which repeats every pi: the box
+  // keeps the steering angle on the branch through straight ahead.
+  m.state_lower = {-kInfinity, -kInfinity, -kInfinity, -1.2};
+  m.state_upper = {kInfinity, kInfinity, kInfinity, 1.2};
+  m.state_names = {"x", "y", "heading", "steer"};
+  m.state_units = {"m", "m", "rad", "rad"};
+  m.input_names = {"v", "steer_rate"};
+  m.input_units = {"m/s", "rad/s"};
+  m.parameters = {{"Q", {0.1, 0.1, 0.01}},
+                  {"R", {0.1, 1.0}},
+                  {"q_s", {1e4}},
+                  // The tightest turn: wheelbase / tan(steer) >= r_min, i.e. a
+                  // steering lock of atan(1 / 1.5) = 0.59 rad.
+                  {"r_min", {1.5}},
+                  {"du_max", {0.05, 0.05}},  // per 0.1 s sample
+                  {"quadratic_weight", {1e-3}},
+                  {"distance_weight", {kDistanceWeight}},
+                  {"distance_smoothing", {kDistanceSmoothing_m}},
+                  {"progress_weight", {kProgressWeight}}};
+
+  m.dynamics = [](const Vec& x, const Vec& u) {
+    return Vec{u[0] * cos(x[2]), u[0] * sin(x[2]), u[0] * tan(x[3]) / kWheelbase_m, u[1]};
+  };
+  // The unicycle's cost (models/unicycle): quartic on the pose error and the
+  // inputs, a small quadratic term, the distance pull.
+  m.stage_cost = [](const Vec& x, const Vec& u, const SymbolicPose& ref, const ParameterView& p) {
+    const Expr ex = x[0] - ref.x, ey = x[1] - ref.y, eh = x[2] - ref.heading;
+    const Expr state = p("Q")[0] * square(ex) + p("Q")[1] * square(ey) + p("Q")[2] * square(eh);
+    const Expr input = p("R")[0] * square(u[0]) + p("R")[1] * square(u[1]);
+    return square(state) + square(input) + p("quadratic_weight")[0] * (state + input) + distance_pull(ex, ey, p);
+  };
+  m.offset_cost = [](Expr s, const ParameterView& p) { return p("q_s")[0] * square(1.0 - s) + progress_reward(s, p); };
+  m.stage_constraints = [](const Vec&, const Vec& u, const Vec& u_before, const ParameterView& p) {
+    return std::vector<Row>{
+        {(u[0] - u_before[0]) / p("du_max")[0], -1.0, 1.0, "input rate"},
+        {(u[1] - u_before[1]) / p("du_max")[1], -1.0, 1.0, "input rate"},
+    };
+  };
+  // |tan(steer)| <= wheelbase / r_min on every predicted state, as two rows.
+  m.state_constraints = [](const Vec& x, const ParameterView& p) {
+    const Expr reach = p("r_min")[0] * tan(x[3]);
+    return std::vector<Row>{{kWheelbase_m - reach, 0.0, kInfinity, "turning radius"},
+                            {kWheelbase_m + reach, 0.0, kInfinity, "turning radius"}};
+  };
+  // As the unicycle: at x(N) the robot can come to rest within a sample.
+  m.terminal_constraints = [](const Vec&, const Vec& u_last, const ParameterView& p) {
+    return std::vector<Row>{{u_last[0] / p("du_max")[0], -1.0, 1.0, "stop within a sample"}};
+  };
+  return m;
+}
+
+}  // namespace rumex::models
