@@ -134,57 +134,80 @@ std::string planners_figure(const mission::Field& field, const mission::PlannedT
 }
 
 std::string timeseries_figure(const sim::SimulationResult& run, const mission::InputLimits& limits) {
+  // Panels: the ground speed, each of the model's inputs (named and bounded
+  // by the module), s-bar, the solve time.
+  const rumex_nlp* model = limits.model;
+  const std::size_t nu = run.log.empty() ? 0 : run.log.front().input.size();
+  const int panels = 3 + static_cast<int>(nu);
   const double plot_w = 1000, plot_h = 150, gap = 70;
-  SvgDocument doc(plot_w + 110, 4 * (plot_h + gap) + 20);
-  std::vector<XY> v, w, turning, s, solve;
-  double t_end = 1.0, solve_max = 1.0;
+  SvgDocument doc(plot_w + 110, panels * (plot_h + gap) + 20);
+  std::vector<XY> speed, s, solve;
+  std::vector<std::vector<XY>> inputs(nu);
+  double t_end = 1.0, solve_max = 1.0, speed_max = 0.1;
+  std::vector<double> rate(model ? static_cast<std::size_t>(model->ode_nx) : 0),
+      work(model ? static_cast<std::size_t>(std::max(model->work_size, 1)) : 0);
   // A long run is unreadable at this width: show its first two minutes.
   const double run_end = run.log.empty() ? 0.0 : run.log.back().t_s;
   const double window = std::min(run_end, kTimeSeriesWindow_s);
-  for (const auto& row : run.log) {
+  for (std::size_t k = 0; k < run.log.size(); ++k) {
+    const sim::LogRow& row = run.log[k];
     if (row.t_s > window) break;
-    const double speed = limits.turning_on_states ? row.state[3] : row.input[0];
-    const double rate = limits.turning_on_states ? row.state[4] : row.input[1];
-    v.push_back({row.t_s, speed});
-    w.push_back({row.t_s, rate});
-    turning.push_back({row.t_s, limits.r_min_m * std::fabs(rate)});
+    // The speed the model gives the state under the applied input (its ODE);
+    // without a model, from the next sample's position.
+    double ground = 0.0;
+    if (model && model->ode) {
+      model->ode(row.state.data(), row.input.data(), rate.data(), work.data());
+      ground = std::hypot(rate[0], rate[1]);
+    } else if (k + 1 < run.log.size()) {
+      const sim::LogRow& next = run.log[k + 1];
+      ground = std::hypot(next.state[0] - row.state[0], next.state[1] - row.state[1]) / (next.t_s - row.t_s);
+    }
+    speed.push_back({row.t_s, ground});
+    speed_max = std::max(speed_max, ground);
+    for (std::size_t i = 0; i < nu; ++i) inputs[i].push_back({row.t_s, row.input[i]});
     s.push_back({row.t_s, row.s});
     if (row.iterations > 0) solve.push_back({row.t_s, row.solve_time_s * 1e3});  // not the held samples
     t_end = std::max(t_end, row.t_s);
     solve_max = std::max(solve_max, row.solve_time_s * 1e3);
   }
-  const double v_max = limits.upper.empty() ? 0.5 : (limits.turning_on_states ? 0.5 : limits.upper[0]);
-  const double w_max = limits.upper.size() < 2 ? 1.9 : (limits.turning_on_states ? 1.9 : limits.upper[1]);
   const Style limit = Style("#888", 1.0).dashed("5 4");
   auto panel = [&](int k, Box world) {
     const double y0 = 35 + k * (plot_h + gap);
     return Axes(doc, {70, 70 + plot_w, y0, y0 + plot_h}, world, false);
   };
   {
-    Axes a = panel(0, {0, t_end, -0.05 * v_max, 1.45 * v_max});  // room for the legend
-    a.frame(window < run_end ? fmt::format("speed v (the first {:.0f} s of {:.0f} s)", window, run_end) : "speed v",
-            "t (s)", "v (m/s)");
-    a.horizontal(v_max, limit);
-    a.horizontal(0.0, limit);
-    a.polyline(turning, line("#ff7f0e", 1.0));
-    a.polyline(v, line("#1f5fbf", 1.2));
-    a.legend({{"v", line("#1f5fbf", 1.2)}, {"limits", limit}, {"r_min |omega| (v must stay above)", line("#ff7f0e", 1.0)}});
+    Axes a = panel(0, {0, t_end, -0.05 * speed_max, 1.45 * speed_max});  // room for the legend
+    a.frame(window < run_end ? fmt::format("ground speed (the first {:.0f} s of {:.0f} s)", window, run_end)
+                             : "ground speed",
+            "t (s)", "m/s");
+    a.polyline(speed, line("#1f5fbf", 1.2));
+    a.legend({{"speed", line("#1f5fbf", 1.2)}});
+  }
+  for (std::size_t i = 0; i < nu; ++i) {
+    // The input's box from the module, where it has one.
+    const std::string name = model && model->input_names ? model->input_names[i] : fmt::format("input {}", i);
+    const std::string unit = model && model->input_units ? model->input_units[i] : "";
+    const double lower = i < limits.lower.size() ? limits.lower[i] : -INFINITY;
+    const double upper = i < limits.upper.size() ? limits.upper[i] : INFINITY;
+    double low = 0.0, high = 0.0;
+    for (const XY& p : inputs[i]) low = std::min(low, p.y), high = std::max(high, p.y);
+    if (std::isfinite(lower)) low = std::min(low, lower);
+    if (std::isfinite(upper)) high = std::max(high, upper);
+    const double span = std::max(high - low, 1e-3);
+    Axes a = panel(1 + static_cast<int>(i), {0, t_end, low - 0.1 * span, high + 0.6 * span});
+    a.frame(fmt::format("input {}", name), "t (s)", unit.empty() ? name : fmt::format("{} ({})", name, unit));
+    if (std::isfinite(upper)) a.horizontal(upper, limit);
+    if (std::isfinite(lower)) a.horizontal(lower, limit);
+    a.polyline(inputs[i], line("#1f5fbf", 1.2));
+    a.legend({{name, line("#1f5fbf", 1.2)}, {"limits", limit}});
   }
   {
-    Axes a = panel(1, {0, t_end, -1.1 * w_max, 1.6 * w_max});
-    a.frame("turn rate omega", "t (s)", "omega (rad/s)");
-    a.horizontal(w_max, limit);
-    a.horizontal(-w_max, limit);
-    a.polyline(w, line("#1f5fbf", 1.2));
-    a.legend({{"omega", line("#1f5fbf", 1.2)}, {"limits", limit}});
-  }
-  {
-    Axes a = panel(2, {0, t_end, -0.05, 1.05});
+    Axes a = panel(1 + static_cast<int>(nu), {0, t_end, -0.05, 1.05});
     a.frame("artificial reference s-bar on the current segment", "t (s)", "s-bar");
     a.polyline(s, line("#2ca02c", 1.2));
   }
   {
-    Axes a = panel(3, {0, t_end, 0.0, 1.1 * solve_max});
+    Axes a = panel(2 + static_cast<int>(nu), {0, t_end, 0.0, 1.1 * solve_max});
     a.frame("solve time per NMPC step (held samples, on a weed, need none)", "t (s)", "ms");
     // One line per stretch of consecutive solves: no lines across the holds.
     std::vector<XY> stretch;

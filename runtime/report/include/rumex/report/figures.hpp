@@ -3,8 +3,9 @@
 //               planned Dubins tour (red, arrows along it), the closed-loop
 //               trajectory (blue), obstacles and geofence, metres on the axes;
 //   planners:   coupled and decoupled tours side by side, lengths in the titles;
-//   timeseries: v and omega with their limits and the turning-radius bound,
-//               s-bar, and the solve time per step.
+//   timeseries: the ground speed, each input of the model under its name
+//               and unit with its bounds (all from the module), s-bar, and
+//               the solve time per step.
 #pragma once
 
 #include <string>
