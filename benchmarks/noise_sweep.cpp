@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
     const cli::DriveStage calm = cli::drive_stage(plans[k], cli::DriveArgs{}, planner, quiet);
     quiet_time_s.push_back(calm.metrics.sim_time_s);
     if (!logs_dir.empty()) {
-      write_log(logs_dir + "/" + std::to_string(k) + "_log.csv", io::log_csv(calm.drive.result));
+      write_log(logs_dir + "/" + std::to_string(k) + "_log.csv", io::log_csv(calm.drive.result, calm.limits.model));
       write_log(logs_dir + "/" + std::to_string(k) + "_drive_path.csv", io::path_csv(calm.drive.segments));
     }
     std::cerr << fmt::format("{}: noise-free {}/{} weeds in {:.1f} s, max error {:.3f} m, {} failed solves, {} "
@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
       const mission::Metrics& m = run.metrics;
       if (!logs_dir.empty())
         write_log(fmt::format("{}/{}_noise{}_seed{}_log.csv", logs_dir, job.field, job.noise, job.seed),
-                  io::log_csv(run.drive.result));
+                  io::log_csv(run.drive.result, run.limits.model));
       std::lock_guard guard(lock);
       Row& row = rows[job.field * noises.size() + job.noise];
       ++row.seeds;

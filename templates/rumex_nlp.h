@@ -22,8 +22,8 @@ extern "C" {
 /* Evaluates one output at (x, p).
  *   x    [n]          decision variables, read only
  *   p    [np]         parameters, read only (may be NULL when np == 0)
- *   out  [len]        written; NULL discards the output (it is written into
- *                     scratch in w: one pointer check per call, no branch per
+ *   out  [len]        written; NULL: not written (the values go to scratch in
+ *                     w instead: one check per output and call, none per
  *                     element; the work is done either way)
  *   w    [work_size]  caller-owned scratch, contents irrelevant on entry
  * Reentrant: no globals, no allocation; distinct w allow concurrent calls. */
@@ -38,7 +38,7 @@ typedef void (*rumex_nlp_hess_fn)(const double* x, const double* p, const double
 
 /* dx/dt = ode(x, u): the continuous model an optimal-control NLP discretises,
  * so that a simulator can integrate exactly the model the controller predicts with.
- *   x [nx], u [nu] read only;  xdot [nx] written (NULL skips);  w [work_size]. */
+ *   x [nx], u [nu] read only;  xdot [nx] written (NULL: not written);  w [work_size]. */
 typedef void (*rumex_ode_fn)(const double* x, const double* u, double* xdot, double* w);
 
 /* A named stretch of x or p: elements offset .. offset + size - 1. */

@@ -127,7 +127,7 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   if (with_start) add_start_option(c, a.start);
   c.add_flag("--closed", a.closed, "Drive the closing segment back to the first weed too");
   c.add_option("--r-min", a.r_min_m,
-               "Minimum turning radius of the robot, metres (default: the model's, 0.5 for the unicycle)")
+               "Minimum turning radius of the robot, metres (default: the model's r_min)")
       ->check(kRadius);
   c.add_option("--Q", a.Q, "State weights Q (x, y, heading), e.g. 0.1,0.1,0.01 (default: the paper's)")
       ->delimiter(',')

@@ -2,6 +2,8 @@
 // interpreter computes, and is byte-for-byte deterministic.
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <cmath>
 #include <cstring>
 
 #include <random>
@@ -64,19 +66,38 @@ TEST_CASE("generated C compiles with -std=c99 -pedantic -Werror and matches the 
 }
 
 TEST_CASE("a NULL output is skipped, and the others come out the same to the bit", "[emit][c]") {
-  const auto c = rumex::test::expression_cases().front();
-  const EmittedModule module = emit_c_module({"null_outputs", "Test module.", {derivative_function(c, "f")}, "", "", ""});
+  // Every expression case, each output left out in turn: the others equal
+  // the run with all three, and the work array's own length is enough (the
+  // discarded values go into it, not past it: guard cells stay untouched).
+  const auto cases = rumex::test::expression_cases();
+  CModuleSpec spec{"null_outputs", "Test module.", {}, "", "", ""};
+  for (std::size_t i = 0; i < cases.size(); ++i) spec.functions.push_back(derivative_function(cases[i], "case" + std::to_string(i)));
+  const EmittedModule module = emit_c_module(spec);
   const LoadedCModule loaded({abi_header(), module.header, module.source});
-  const auto f = loaded.function<GeneratedFn>("f");
-  std::vector<double> point(c.inputs, 0.5), work(module.work_size);
-  std::vector<double> y_all(2, 0.0), gradient(64, 0.0), hessian(64, 0.0), y_alone(2, 0.0);
-  f(point.data(), y_all.data(), gradient.data(), hessian.data(), work.data());
-  // The work array is exactly as long as the header says: the discarded
-  // outputs go into it (AddressSanitizer would catch an overrun of a shorter one).
-  std::vector<double> exact_work(module.work_size);
-  f(point.data(), y_alone.data(), nullptr, nullptr, exact_work.data());
-  CHECK(y_alone[0] != 0.0);
-  CHECK(std::memcmp(y_alone.data(), y_all.data(), sizeof(double) * y_all.size()) == 0);
+  constexpr std::size_t kGuards = 16;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    INFO("case " << i);
+    const auto f = loaded.function<GeneratedFn>("case" + std::to_string(i));
+    const Function& symbolic = spec.functions[i];
+    std::vector<double> point(cases[i].inputs, 0.5);
+    std::array<std::vector<double>, 3> all;
+    for (std::size_t k = 0; k < 3; ++k) all[k].assign(symbolic.outputs()[k].values.size() + 1, 0.0);
+    std::vector<double> work(module.work_size + kGuards, NAN);
+    f(point.data(), all[0].data(), all[1].data(), all[2].data(), work.data());
+    for (std::size_t skipped = 0; skipped < 3; ++skipped) {
+      std::array<std::vector<double>, 3> some;
+      std::array<double*, 3> out{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        some[k].assign(all[k].size(), 0.0);
+        out[k] = k == skipped ? nullptr : some[k].data();
+      }
+      std::fill(work.begin(), work.end(), NAN);
+      f(point.data(), out[0], out[1], out[2], work.data());
+      for (std::size_t g = module.work_size; g < work.size(); ++g) CHECK(std::isnan(work[g]));
+      for (std::size_t k = 0; k < 3; ++k)
+        if (k != skipped) CHECK(std::memcmp(some[k].data(), all[k].data(), sizeof(double) * all[k].size()) == 0);
+    }
+  }
 }
 
 TEST_CASE("emission is deterministic and independent of what was built before", "[emit][determinism]") {

@@ -92,18 +92,17 @@ std::string log_csv(const sim::SimulationResult& run, const rumex_nlp* model) {
   std::string out = "t_s";
   const std::size_t nx = run.log.empty() ? 3 : run.log.front().state.size();
   const std::size_t nu = run.log.empty() ? 2 : run.log.front().input.size();
-  // The module's own names where it gives them; else the unicycle's.
+  // The module's own names where it gives them; else the pose (the first
+  // three states of every OCP module) and numbers.
   const bool named_states = model && model->state_names && static_cast<std::size_t>(model->ode_nx) == nx;
   const bool named_inputs = model && model->input_names && static_cast<std::size_t>(model->ode_nu) == nu;
-  constexpr const char* kPose[] = {"x", "y", "heading"}, *kInputs[] = {"v", "omega"};
+  constexpr const char* kPose[] = {"x", "y", "heading"};
   for (std::size_t i = 0; i < nx; ++i)
     out += named_states ? fmt::format(",{}", model->state_names[i])
            : i < 3      ? fmt::format(",{}", kPose[i])
                         : fmt::format(",state{}", i);
   for (std::size_t i = 0; i < nu; ++i)
-    out += named_inputs ? fmt::format(",{}", model->input_names[i])
-           : i < 2      ? fmt::format(",{}", kInputs[i])
-                        : fmt::format(",input{}", i);
+    out += named_inputs ? fmt::format(",{}", model->input_names[i]) : fmt::format(",input{}", i);
   out += ",s,segment,phase,solve_ms,iterations,status,fallback,est_x,est_y,est_heading,measurement,event\n";
   for (const auto& row : run.log) {
     out += fmt::format("{:.2f}", row.t_s);

@@ -8,6 +8,7 @@
 
 #include "rumex/freespace/free_space.hpp"
 #include "rumex/mission/geometry.hpp"
+#include "rumex/nlp/ode_stepper.hpp"
 #include "rumex/nmpc/ocp_layout.hpp"
 
 namespace rumex::mission {
@@ -58,13 +59,22 @@ int constraint_violations(const sim::SimulationResult& run, const InputLimits& l
   std::vector<double> x(model.x_init, model.x_init + model.n), p = limits.parameters;
   std::vector<double> g(static_cast<std::size_t>(model.m)), work(static_cast<std::size_t>(std::max(model.work_size, 1)));
   std::vector<double> before(static_cast<std::size_t>(layout.nu), 0.0);  // a run starts at rest
+  // The state an input leads to is the model's (its ODE, as finely as the
+  // simulated plant integrates it), not the next logged one: slip moved that
+  // one, and the controller answers for its input, not for the ground.
+  nlp::OdeStepper ode(model);
+  const int substeps = sim::PlantSettings{}.rk4_substeps;
+  std::vector<double> next(static_cast<std::size_t>(layout.nx));
   const auto outside = [tol](double value, double lower, double upper) {
     return !(value >= lower - tol && value <= upper + tol);
   };
   int violations = 0;
   for (std::size_t k = 0; k < run.log.size(); ++k) {
     const sim::LogRow& row = run.log[k];
-    const std::vector<double>& next = k + 1 < run.log.size() ? run.log[k + 1].state : row.state;
+    if (row.state.size() != static_cast<std::size_t>(layout.nx) || row.input.size() != static_cast<std::size_t>(layout.nu))
+      throw std::invalid_argument("constraint check: a log row's state or input does not fit model " +
+                                  std::string(model.name));
+    ode.step(row.state, row.input, layout.dt_s, substeps, next);
     std::copy(row.input.begin(), row.input.end(), x.begin() + layout.u0.offset);
     std::copy(next.begin(), next.end(), x.begin() + layout.x1.offset);
     std::copy(row.state.begin(), row.state.end(), p.begin() + layout.x0.offset);

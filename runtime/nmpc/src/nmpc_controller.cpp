@@ -16,18 +16,15 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // the filter line search was seen to cycle for 200 iterations from a robot at
 // rest on a short segment; 1e-3 converged there in 22-30 iterations.
 constexpr double kColdStartMuInit = 1e-3;
-// The second attempt's, whatever the settings chose for the first.
-constexpr double kSecondAttemptMuInit = 1e-3;
-// And its price of leaving the terminal band, per tolerance (the model's
-// default is 1e2). Noise can leave the band reachable only just, with the
-// robot braking at every limit: at full speed on the tightest turn (v = v_max
-// and v = r_min |omega| both active) the hard-constrained optimum is a corner
-// where the active rows are linearly dependent, and Ipopt cycles there for
-// all its iterations, from any start and barrier (replayed: the meadow's
-// failures at slip 0.01 / 2 cm fixes). At this price the pose may miss the
-// band by millimetres instead, which is a regular problem; the next step
-// solves the usual one again.
-constexpr double kSecondAttemptSlackWeight = 1.0;
+// The rescue attempts' barrier, whatever the settings chose for the first.
+constexpr double kRescueMuInit = 1e-3;
+// And their price of leaving the terminal band, per tolerance, where the
+// tuning's is higher. Noise can leave the band reachable only just, with the
+// robot at several limits at once: the hard-banded optimum is then a corner
+// where the active rows are linearly dependent, and Ipopt cycles there from
+// any start and barrier. At this price the pose may miss the band by
+// millimetres instead, a regular problem; the next step solves the usual one.
+constexpr double kRescueSlackWeight = 1.0;
 
 bool iteration_failure(const nlp::SolveResult& r) {
   return r.status == nlp::SolveStatus::kMaxIterations || r.status == nlp::SolveStatus::kFailed;
@@ -53,6 +50,46 @@ void write_parameters(const rumex_nlp& model, std::vector<double>& p, const Bloc
                                 " values, got " + std::to_string(values.size()));
   require_finite(values, what);
   std::copy(values.begin(), values.end(), p.begin() + block.offset);
+}
+
+void write_tuning(const rumex_nlp& model, const OcpLayout& layout, const Tuning& t, std::vector<double>& p) {
+  const auto write = [&](const BlockRef& block, std::span<const double> values, const char* what) {
+    write_parameters(model, p, block, values, what);
+  };
+  if (!t.Q.empty()) write(layout.Q, t.Q, "Q");
+  if (!t.R.empty()) write(layout.R, t.R, "R");
+  if (t.q_s) write(layout.q_s, std::span(&*t.q_s, 1), "q_s");
+  if (t.r_min_m) write(layout.r_min, std::span(&*t.r_min_m, 1), "r_min");
+  if (!t.du_max.empty()) {
+    for (double d : t.du_max)
+      if (!(d > 0.0)) throw std::invalid_argument("NMPC: du_max must be positive");
+    write(layout.du_max, t.du_max, "du_max");
+  }
+  if (!t.terminal_tolerance.empty()) {
+    for (double d : t.terminal_tolerance)
+      if (!(d > 0.0)) throw std::invalid_argument("NMPC: terminal tolerance must be positive");
+    write(layout.terminal_tolerance, t.terminal_tolerance, "terminal_tolerance");
+  }
+  if (t.terminal_slack_weight) {
+    if (!(*t.terminal_slack_weight > 0.0)) throw std::invalid_argument("NMPC: terminal slack weight must be positive");
+    write(layout.terminal_slack_weight, std::span(&*t.terminal_slack_weight, 1), "terminal_slack_weight");
+  }
+  if (t.quadratic_weight) {
+    if (!(*t.quadratic_weight >= 0.0)) throw std::invalid_argument("NMPC: quadratic weight must be >= 0");
+    write(layout.quadratic_weight, std::span(&*t.quadratic_weight, 1), "quadratic_weight");
+  }
+  if (t.distance_weight) {
+    if (!(*t.distance_weight >= 0.0)) throw std::invalid_argument("NMPC: distance weight must be >= 0");
+    write(layout.distance_weight, std::span(&*t.distance_weight, 1), "distance_weight");
+  }
+  if (t.distance_smoothing_m) {
+    if (!(*t.distance_smoothing_m > 0.0)) throw std::invalid_argument("NMPC: distance smoothing must be positive");
+    write(layout.distance_smoothing, std::span(&*t.distance_smoothing_m, 1), "distance_smoothing");
+  }
+  if (t.progress_weight) {
+    if (!(*t.progress_weight >= 0.0)) throw std::invalid_argument("NMPC: progress weight must be >= 0");
+    write(layout.progress_weight, std::span(&*t.progress_weight, 1), "progress_weight");
+  }
 }
 
 }  // namespace
@@ -147,49 +184,6 @@ void NmpcController::set_robot_radius(double radius_m) {
   write_block(layout_.robot_radius, std::span(&radius_m, 1), "robot_radius");
 }
 
-namespace {
-
-void write_tuning(const rumex_nlp& model, const OcpLayout& layout_, const Tuning& t, std::vector<double>& p) {
-  const auto write_block = [&](const BlockRef& block, std::span<const double> values, const char* what) {
-    write_parameters(model, p, block, values, what);
-  };
-  if (!t.Q.empty()) write_block(layout_.Q, t.Q, "Q");
-  if (!t.R.empty()) write_block(layout_.R, t.R, "R");
-  if (t.q_s) write_block(layout_.q_s, std::span(&*t.q_s, 1), "q_s");
-  if (t.r_min_m) write_block(layout_.r_min, std::span(&*t.r_min_m, 1), "r_min");
-  if (!t.du_max.empty()) {
-    for (double d : t.du_max)
-      if (!(d > 0.0)) throw std::invalid_argument("NMPC: du_max must be positive");
-    write_block(layout_.du_max, t.du_max, "du_max");
-  }
-  if (!t.terminal_tolerance.empty()) {
-    for (double d : t.terminal_tolerance)
-      if (!(d > 0.0)) throw std::invalid_argument("NMPC: terminal tolerance must be positive");
-    write_block(layout_.terminal_tolerance, t.terminal_tolerance, "terminal_tolerance");
-  }
-  if (t.terminal_slack_weight) {
-    if (!(*t.terminal_slack_weight > 0.0)) throw std::invalid_argument("NMPC: terminal slack weight must be positive");
-    write_block(layout_.terminal_slack_weight, std::span(&*t.terminal_slack_weight, 1), "terminal_slack_weight");
-  }
-  if (t.quadratic_weight) {
-    if (!(*t.quadratic_weight >= 0.0)) throw std::invalid_argument("NMPC: quadratic weight must be >= 0");
-    write_block(layout_.quadratic_weight, std::span(&*t.quadratic_weight, 1), "quadratic_weight");
-  }
-  if (t.distance_weight) {
-    if (!(*t.distance_weight >= 0.0)) throw std::invalid_argument("NMPC: distance weight must be >= 0");
-    write_block(layout_.distance_weight, std::span(&*t.distance_weight, 1), "distance_weight");
-  }
-  if (t.distance_smoothing_m) {
-    if (!(*t.distance_smoothing_m > 0.0)) throw std::invalid_argument("NMPC: distance smoothing must be positive");
-    write_block(layout_.distance_smoothing, std::span(&*t.distance_smoothing_m, 1), "distance_smoothing");
-  }
-  if (t.progress_weight) {
-    if (!(*t.progress_weight >= 0.0)) throw std::invalid_argument("NMPC: progress weight must be >= 0");
-    write_block(layout_.progress_weight, std::span(&*t.progress_weight, 1), "progress_weight");
-  }
-}
-
-}  // namespace
 
 void NmpcController::set_tuning(const Tuning& t) { write_tuning(model_, layout_, t, p_); }
 
@@ -308,7 +302,10 @@ void NmpcController::set_time_budget(double seconds) {
   solver_.set_time_budget(seconds);
 }
 
-void NmpcController::set_iteration_budget(int iterations) { solver_.set_iteration_budget(iterations); }
+void NmpcController::set_iteration_budget(int iterations) {
+  iteration_budget_ = iterations;
+  solver_.set_iteration_budget(iterations);
+}
 
 void NmpcController::set_max_iterations(int iterations) {
   if (iterations < 0) throw std::invalid_argument("NMPC: the iteration limit must be >= 0");
@@ -356,27 +353,25 @@ void NmpcController::start_from(const nlp::PrimalDual* previous, std::span<const
 
 // Ipopt's filter line search can cycle for all its iterations: from a robot
 // at rest on a short segment (a cold start's barrier too large), and where
-// noise left the terminal band reachable only just (see
-// kSecondAttemptSlackWeight). Up to two more attempts in the same step, each
-// within what is left of the budget and with the softer band: a cold start
-// (the inputs held, the states rolled out) with a small starting barrier,
-// then the first attempt's own start again. Replayed on the meadow's 27
-// failed first attempts (slip 0.01, 2 cm fixes, five seeds), the cold start
-// rescued 26, the warm start 25, one or the other all of them.
+// noise left the terminal band reachable only just (see kRescueSlackWeight).
+// Up to two more attempts in the same step, within what is left of its
+// budgets and with the softer band: a cold start (the inputs held, the
+// states rolled out) with a small starting barrier, then the first attempt's
+// own start again. Each rescues cases the other does not.
 nlp::SolveResult NmpcController::solve_again(const nlp::PrimalDual* previous, std::span<const double> state,
                                              const nlp::SolveResult& first) {
   const BlockRef& weight = layout_.terminal_slack_weight;
-  const bool soften = weight.size > 0 && p_[weight.offset] > kSecondAttemptSlackWeight;
+  const bool soften = weight.size > 0 && p_[weight.offset] > kRescueSlackWeight;
   if (soften) {
     std::vector<double> softened = p_;
-    softened[weight.offset] = kSecondAttemptSlackWeight;
+    softened[weight.offset] = kRescueSlackWeight;
     solver_.set_parameters(softened);
   }
   nlp::SolveResult r = first;
   const int extra_before = extra_solves_;
   // (A cold first attempt is tried cold again only if something differs:
   // the same problem from the same start would fail the same way.)
-  const bool cold_differs = previous || soften || cold_start_mu_init_ != kSecondAttemptMuInit;
+  const bool cold_differs = previous || soften || cold_start_mu_init_ != kRescueMuInit;
   const bool warm_again = previous && soften;
   for (int attempt = 0; attempt < 2 && iteration_failure(r); ++attempt) {
     if (attempt == 0 ? !cold_differs : !warm_again) continue;
@@ -384,13 +379,17 @@ nlp::SolveResult NmpcController::solve_again(const nlp::PrimalDual* previous, st
     if (time_budget_s_ > 0.0 && left_s <= 0.0) break;
     if (attempt == 0) {
       prepare_start(state);
-      solver_.set_option("mu_init", kSecondAttemptMuInit);
+      solver_.set_option("mu_init", kRescueMuInit);
     } else {
       start_from(previous, state);
     }
+    // Both budgets are the step's, not each attempt's.
+    if (iteration_budget_ > 0 && r.iterations >= iteration_budget_) break;
     if (time_budget_s_ > 0.0) solver_.set_time_budget(left_s);
+    if (iteration_budget_ > 0) solver_.set_iteration_budget(iteration_budget_ - r.iterations);
     nlp::SolveResult next = solver_.solve();
     solver_.set_time_budget(time_budget_s_);
+    solver_.set_iteration_budget(iteration_budget_);
     next.wall_time_s += r.wall_time_s;
     next.eval_time_s += r.eval_time_s;
     next.linear_solver_time_s += r.linear_solver_time_s;

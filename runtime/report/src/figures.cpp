@@ -136,8 +136,13 @@ std::string planners_figure(const mission::Field& field, const mission::PlannedT
 std::string timeseries_figure(const sim::SimulationResult& run, const mission::InputLimits& limits) {
   // Panels: the ground speed, each of the model's inputs (named and bounded
   // by the module), s-bar, the solve time.
-  const rumex_nlp* model = limits.model;
   const std::size_t nu = run.log.empty() ? 0 : run.log.front().input.size();
+  const std::size_t nx = run.log.empty() ? 0 : run.log.front().state.size();
+  // The module's names and ODE only where they fit the log.
+  const rumex_nlp* model = limits.model && static_cast<std::size_t>(limits.model->ode_nx) == nx &&
+                                   static_cast<std::size_t>(limits.model->ode_nu) == nu
+                               ? limits.model
+                               : nullptr;
   const int panels = 3 + static_cast<int>(nu);
   const double plot_w = 1000, plot_h = 150, gap = 70;
   SvgDocument doc(plot_w + 110, panels * (plot_h + gap) + 20);

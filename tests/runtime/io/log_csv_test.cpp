@@ -32,7 +32,7 @@ TEST_CASE("log.csv takes its column names from the module", "[io][log]") {
   SECTION("the unicycle, by its own names") {
     CHECK(header_of(io::log_csv(one_sample(3), &unicycle_nlp)).rfind("t_s,x,y,heading,v,omega,s,", 0) == 0);
   }
-  SECTION("no module: the unicycle's names, numbered beyond them") {
-    CHECK(header_of(io::log_csv(one_sample(5))).rfind("t_s,x,y,heading,state3,state4,v,omega,s,", 0) == 0);
+  SECTION("no module: the pose, then numbers") {
+    CHECK(header_of(io::log_csv(one_sample(5))).rfind("t_s,x,y,heading,state3,state4,input0,input1,s,", 0) == 0);
   }
 }

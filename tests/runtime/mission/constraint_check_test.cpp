@@ -64,11 +64,18 @@ TEST_CASE("the acceleration model's run is checked on its velocity states, by th
   const std::vector<std::vector<double>> inputs(3, {0.5, 0.0});
   CHECK(mission::constraint_violations(run_of({{0, 0, 0, 0.0, 0.0}, {0, 0, 0, 0.05, 0.1}, {0, 0, 0, 0.1, 0.2}}, inputs),
                                        limits) == 0);
-  // omega 0.4 at v 0.1: a 0.25 m turn from the second sample on. Each
-  // sample is judged by the state its input led to (the last by its own),
-  // so the first sample's input is already counted for it.
+  // omega 0.4 at v 0.1 from the second sample on: each sample is judged by
+  // the state its input leads to under the model (v + 0.05, the same
+  // omega), a turn of 0.15 / 0.4 = 0.375 m, tighter than r_min.
   CHECK(mission::constraint_violations(run_of({{0, 0, 0, 0.0, 0.0}, {0, 0, 0, 0.1, 0.4}, {0, 0, 0, 0.1, 0.4}}, inputs),
-                                       limits) == 3);
+                                       limits) == 2);
+}
+
+TEST_CASE("a log that does not fit the model is refused, an empty one has nothing to break", "[mission][metrics]") {
+  const mission::InputLimits limits = mission::input_limits(unicycle_nlp, {});
+  CHECK(mission::constraint_violations(sim::SimulationResult{}, limits) == 0);
+  CHECK_THROWS_WITH(mission::constraint_violations(run_of({{0.0, 0.0, 0.0, 0.0}}, {{0.0, 0.0}}), limits),
+                    Catch::Contains("does not fit model unicycle"));
 }
 
 TEST_CASE("the module says what its rows are, and names its states and inputs", "[mission][metrics]") {

@@ -78,6 +78,7 @@ TEST_CASE("a terminal band that noise left reachable only just is solved with a 
   // first solve ran out of iterations), and the step still returns a solved
   // prediction, not a fallback.
   CHECK(controller.second_attempts() == 1);
+  CHECK(controller.extra_solves() == 1);  // the cold start with the softer band did it
   CHECK(last.iterations > nmpc::NmpcSettings::default_ipopt_options().max_iter);
   CHECK(last.status == nlp::SolveStatus::kSolved);
   CHECK_FALSE(last.fallback);

@@ -57,7 +57,7 @@ DwellRun stand_on_weed(StdAt std_at, double until_s, const nmpc::FollowerSetting
 
 TEST_CASE("on the weed but not yet sure of it at the dwell's end, the robot stands on until it is, without a retry",
           "[nmpc][follower][dwell]") {
-  // 3 cm of standard deviation: 1 mm + 2 x 3 cm is beyond the 5 cm
+  // 3 cm of standard deviation: 1 mm + 3 x 3 cm is beyond the 5 cm
   // tolerance. Two seconds into the dwell the fixes have narrowed it to 2 mm.
   const DwellRun run = stand_on_weed([](double s) { return s < 2.0 ? 0.03 : 0.002; }, 60.0);
   REQUIRE(std::isfinite(run.dwell_began_s));

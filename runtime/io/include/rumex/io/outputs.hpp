@@ -34,7 +34,7 @@ std::string path_csv(const std::vector<dubins::Path>& segments, double step_m = 
 
 // One row per sample of the closed loop.
 // Columns named by the module's states and inputs where it names them (NULL:
-// x, y, heading, v, omega, as for the unicycle).
+// x, y, heading, state3, ..., input0, ...).
 std::string log_csv(const sim::SimulationResult& run, const rumex_nlp* model = nullptr);
 
 // GeoJSON in lon/lat: the weeds in visiting order (sequence, heading) and the

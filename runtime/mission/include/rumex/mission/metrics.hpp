@@ -26,9 +26,10 @@ struct InputLimits {
 
 InputLimits input_limits(const rumex_nlp& model, const nmpc::Tuning& tuning);
 
-// Samples at which the applied input, or the state it led to, broke one of
-// the model's own limits by more than tol: the module's first-stage rows
-// evaluated on (state, input, the input before, the next state), all but
+// Samples at which the applied input, or the state it leads to under the
+// model's ODE, broke one of the model's own limits by more than tol: the
+// module's first-stage rows evaluated on (state, input, the input before,
+// that next state), all but
 // the kinds that are about something else ("dynamics": the plant is not the
 // prediction; "obstacle clearance" and "fence": measure() checks the true
 // path against the whole field, the module sees the nearest shapes only),

@@ -198,10 +198,11 @@ class NmpcController {
 
   int failed_solves() const { return failed_solves_; }
   // Steps whose first solve ran out of iterations (or failed otherwise) and
-  // that solved again within the same step and budget (a cold start, then
-  // the first start again, both with a softer terminal band); counted
-  // whether or not that succeeded (failed_solves() counts those that did
-  // not). extra_solves(): the solves those steps added, one or two each.
+  // that solved again within the same step's time and iteration budgets (a
+  // cold start, then the first start again; both with a terminal band priced
+  // at most 1 per tolerance); counted whether or not that succeeded
+  // (failed_solves() counts those that did not). extra_solves(): the solves
+  // those steps added, one or two each.
   int second_attempts() const { return second_attempts_; }
   int extra_solves() const { return extra_solves_; }
 
@@ -246,6 +247,7 @@ class NmpcController {
   bool warm_valid_ = false;               // last_good_ belongs to the current segment
   int failed_solves_ = 0;
   int second_attempts_ = 0;
+  int iteration_budget_ = 0;
   int extra_solves_ = 0;
   double time_budget_s_;
   int max_iterations_;
