@@ -1,6 +1,6 @@
 #include "bicycle.hpp"
 
-#include "ocp/distance_pull.hpp"
+#include "ocp/tracking_cost.hpp"
 
 namespace rumex::models {
 
@@ -47,14 +47,8 @@ ShootingModel bicycle_model() {
   m.dynamics = [](const Vec& x, const Vec& u) {
     return Vec{u[0] * cos(x[2]), u[0] * sin(x[2]), u[0] * tan(x[3]) / kWheelbase_m, u[1]};
   };
-  // The unicycle's cost (models/unicycle): quartic on the pose error and the
-  // inputs, a small quadratic term, the distance pull.
-  m.stage_cost = [](const Vec& x, const Vec& u, const SymbolicPose& ref, const ParameterView& p) {
-    const Expr ex = x[0] - ref.x, ey = x[1] - ref.y, eh = x[2] - ref.heading;
-    const Expr state = p("Q")[0] * square(ex) + p("Q")[1] * square(ey) + p("Q")[2] * square(eh);
-    const Expr input = p("R")[0] * square(u[0]) + p("R")[1] * square(u[1]);
-    return square(state) + square(input) + p("quadratic_weight")[0] * (state + input) + distance_pull(ex, ey, p);
-  };
+  // The unicycle's cost, R on (v, steer_rate) (models/ocp/tracking_cost.hpp).
+  m.stage_cost = pose_and_input_cost;
   m.offset_cost = [](Expr s, const ParameterView& p) { return p("q_s")[0] * square(1.0 - s) + progress_reward(s, p); };
   m.stage_constraints = [](const Vec&, const Vec& u, const Vec& u_before, const ParameterView& p) {
     return std::vector<Row>{

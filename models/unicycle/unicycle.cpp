@@ -1,6 +1,6 @@
 #include "unicycle.hpp"
 
-#include "ocp/distance_pull.hpp"
+#include "ocp/tracking_cost.hpp"
 
 namespace rumex::models {
 
@@ -34,22 +34,9 @@ ShootingModel unicycle_model() {
                   {"progress_weight", {kProgressWeight}}};
 
   m.dynamics = [](const Vec& x, const Vec& u) { return Vec{u[0] * cos(x[2]), u[0] * sin(x[2]), u[1]}; };
-  // l = ||x - p(s)||_Q^4 + ||u||_R^4 (the paper) + w (||x - p(s)||_Q^2 + ||u||_R^2)
-  //     + w_d (sqrt(|pos - p(s)|^2 + d^2) - d).
-  // The quartic terms have a zero Hessian at the target and at rest: the pull
-  // vanishes as the robot nears p(1), it creeps, and Ipopt's iterations climb
-  // there. A small quadratic term (w = 1e-3, a few percent of the quartic at
-  // half a metre) keeps the curvature and barely changes the paper's behaviour
-  // away from the target. The distance term (w_d = 3, d = 5 cm), with the
-  // progress reward on s in the offset cost, is what ends the crawl (issue
-  // 17): see models/ocp/distance_pull.hpp. w = w_d = w_p = 0 restores the
-  // paper's cost exactly.
-  m.stage_cost = [](const Vec& x, const Vec& u, const SymbolicPose& ref, const ParameterView& p) {
-    const Expr ex = x[0] - ref.x, ey = x[1] - ref.y, eh = x[2] - ref.heading;
-    const Expr state = p("Q")[0] * square(ex) + p("Q")[1] * square(ey) + p("Q")[2] * square(eh);
-    const Expr input = p("R")[0] * square(u[0]) + p("R")[1] * square(u[1]);
-    return square(state) + square(input) + p("quadratic_weight")[0] * (state + input) + distance_pull(ex, ey, p);
-  };
+  // The paper's quartic cost with the terms that end the crawl onto a weed
+  // (models/ocp/tracking_cost.hpp).
+  m.stage_cost = pose_and_input_cost;
   m.offset_cost = [](Expr s, const ParameterView& p) { return p("q_s")[0] * square(1.0 - s) + progress_reward(s, p); };
   m.stage_constraints = [](const Vec&, const Vec& u, const Vec& u_before, const ParameterView& p) {
     const Expr r_min = p("r_min")[0];
