@@ -36,10 +36,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # The compile flags generated C must pass: the contract that it is clean C99.
 set(RUMEX_GENERATED_C_FLAGS -std=c99 -Wall -Wextra -pedantic -Werror -O2)
 
-# A library from one checked-in generated module, generated/<stem>.c.
-function(rumex_add_generated_module target stem)
-  add_library(${target} STATIC ${PROJECT_SOURCE_DIR}/generated/${stem}.c)
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
+# A library from one generated module, <folder>/<stem>.c: generated/ for the
+# checked-in ones, the build tree for variants (below).
+function(rumex_add_generated_module target folder stem)
+  add_library(${target} STATIC ${folder}/${stem}.c)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${folder}>
+                                              $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
                                               $<INSTALL_INTERFACE:include/rumex/generated>)
   target_compile_options(${target} PRIVATE ${RUMEX_GENERATED_C_FLAGS})
   if(RUMEX_SANITIZE AND NOT RUMEX_SANITIZE_GENERATED)
@@ -59,10 +61,40 @@ set(RUMEX_NLP_MODULES "")
 foreach(source IN LISTS RUMEX_GENERATED_SOURCES)
   get_filename_component(stem ${source} NAME_WE)
   string(REGEX REPLACE "_nlp$" "" name ${stem})
-  rumex_add_generated_module(rumex_generated_${name} ${stem})
+  rumex_add_generated_module(rumex_generated_${name} ${PROJECT_SOURCE_DIR}/generated ${stem})
+  set(RUMEX_MODULE_HEADER_${name} ${PROJECT_SOURCE_DIR}/generated/${stem}.h)
   if(NOT stem STREQUAL name)
     list(APPEND RUMEX_NLP_MODULES ${name})
   endif()
+endforeach()
+
+# Variants of the catalog's optimal-control models with other generation
+# settings, made by rumex-gen into the build tree at build time and then
+# registered, installed and driven like the checked-in modules (rumex run
+# --model NAME, nmpc_bench --model NAME). generated/ keeps the catalog.
+set(RUMEX_MODULE_VARIANTS "" CACHE STRING
+    "Modules to generate at build time, NAME=MODEL:HORIZON:DT;..., e.g. unicycle_n40=unicycle:40:0.05")
+set(RUMEX_VARIANT_DIR ${CMAKE_BINARY_DIR}/generated_variants)
+foreach(variant IN LISTS RUMEX_MODULE_VARIANTS)
+  if(NOT variant MATCHES "^([A-Za-z_][A-Za-z0-9_]*)=([A-Za-z_][A-Za-z0-9_]*):([0-9]+):([0-9.eE+-]+)$")
+    message(FATAL_ERROR "RUMEX_MODULE_VARIANTS: '${variant}' is not NAME=MODEL:HORIZON:DT "
+                        "(e.g. unicycle_n40=unicycle:40:0.05)")
+  endif()
+  set(name ${CMAKE_MATCH_1})
+  if(TARGET rumex_generated_${name})
+    message(FATAL_ERROR "RUMEX_MODULE_VARIANTS: a module named ${name} exists already")
+  endif()
+  add_custom_command(
+    OUTPUT ${RUMEX_VARIANT_DIR}/${name}_nlp.c ${RUMEX_VARIANT_DIR}/${name}_nlp.h
+    COMMAND rumex-gen ${CMAKE_MATCH_2} --horizon ${CMAKE_MATCH_3} --dt ${CMAKE_MATCH_4} --name ${name}
+            --out ${RUMEX_VARIANT_DIR}
+    DEPENDS rumex-gen
+    COMMENT "Generating variant ${name} of ${CMAKE_MATCH_2} (N = ${CMAKE_MATCH_3}, dt = ${CMAKE_MATCH_4} s)"
+    VERBATIM)
+  rumex_add_generated_module(rumex_generated_${name} ${RUMEX_VARIANT_DIR} ${name}_nlp)
+  set(RUMEX_MODULE_HEADER_${name} ${RUMEX_VARIANT_DIR}/${name}_nlp.h)
+  list(APPEND RUMEX_NLP_MODULES ${name})
+  list(APPEND RUMEX_VARIANT_NAMES ${name})
 endforeach()
 list(SORT RUMEX_NLP_MODULES)
 add_subdirectory(runtime)
@@ -82,7 +114,7 @@ include(CMakePackageConfigHelpers)
 foreach(module IN LISTS RUMEX_NLP_MODULES)
   set_target_properties(rumex_generated_${module} PROPERTIES EXPORT_NAME generated_${module})
   install(TARGETS rumex_generated_${module} EXPORT rumexTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(FILES generated/${module}_nlp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rumex/generated)
+  install(FILES ${RUMEX_MODULE_HEADER_${module}} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rumex/generated)
 endforeach()
 install(FILES generated/rumex_nlp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rumex/generated)
 install(EXPORT rumexTargets NAMESPACE rumex:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rumex)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: install what is missing, then build and run the
 # tests, each step through ctest:
-#   release  build/       Release, the whole suite
+#   release  build/       Release, the whole suite, with a build-time module
+#                         variant (unicycle_n10)
 #   asan     build-asan/  AddressSanitizer + UBSan (clang-14), the whole suite
 #                         and a short run of each libFuzzer harness: one
 #                         instrumented build for both (a build of its own for
@@ -30,7 +31,9 @@ for step in "${steps[@]}"; do
   start=$SECONDS
   echo "=== run-tests: $step" >&2
   case $step in
-    release) build_and_test build all ;;
+    # A module generated at build time with its own horizon and dt, as a
+    # user's "change N or dt" makes one (README), registered and tested.
+    release) build_and_test build all "-DRUMEX_MODULE_VARIANTS=unicycle_n10=unicycle:10:0.2" ;;
     asan)
       # clang and its runtime (libFuzzer) only for this step.
       bash scripts/setup-debian.sh clang-14 libclang-rt-14-dev &&

@@ -17,7 +17,7 @@ extern "C" {
 #endif
 
 /* Bumped whenever a field below changes meaning, moves or is added. */
-#define RUMEX_NLP_ABI_VERSION 3
+#define RUMEX_NLP_ABI_VERSION 4
 
 /* Evaluates one output at (x, p).
  *   x    [n]          decision variables, read only
@@ -41,11 +41,14 @@ typedef void (*rumex_nlp_hess_fn)(const double* x, const double* p, const double
  *   x [nx], u [nu] read only;  xdot [nx] written (NULL: not written);  w [work_size]. */
 typedef void (*rumex_ode_fn)(const double* x, const double* u, double* xdot, double* w);
 
-/* A named stretch of x or p: elements offset .. offset + size - 1. */
+/* A named stretch of x or p: elements offset .. offset + size - 1, and what
+ * they are in order (e.g. "per slot: centre x, centre y, radius, enabled"),
+ * or NULL when the model did not say. */
 typedef struct rumex_nlp_block {
   const char* name;
   int offset;
   int size;
+  const char* description;
 } rumex_nlp_block;
 
 /* A named setting the module was generated with, e.g. the horizon. */
@@ -53,6 +56,23 @@ typedef struct rumex_nlp_constant {
   const char* name;
   double value;
 } rumex_nlp_constant;
+
+/* The row kinds a runtime understands, for g_kinds below. A module may use
+ * other words; a runtime then leaves those rows to the solver. */
+#define RUMEX_ROW_DYNAMICS "dynamics"                 /* x(k+1) = F(x(k), u(k)) */
+#define RUMEX_ROW_TURNING_RADIUS "turning radius"     /* no turn tighter than r_min */
+#define RUMEX_ROW_INPUT_RATE "input rate"             /* |u(k) - u(k-1)| <= du_max */
+#define RUMEX_ROW_OBSTACLE_CLEARANCE "obstacle clearance" /* outside a circle */
+#define RUMEX_ROW_FENCE "fence"                       /* inside a half-plane */
+#define RUMEX_ROW_TERMINAL_BAND "terminal band"       /* x(N) near the reference */
+#define RUMEX_ROW_STOP "stop within a sample"         /* at rest at the end */
+
+/* Optimal-control modules (models/ocp) name these constants beside their
+ * sizes: pose_x_state, pose_y_state, pose_heading_state (which states are
+ * the pose); speed_input or speed_state (which input or state is the
+ * forward speed) and, with speed_state, acceleration_input (the input that
+ * drives it). The blocks' descriptions give the order within each block,
+ * and p_default holds the value of an unused obstacle or half-plane slot. */
 
 typedef struct rumex_nlp {
   int abi_version;             /* RUMEX_NLP_ABI_VERSION the module was generated for */

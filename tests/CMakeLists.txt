@@ -80,10 +80,13 @@ rumex_add_test_executable(runtime_detour_tests
   THREADS "[threads]"
   LIBRARIES rumex::detour Threads::Threads)
 
+# The build's variants (RUMEX_MODULE_VARIANTS), comma-separated, so the
+# registry test can check each is there with its settings.
+list(JOIN RUMEX_MODULE_VARIANTS "," variants_text)
 rumex_add_test_executable(runtime_modules_tests
   SOURCES runtime/modules/registry_test.cpp
-  LIBRARIES rumex::modules
-  DEFINITIONS "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  LIBRARIES rumex::modules rumex::nmpc
+  DEFINITIONS "RUMEX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "RUMEX_MODULE_VARIANTS=\"${variants_text}\"")
 
 rumex_add_test_executable(runtime_nmpc_tests
   SOURCES
@@ -93,9 +96,10 @@ rumex_add_test_executable(runtime_nmpc_tests
     runtime/nmpc/nmpc_controller_test.cpp
     runtime/nmpc/tour_follower_test.cpp
     runtime/nmpc/tour_follower_dwell_test.cpp
+    runtime/nmpc/module_contract_test.cpp
   THREADS "[threads]"
-  LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex::freespace rumex_generated_dubins_segment rumex_generated_unicycle
-    Threads::Threads)
+  LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex::freespace rumex::modules rumex_generated_dubins_segment
+    rumex_generated_unicycle Threads::Threads)
 
 rumex_add_test_executable(runtime_estimation_tests
   SOURCES runtime/estimation/state_estimator_test.cpp

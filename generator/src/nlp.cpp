@@ -37,6 +37,14 @@ void require_label(const std::string& text, const std::string& what) {
           fmt::format("{}: \"{}\" is not printable ASCII without quotes, backslashes and commas", what, text));
 }
 
+// A description ends up in a C string literal and in a C comment.
+void require_description(const std::string& text, const std::string& what) {
+  for (unsigned char c : text)
+    if (c < 0x20 || c > 0x7e || c == '"' || c == '\\')
+      throw std::invalid_argument(fmt::format("{}: \"{}\" is not printable ASCII without quotes and backslashes", what, text));
+  if (text.find("*/") != std::string::npos) throw std::invalid_argument(what + ": a description may not hold \"*/\"");
+}
+
 std::uint64_t combine(std::uint64_t h, const std::vector<std::string>& texts) {
   for (const std::string& t : texts) {
     for (unsigned char c : t) h = combine(h, c);
@@ -91,9 +99,11 @@ void NlpProblem::set_parameter_default(std::size_t i, double value) {
 namespace {
 
 void add_block(std::vector<NlpProblem::Block>& blocks, const std::string& model, const char* vector,
-               std::size_t vector_size, const std::string& name, std::size_t offset, std::size_t size) {
+               std::size_t vector_size, const std::string& name, std::size_t offset, std::size_t size,
+               std::string description) {
   require_c_identifier(name, "block name");
   const std::string what = fmt::format("model {}: block {}.{}", model, vector, name);
+  require_description(description, what + " description");
   if (size == 0 || offset + size > vector_size)
     throw std::invalid_argument(fmt::format("{} [{}, {}) does not fit in {} of size {}", what, offset, offset + size,
                                             vector, vector_size));
@@ -102,7 +112,7 @@ void add_block(std::vector<NlpProblem::Block>& blocks, const std::string& model,
     if (offset < b.offset + b.size && b.offset < offset + size)
       throw std::invalid_argument(what + " overlaps block " + b.name);
   }
-  blocks.push_back({name, offset, size});
+  blocks.push_back({name, offset, size, std::move(description)});
 }
 
 // `static const rumex_nlp_block NAME[] = {...};`, or nothing when there are none.
@@ -110,7 +120,8 @@ std::string block_table(const std::string& name, const std::vector<NlpProblem::B
   if (blocks.empty()) return {};
   std::string text = fmt::format("static const rumex_nlp_block {}[{}] = {{\n", name, blocks.size());
   for (const auto& b : blocks)
-    text += fmt::format("  {{.name = \"{}\", .offset = {}, .size = {}}},\n", b.name, b.offset, b.size);
+    text += fmt::format("  {{.name = \"{}\", .offset = {}, .size = {}, .description = {}}},\n", b.name, b.offset,
+                        b.size, b.description.empty() ? "NULL" : "\"" + b.description + "\"");
   return text + "};\n";
 }
 
@@ -143,6 +154,7 @@ std::string block_macros(const std::string& prefix, const char* vector, const st
   std::string text;
   for (const auto& b : blocks) {
     const std::string macro = c_macro_name(fmt::format("{}_{}_{}", prefix, vector, b.name));
+    if (!b.description.empty()) text += fmt::format("/* {}.{}: {} */\n", vector, b.name, b.description);
     text += fmt::format("#define {} {}\n#define {}_SIZE {}\n", macro, b.offset, macro, b.size);
   }
   return text;
@@ -150,12 +162,14 @@ std::string block_macros(const std::string& prefix, const char* vector, const st
 
 }  // namespace
 
-void NlpProblem::name_variables(const std::string& name, std::size_t offset, std::size_t size) {
-  add_block(variable_blocks_, name_, "x", x_.size(), name, offset, size);
+void NlpProblem::name_variables(const std::string& name, std::size_t offset, std::size_t size,
+                                std::string description) {
+  add_block(variable_blocks_, name_, "x", x_.size(), name, offset, size, std::move(description));
 }
 
-void NlpProblem::name_parameters(const std::string& name, std::size_t offset, std::size_t size) {
-  add_block(parameter_blocks_, name_, "p", p_.size(), name, offset, size);
+void NlpProblem::name_parameters(const std::string& name, std::size_t offset, std::size_t size,
+                                 std::string description) {
+  add_block(parameter_blocks_, name_, "p", p_.size(), name, offset, size, std::move(description));
 }
 
 void NlpProblem::set_ode(Ode ode) {
@@ -187,7 +201,7 @@ std::uint64_t NlpProblem::definition_hash() const {
   for (const auto* v : {&x_lower_, &x_upper_, &x_init_, &g_lower_, &g_upper_, &p_default_}) h = combine(h, *v);
   for (const auto* blocks : {&variable_blocks_, &parameter_blocks_}) {
     for (const Block& b : *blocks) {
-      for (unsigned char c : b.name) h = combine(h, c);
+      h = combine(h, std::vector{b.name, b.description});
       h = combine(combine(h, b.offset), b.size);
     }
   }

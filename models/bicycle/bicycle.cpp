@@ -32,6 +32,7 @@ ShootingModel bicycle_model() {
   m.state_units = {"m", "m", "rad", "rad"};
   m.input_names = {"v", "steer_rate"};
   m.input_units = {"m/s", "rad/s"};
+  m.speed_input = 0;
   m.parameters = {{"Q", {0.1, 0.1, 0.01}},
                   {"R", {0.1, 1.0}},
                   {"q_s", {1e4}},
@@ -52,19 +53,19 @@ ShootingModel bicycle_model() {
   m.offset_cost = [](Expr s, const ParameterView& p) { return p("q_s")[0] * square(1.0 - s) + progress_reward(s, p); };
   m.stage_constraints = [](const Vec&, const Vec& u, const Vec& u_before, const ParameterView& p) {
     return std::vector<Row>{
-        {(u[0] - u_before[0]) / p("du_max")[0], -1.0, 1.0, "input rate"},
-        {(u[1] - u_before[1]) / p("du_max")[1], -1.0, 1.0, "input rate"},
+        {(u[0] - u_before[0]) / p("du_max")[0], -1.0, 1.0, RUMEX_ROW_INPUT_RATE},
+        {(u[1] - u_before[1]) / p("du_max")[1], -1.0, 1.0, RUMEX_ROW_INPUT_RATE},
     };
   };
   // |tan(steer)| <= wheelbase / r_min on every predicted state, as two rows.
   m.state_constraints = [](const Vec& x, const ParameterView& p) {
     const Expr reach = p("r_min")[0] * tan(x[3]);
-    return std::vector<Row>{{kWheelbase_m - reach, 0.0, kInfinity, "turning radius"},
-                            {kWheelbase_m + reach, 0.0, kInfinity, "turning radius"}};
+    return std::vector<Row>{{kWheelbase_m - reach, 0.0, kInfinity, RUMEX_ROW_TURNING_RADIUS},
+                            {kWheelbase_m + reach, 0.0, kInfinity, RUMEX_ROW_TURNING_RADIUS}};
   };
   // As the unicycle: at x(N) the robot can come to rest within a sample.
   m.terminal_constraints = [](const Vec&, const Vec& u_last, const ParameterView& p) {
-    return std::vector<Row>{{u_last[0] / p("du_max")[0], -1.0, 1.0, "stop within a sample"}};
+    return std::vector<Row>{{u_last[0] / p("du_max")[0], -1.0, 1.0, RUMEX_ROW_STOP}};
   };
   return m;
 }

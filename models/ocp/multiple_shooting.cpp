@@ -30,20 +30,30 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   const std::size_t nx = model.nx, nu = model.nu, N = settings.horizon, slots = settings.obstacle_slots,
                     planes = settings.half_plane_slots;
   if (nx < 3) throw std::invalid_argument("model " + model.name + ": the first three states must be x, y, heading");
+  if (model.speed_input ? *model.speed_input >= nu || model.speed_state
+                        : model.speed_state && (*model.speed_state >= nx || !model.acceleration_input ||
+                                                *model.acceleration_input >= nu))
+    throw std::invalid_argument("model " + model.name +
+                                ": the speed is one input, or one state with the input that accelerates it");
   if (N == 0 || settings.rk4_substeps < 1 || !(settings.dt_s > 0))
     throw std::invalid_argument("model " + model.name + ": horizon, substeps and dt must be positive");
 
   // Parameter layout: common blocks first, then the model's own.
-  std::vector<ParameterBlock> blocks{{"x0", std::vector<double>(nx, 0.0)},
-                                     {"u_prev", std::vector<double>(nu, 0.0)},
-                                     {"segment", std::vector<double>(kSegmentParameters, 0.0)},
-                                     {"obstacles", {}},
-                                     {"half_planes", std::vector<double>(4 * planes, 0.0)},
-                                     {"robot_radius", {0.3}},
-                                     {"terminal_tolerance", {1e-3, 1e-3}},
-                                     {"terminal_slack_weight", {kTerminalSlackWeight}}};
-  // Each slot is [centre x, centre y, radius, enabled]; unused slots are
-  // disabled, with a centre far away so that no prediction sits on it.
+  // The descriptions are the contract with the runtime (runtime/nmpc), read
+  // from the module's header and its block table.
+  std::vector<ParameterBlock> blocks{
+      {"x0", std::vector<double>(nx, 0.0), "the measured state x(0)"},
+      {"u_prev", std::vector<double>(nu, 0.0), "the input applied last, u(-1), for the rate rows"},
+      {"segment", std::vector<double>(kSegmentParameters, 0.0),
+       "the Dubins segment of p(s): start x, y, heading, then curvature and length of pieces 1, 2, 3"},
+      {"obstacles", {}, "per slot: centre x, centre y, radius, enabled (1) or not (0); unused: the default"},
+      {"half_planes", std::vector<double>(4 * planes, 0.0),
+       "per slot: unit normal x, y into the free side, offset, enabled (1) or not (0); unused: the default"},
+      {"robot_radius", {0.3}, "the robot's disc, kept clear of obstacles and fences"},
+      {"terminal_tolerance", {1e-3, 1e-3}, "the band of x(N) = p(s): position in m, heading in rad"},
+      {"terminal_slack_weight", {kTerminalSlackWeight}, "the price of leaving that band, per tolerance"}};
+  // Unused slots are disabled, with a centre far away so that no prediction
+  // sits on it.
   for (std::size_t j = 0; j < slots; ++j) blocks[3].defaults.insert(blocks[3].defaults.end(), {1e6, 1e6, 0.0, 0.0});
   blocks.insert(blocks.end(), model.parameters.begin(), model.parameters.end());
   std::size_t np = 0;
@@ -56,7 +66,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   std::size_t offset = 0;
   for (const auto& b : blocks) {
     if (b.defaults.empty()) continue;
-    nlp.name_parameters(b.name, offset, b.defaults.size());
+    nlp.name_parameters(b.name, offset, b.defaults.size(), b.description);
     Vec values;
     for (std::size_t i = 0; i < b.defaults.size(); ++i) {
       nlp.set_parameter_default(offset + i, b.defaults[i]);
@@ -92,10 +102,11 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   nlp.set_variable(s_index, 0.0, 1.0, 0.0);
   const std::size_t slack_index = s_index + 1;
   for (std::size_t i = 0; i < kTerminalSlacks; ++i) nlp.set_variable(slack_index + i, 0.0, kInfinity, 0.0);
-  nlp.name_variables("u0", 0, nu);
-  nlp.name_variables("x1", nu, nx);
-  nlp.name_variables("s", s_index, 1);
-  nlp.name_variables("terminal_slack", slack_index, kTerminalSlacks);
+  nlp.name_variables("u0", 0, nu, "the input applied now; u(k) follows at stage_size strides");
+  nlp.name_variables("x1", nu, nx, "the state predicted one sample ahead; x(k) follows at stage_size strides");
+  nlp.name_variables("s", s_index, 1, "the artificial reference's place on the segment, 0 to 1");
+  nlp.name_variables("terminal_slack", slack_index, kTerminalSlacks,
+                     "how far x(N) leaves its band in x, y, heading, in tolerances");
 
   Expr cost = model.offset_cost(s, p);
   std::size_t stage_rows = 0;  // rows of one stage: shooting, model rows, obstacles, half-planes
@@ -107,7 +118,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
     Vec next = xk;
     for (int sub = 0; sub < settings.rk4_substeps; ++sub)
       next = rk4_step(model.dynamics, next, uk, settings.dt_s / settings.rk4_substeps);
-    for (std::size_t i = 0; i < nx; ++i) nlp.add_constraint(x_next[i] - next[i], 0.0, 0.0, "dynamics");
+    for (std::size_t i = 0; i < nx; ++i) nlp.add_constraint(x_next[i] - next[i], 0.0, 0.0, RUMEX_ROW_DYNAMICS);
     for (const Row& r : model.stage_constraints(xk, uk, k == 0 ? p("u_prev") : u(k - 1), p))
       nlp.add_constraint(r.value, r.lower, r.upper, r.kind);
     if (model.state_constraints)
@@ -121,7 +132,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
     for (std::size_t j = 0; j < slots; ++j) {
       const Expr cx = obstacles[4 * j], cy = obstacles[4 * j + 1], r = obstacles[4 * j + 2], on = obstacles[4 * j + 3];
       const Expr distance = sqrt(square(x_next[0] - cx) + square(x_next[1] - cy));
-      nlp.add_constraint(on * (distance - (r + p("robot_radius")[0])) + (1.0 - on), 0.0, kInfinity, "obstacle clearance");
+      nlp.add_constraint(on * (distance - (r + p("robot_radius")[0])) + (1.0 - on), 0.0, kInfinity, RUMEX_ROW_OBSTACLE_CLEARANCE);
     }
     // Half-planes, on x(1..N), in metres: n . pos - offset - r_robot >= 0
     // with n a unit normal into the free side. Each slot is [n_x, n_y,
@@ -133,7 +144,7 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
       const Expr normal_x = half_planes[4 * j], normal_y = half_planes[4 * j + 1], offset = half_planes[4 * j + 2],
                  on = half_planes[4 * j + 3];
       const Expr clearance = normal_x * x_next[0] + normal_y * x_next[1] - offset - p("robot_radius")[0];
-      nlp.add_constraint(on * clearance + (1.0 - on), 0.0, kInfinity, "fence");
+      nlp.add_constraint(on * clearance + (1.0 - on), 0.0, kInfinity, RUMEX_ROW_FENCE);
     }
     stage_rows = nlp.constraints().size() - rows_before;
   }
@@ -163,8 +174,8 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
                                                (x_end[2] - reference.heading) / tolerance[1]};
   for (std::size_t i = 0; i < kTerminalSlacks; ++i) {
     const Expr slack = nlp.x()[slack_index + i];
-    nlp.add_constraint(miss[i] + slack, -1.0, kInfinity, "terminal band");
-    nlp.add_constraint(miss[i] - slack, -kInfinity, 1.0, "terminal band");
+    nlp.add_constraint(miss[i] + slack, -1.0, kInfinity, RUMEX_ROW_TERMINAL_BAND);
+    nlp.add_constraint(miss[i] - slack, -kInfinity, 1.0, RUMEX_ROW_TERMINAL_BAND);
     cost += p("terminal_slack_weight")[0] * slack;
   }
   for (const Row& r : model.terminal_constraints(x_end, u(N - 1), p))
@@ -181,6 +192,14 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   nlp.define_constant("stage_rows", static_cast<double>(stage_rows));
   nlp.define_constant("terminal_rows", static_cast<double>(nlp.constraints().size() - terminal_start));
   nlp.define_constant("terminal_slacks", static_cast<double>(kTerminalSlacks));
+  nlp.define_constant("pose_x_state", 0.0);
+  nlp.define_constant("pose_y_state", 1.0);
+  nlp.define_constant("pose_heading_state", 2.0);
+  if (model.speed_input) nlp.define_constant("speed_input", static_cast<double>(*model.speed_input));
+  if (model.speed_state) {
+    nlp.define_constant("speed_state", static_cast<double>(*model.speed_state));
+    nlp.define_constant("acceleration_input", static_cast<double>(*model.acceleration_input));
+  }
 
   const rumex::gen::SymbolVector state("state", nx), input("input", nu);
   nlp.set_ode({state, input, model.dynamics(state.elements(), input.elements()), model.state_names, model.state_units,

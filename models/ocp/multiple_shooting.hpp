@@ -10,11 +10,13 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ocp/dubins_reference.hpp"
 #include "rumex/gen/nlp.hpp"
+#include "rumex_nlp.h"  // the row kinds (RUMEX_ROW_...), shared with the runtime
 
 namespace rumex::models {
 
@@ -38,6 +40,7 @@ class ParameterView {
 struct ParameterBlock {
   std::string name;
   std::vector<double> defaults;  // its size is the block's size
+  std::string description = {};  // its elements in order, for the module's header
 };
 
 // One constraint row: lower <= value <= upper, and what it is in words
@@ -67,6 +70,12 @@ struct ShootingModel {
   // For logs and figures, one per state and input: "v", "m/s".
   std::vector<std::string> state_names, state_units, input_names, input_units;
   std::vector<ParameterBlock> parameters;        // the model's own
+  // The forward speed, for the runtime's least-time estimate (weeds per
+  // hour): an input, whose rate limit (du_max) is the acceleration; or a
+  // state, driven by acceleration_input, whose box is the acceleration.
+  // Neither: the module has no speed to report, and no estimate is made.
+  std::optional<std::size_t> speed_input;
+  std::optional<std::size_t> speed_state, acceleration_input;
   std::function<Vec(const Vec& x, const Vec& u)> dynamics;  // dx/dt
   // l(x(k), u(k)) given the reference pose p(s); k = 0..N-1.
   std::function<rumex::gen::Expr(const Vec& x, const Vec& u, const SymbolicPose& reference, const ParameterView& p)>
@@ -83,12 +92,13 @@ struct ShootingModel {
 };
 
 // The NLP, with blocks x0, u_prev, segment, obstacles, half_planes,
-// robot_radius and the
-// model's parameters named in p; u0, x1, s, terminal_slack named in x; the
+// robot_radius, terminal_tolerance, terminal_slack_weight and the model's
+// parameters named in p (each described, the unused obstacle and half-plane
+// slots as their defaults); u0, x1, s, terminal_slack named in x; the
 // constants horizon, dt_s, nx, nu, stage_size, obstacle_slots,
-// half_plane_slots, stage_rows,
-// terminal_rows, terminal_slacks; and the
-// model's ode. Constraint rows come stage by stage (shooting, model rows,
+// half_plane_slots, stage_rows, terminal_rows, terminal_slacks,
+// pose_x_state, pose_y_state, pose_heading_state and the model's speed
+// (speed_input, or speed_state and acceleration_input); and the model's ode. Constraint rows come stage by stage (shooting, model rows,
 // state rows on x(k+1), obstacles, half-planes), then the terminal rows (two per pose
 // component, then the model's).
 rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSettings& settings);

@@ -23,6 +23,7 @@ ShootingModel unicycle_model() {
   m.state_units = {"m", "m", "rad"};
   m.input_names = {"v", "omega"};
   m.input_units = {"m/s", "rad/s"};
+  m.speed_input = 0;
   m.parameters = {{"Q", {0.1, 0.1, 0.01}},
                   {"R", {0.1, 1.0}},
                   {"q_s", {1e4}},
@@ -42,18 +43,18 @@ ShootingModel unicycle_model() {
     const Expr r_min = p("r_min")[0];
     return std::vector<Row>{
         // v >= r_min |omega| as two smooth rows.
-        {u[0] - r_min * u[1], 0.0, kInfinity, "turning radius"},
-        {u[0] + r_min * u[1], 0.0, kInfinity, "turning radius"},
+        {u[0] - r_min * u[1], 0.0, kInfinity, RUMEX_ROW_TURNING_RADIUS},
+        {u[0] + r_min * u[1], 0.0, kInfinity, RUMEX_ROW_TURNING_RADIUS},
         // |u(k) - u(k-1)| <= du_max, scaled so the bounds are constants.
-        {(u[0] - u_before[0]) / p("du_max")[0], -1.0, 1.0, "input rate"},
-        {(u[1] - u_before[1]) / p("du_max")[1], -1.0, 1.0, "input rate"},
+        {(u[0] - u_before[0]) / p("du_max")[0], -1.0, 1.0, RUMEX_ROW_INPUT_RATE},
+        {(u[1] - u_before[1]) / p("du_max")[1], -1.0, 1.0, RUMEX_ROW_INPUT_RATE},
     };
   };
   // |u(N-1)| <= du_max: the robot can come to rest at p(s) within the rate
   // limits at the next step, so the OCP stays feasible at rest.
   m.terminal_constraints = [](const Vec&, const Vec& u_last, const ParameterView& p) {
-    return std::vector<Row>{{u_last[0] / p("du_max")[0], -1.0, 1.0, "stop within a sample"},
-                            {u_last[1] / p("du_max")[1], -1.0, 1.0, "stop within a sample"}};
+    return std::vector<Row>{{u_last[0] / p("du_max")[0], -1.0, 1.0, RUMEX_ROW_STOP},
+                            {u_last[1] / p("du_max")[1], -1.0, 1.0, RUMEX_ROW_STOP}};
   };
   return m;
 }

@@ -22,6 +22,8 @@ ShootingModel unicycle_accel_model() {
   m.state_units = {"m", "m", "rad", "m/s", "rad/s"};
   m.input_names = {"a", "alpha"};
   m.input_units = {"m/s^2", "rad/s^2"};
+  m.speed_state = 3;
+  m.acceleration_input = 0;
   m.parameters = {{"Q", {0.1, 0.1, 0.01}},
                   {"R", {0.1, 1.0}},
                   {"q_s", {1e4}},
@@ -47,12 +49,12 @@ ShootingModel unicycle_accel_model() {
   m.stage_constraints = [](const Vec&, const Vec&, const Vec&, const ParameterView&) { return std::vector<Row>{}; };
   m.state_constraints = [](const Vec& x, const ParameterView& p) {
     const Expr r_min = p("r_min")[0];
-    return std::vector<Row>{{x[3] - r_min * x[4], 0.0, kInfinity, "turning radius"},
-                            {x[3] + r_min * x[4], 0.0, kInfinity, "turning radius"}};
+    return std::vector<Row>{{x[3] - r_min * x[4], 0.0, kInfinity, RUMEX_ROW_TURNING_RADIUS},
+                            {x[3] + r_min * x[4], 0.0, kInfinity, RUMEX_ROW_TURNING_RADIUS}};
   };
   // At x(N) the robot can brake to rest within one sample.
   m.terminal_constraints = [](const Vec& x_end, const Vec&, const ParameterView&) {
-    return std::vector<Row>{{x_end[3], -0.05, 0.05, "stop within a sample"}, {x_end[4], -0.19, 0.19, "stop within a sample"}};
+    return std::vector<Row>{{x_end[3], -0.05, 0.05, RUMEX_ROW_STOP}, {x_end[4], -0.19, 0.19, RUMEX_ROW_STOP}};
   };
   return m;
 }

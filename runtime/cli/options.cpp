@@ -132,7 +132,7 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
   c.add_option("--Q", a.Q, "State weights Q (x, y, heading), e.g. 0.1,0.1,0.01 (default: the paper's)")
       ->delimiter(',')
       ->check(kWeight);
-  c.add_option("--R", a.R, "Input weights R (v, omega), e.g. 0.1,1.0 (default: the paper's)")->delimiter(',')->check(kWeight);
+  c.add_option("--R", a.R, "Input weights R, one per input of the model, e.g. 0.1,1.0 for the unicycle's v, omega (default: the model's)")->delimiter(',')->check(kWeight);
   c.add_option("--q-s", a.q_s, "Weight of the offset cost q_s (1 - s)^2 (default: the paper's 1e4)")->check(kOffsetWeight);
   c.add_option("--cost", a.cost,
                "Stage cost: brake-late (the paper's with a pull toward p(s) of constant strength: full speed, "

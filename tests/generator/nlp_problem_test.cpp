@@ -58,3 +58,44 @@ TEST_CASE("a row's kind and an ode's names are checked before they reach C", "[n
   CHECK_THROWS_WITH(nlp.set_ode({state, input, {input[0], input[0]}, {"x"}, {}, {}, {}}),
                     Catch::Contains("one per state and input"));
 }
+
+TEST_CASE("a block says what its elements are, in the descriptor's table and beside its macros", "[nlp][layout]") {
+  NlpProblem nlp("described", 2, 4);
+  nlp.set_objective(square(nlp.x()[0]));
+  nlp.name_parameters("slot", 0, 4, "centre x, centre y, radius, enabled");
+  nlp.name_variables("u", 0, 2);  // undescribed
+  const EmittedModule module = emit_nlp_module(nlp);
+  CHECK_THAT(module.header.text,
+             Catch::Contains("/* p.slot: centre x, centre y, radius, enabled */\n#define DESCRIBED_NLP_P_SLOT 0\n"));
+  CHECK_THAT(module.source.text, Catch::Contains("{.name = \"slot\", .offset = 0, .size = 4, .description = \"centre x, "
+                                                 "centre y, radius, enabled\"},"));
+  CHECK_THAT(module.source.text, Catch::Contains("{.name = \"u\", .offset = 0, .size = 2, .description = NULL},"));
+
+  // It goes into a string literal and a comment: neither may be closed early.
+  CHECK_THROWS_WITH(nlp.name_parameters("quoted", 0, 1, "a \"b\""), Catch::Contains("p.quoted description"));
+  CHECK_THROWS_WITH(nlp.name_parameters("comment", 0, 1, "ends */ here"), Catch::Contains("*/"));
+}
+
+TEST_CASE("the definition hash moves with every label a runtime reads, not only with the arithmetic", "[nlp]") {
+  struct Labels {
+    std::string kind = "dynamics", state = "x", unit = "m", input = "v", description = "a gain";
+  };
+  const auto hash = [](const Labels& l) {
+    NlpProblem nlp("hashed", 2, 1);
+    nlp.set_objective(square(nlp.x()[0]));
+    nlp.add_constraint(nlp.x()[0] - nlp.x()[1], 0.0, 0.0, l.kind);
+    nlp.name_parameters("gain", 0, 1, l.description);
+    const SymbolVector state("state", 1), input("input", 1);
+    nlp.set_ode({state, input, {input[0]}, {l.state}, {l.unit}, {l.input}, {"m/s"}});
+    return nlp.definition_hash();
+  };
+  const Labels base;
+  CHECK(hash(base) == hash(Labels{}));
+  Labels kind, state, unit, input, description;
+  kind.kind = "fence";
+  state.state = "y";
+  unit.unit = "mm";
+  input.input = "w";
+  description.description = "another gain";
+  for (const Labels* changed : {&kind, &state, &unit, &input, &description}) CHECK(hash(*changed) != hash(base));
+}

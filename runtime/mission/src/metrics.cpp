@@ -36,10 +36,7 @@ InputLimits input_limits(const rumex_nlp& model, const nmpc::Tuning& tuning) {
   limits.lower.assign(model.x_lower + layout.u0.offset, model.x_lower + layout.u0.offset + layout.nu);
   limits.upper.assign(model.x_upper + layout.u0.offset, model.x_upper + layout.u0.offset + layout.nu);
   limits.du_max = parameter_or(model, layout.du_max, tuning.du_max);
-  if (tuning.r_min_m) limits.r_min_m = *tuning.r_min_m;
-  else if (layout.r_min.present()) limits.r_min_m = model.p_default[layout.r_min.offset];
-  limits.turning_on_states = layout.nx >= 5;
-  // The acceleration model's inputs have no rate rows: its box is the rate.
+  // A model whose inputs have no rate rows (accelerations: their box is the rate).
   if (limits.du_max.size() != static_cast<std::size_t>(layout.nu)) limits.du_max.clear();
   return limits;
 }
@@ -54,7 +51,7 @@ int constraint_violations(const sim::SimulationResult& run, const InputLimits& l
   if (model.g_kinds)
     for (int j = 0; j < layout.stage_rows; ++j) {
       const std::string kind = model.g_kinds[j];
-      checked[j] = kind != "dynamics" && kind != "obstacle clearance" && kind != "fence";
+      checked[j] = kind != RUMEX_ROW_DYNAMICS && kind != RUMEX_ROW_OBSTACLE_CLEARANCE && kind != RUMEX_ROW_FENCE;
     }
   std::vector<double> x(model.x_init, model.x_init + model.n), p = limits.parameters;
   std::vector<double> g(static_cast<std::size_t>(model.m)), work(static_cast<std::size_t>(std::max(model.work_size, 1)));

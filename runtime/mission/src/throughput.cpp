@@ -18,13 +18,15 @@ double rest_to_rest_s(double length_m, double v_max_mps, double a_max_mps2) {
 
 void speed_limits(const rumex_nlp& model, const InputLimits& limits, double dt_s, double& v_max_mps,
                   double& a_max_mps2) {
-  if (limits.turning_on_states) {
-    const nmpc::OcpLayout layout = nmpc::resolve_layout(model);
-    v_max_mps = model.x_upper[layout.x1.offset + 3];
-    a_max_mps2 = limits.upper.at(0);
+  const nmpc::OcpLayout layout = nmpc::resolve_layout(model);
+  if (layout.speed_state >= 0) {
+    v_max_mps = model.x_upper[layout.x1.offset + layout.speed_state];
+    a_max_mps2 = limits.upper.at(static_cast<std::size_t>(layout.acceleration_input));
+  } else if (layout.speed_input >= 0) {
+    v_max_mps = limits.upper.at(static_cast<std::size_t>(layout.speed_input));
+    a_max_mps2 = limits.du_max.empty() ? INFINITY : limits.du_max[static_cast<std::size_t>(layout.speed_input)] / dt_s;
   } else {
-    v_max_mps = limits.upper.at(0);
-    a_max_mps2 = limits.du_max.empty() ? INFINITY : limits.du_max[0] / dt_s;
+    v_max_mps = a_max_mps2 = NAN;  // the module names no speed
   }
 }
 
@@ -48,6 +50,7 @@ Throughput measure_throughput(const rumex_nlp& model, const Drive& drive, const 
   }
   for (const auto& v : r.visits) t.weeds_treated += v.missed ? 0 : 1;
 
+  if (std::isnan(t.v_max_mps)) return t;  // no speed named: no floor
   // Rest to rest from weed to weed; via points are passed at speed.
   double stretch_m = 0.0;
   int weeds = 0;

@@ -158,7 +158,7 @@ void NmpcController::set_obstacles(std::span<const Circle> obstacles) {
       if (!(c.radius_m >= 0.0)) throw std::invalid_argument("NMPC: obstacle radius must be >= 0");
       values.insert(values.end(), {c.x_m, c.y_m, c.radius_m, 1.0});
     } else {
-      values.insert(values.end(), {1e6, 1e6, 0.0, 0.0});  // disabled slot, far away
+      values.insert(values.end(), layout_.unused_obstacle.begin(), layout_.unused_obstacle.end());
     }
   }
   write_block(layout_.obstacles, values, "obstacles");
@@ -169,7 +169,9 @@ void NmpcController::set_half_planes(std::span<const HalfPlane> half_planes) {
     throw std::invalid_argument("NMPC: " + std::to_string(half_planes.size()) + " half-planes, but model " +
                                 model_.name + " has " + std::to_string(layout_.half_plane_slots) + " slots");
   if (layout_.half_plane_slots == 0) return;
-  std::vector<double> values(4 * static_cast<std::size_t>(layout_.half_plane_slots), 0.0);  // all-zero: disabled
+  std::vector<double> values;
+  for (int j = 0; j < layout_.half_plane_slots; ++j)
+    values.insert(values.end(), layout_.unused_half_plane.begin(), layout_.unused_half_plane.end());
   for (std::size_t j = 0; j < half_planes.size(); ++j) {
     const HalfPlane& h = half_planes[j];
     if (!(std::fabs(std::hypot(h.normal_x, h.normal_y) - 1.0) < 1e-9))
@@ -375,16 +377,16 @@ nlp::SolveResult NmpcController::solve_again(const nlp::PrimalDual* previous, st
   const bool warm_again = previous && soften;
   for (int attempt = 0; attempt < 2 && iteration_failure(r); ++attempt) {
     if (attempt == 0 ? !cold_differs : !warm_again) continue;
+    // Both budgets are the step's, not each attempt's.
     const double left_s = time_budget_s_ - r.wall_time_s;
     if (time_budget_s_ > 0.0 && left_s <= 0.0) break;
+    if (iteration_budget_ > 0 && r.iterations >= iteration_budget_) break;
     if (attempt == 0) {
       prepare_start(state);
       solver_.set_option("mu_init", kRescueMuInit);
     } else {
       start_from(previous, state);
     }
-    // Both budgets are the step's, not each attempt's.
-    if (iteration_budget_ > 0 && r.iterations >= iteration_budget_) break;
     if (time_budget_s_ > 0.0) solver_.set_time_budget(left_s);
     if (iteration_budget_ > 0) solver_.set_iteration_budget(iteration_budget_ - r.iterations);
     nlp::SolveResult next = solver_.solve();

@@ -24,10 +24,31 @@ BlockRef require(const rumex_nlp& nlp, const rumex_nlp_block* blocks, int count,
   return b;
 }
 
-int constant(const rumex_nlp& nlp, const std::string& name) {
+int constant_or(const rumex_nlp& nlp, const std::string& name, int missing) {
   for (int i = 0; i < nlp.n_constants; ++i)
     if (name == nlp.constants[i].name) return static_cast<int>(std::lround(nlp.constants[i].value));
-  throw std::invalid_argument(std::string("module ") + nlp.name + " has no constant " + name);
+  return missing;
+}
+
+int constant(const rumex_nlp& nlp, const std::string& name) {
+  const int value = constant_or(nlp, name, -1);
+  if (value < 0) throw std::invalid_argument(std::string("module ") + nlp.name + " has no constant " + name);
+  return value;
+}
+
+// The first slot's defaults: what the runtime writes into a slot it leaves unused.
+std::vector<double> unused_slot(const rumex_nlp& nlp, const BlockRef& block) {
+  if (!block.present()) return {};
+  return std::vector<double>(nlp.p_default + block.offset, nlp.p_default + block.offset + 4);
+}
+
+// The runtime reads poses as states 0, 1, 2 (estimator, simulator, follower).
+void require_pose_first(const rumex_nlp& nlp) {
+  const char* names[] = {"pose_x_state", "pose_y_state", "pose_heading_state"};
+  for (int i = 0; i < 3; ++i)
+    if (constant_or(nlp, names[i], -1) != i)
+      throw std::invalid_argument(std::string("module ") + nlp.name + ": constant " + names[i] + " must be " +
+                                  std::to_string(i) + " (this runtime reads the pose as states x, y, heading first)");
 }
 
 }  // namespace
@@ -55,6 +76,14 @@ OcpLayout resolve_layout(const rumex_nlp& nlp) {
   if (nlp.ode == nullptr || nlp.ode_nx != l.nx || nlp.ode_nu != l.nu)
     throw std::invalid_argument(std::string("module ") + nlp.name + " has no ode matching its states and inputs");
   l.terminal_slacks = constant(nlp, "terminal_slacks");
+  require_pose_first(nlp);
+  l.speed_input = constant_or(nlp, "speed_input", -1);
+  l.speed_state = constant_or(nlp, "speed_state", -1);
+  l.acceleration_input = constant_or(nlp, "acceleration_input", -1);
+  if (l.speed_input >= l.nu || l.speed_state >= l.nx || l.acceleration_input >= l.nu ||
+      (l.speed_state >= 0) != (l.acceleration_input >= 0))
+    throw std::invalid_argument(std::string("module ") + nlp.name +
+                                ": speed_input, speed_state or acceleration_input names no input or state");
   if (l.horizon * l.stage_rows + l.terminal_rows != nlp.m || l.horizon * l.stage_size + 1 + l.terminal_slacks != nlp.n)
     throw std::invalid_argument(std::string("module ") + nlp.name + ": sizes disagree with its stage layout");
 
@@ -72,6 +101,8 @@ OcpLayout resolve_layout(const rumex_nlp& nlp) {
     l.obstacles = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "obstacles", 4 * l.obstacle_slots);
   if (l.half_plane_slots > 0)
     l.half_planes = require(nlp, nlp.p_blocks, nlp.n_p_blocks, "p", "half_planes", 4 * l.half_plane_slots);
+  l.unused_obstacle = unused_slot(nlp, l.obstacles);
+  l.unused_half_plane = unused_slot(nlp, l.half_planes);
   l.Q = find_parameter_block(nlp, "Q");
   l.R = find_parameter_block(nlp, "R");
   l.q_s = find_parameter_block(nlp, "q_s");

@@ -1,7 +1,12 @@
 // Weeds per hour: the time floor of a drive and where a run's time went.
 #include <catch2/catch.hpp>
 
+#include <string>
+#include <vector>
+
 #include "rumex/mission/throughput.hpp"
+#include "bicycle_nlp.h"
+#include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
 
 using namespace rumex;
@@ -55,4 +60,31 @@ TEST_CASE("a run's time by phase, its crawl, and weeds per hour") {
   CHECK(tp.slow_s == Approx(0.5));
   CHECK(tp.mission_s == Approx(2.0));
   CHECK(tp.weeds_per_hour() == Approx(1800.0));
+}
+
+TEST_CASE("the floor follows the speed the module names: an input's rate, or a state's bound and its input's box") {
+  mission::Drive drive;
+  drive.segments = {dubins::shortest_path({0, 0, 0}, {4, 0, 0}, 0.55)};
+  drive.weed_of_segment = {0};
+  const mission::Throughput states = mission::measure_throughput(
+      unicycle_accel_nlp, drive, mission::input_limits(unicycle_accel_nlp, {}), 1.0);
+  CHECK(states.v_max_mps == Approx(0.5));   // the bound of state v
+  CHECK(states.a_max_mps2 == Approx(0.5));  // the box of input a
+  const mission::Throughput bicycle =
+      mission::measure_throughput(bicycle_nlp, drive, mission::input_limits(bicycle_nlp, {}), 1.0);
+  CHECK(bicycle.v_max_mps == Approx(0.5));
+  CHECK(bicycle.a_max_mps2 == Approx(0.5));  // 0.05 m/s per 0.1 s sample
+  CHECK(bicycle.floor_s == Approx(9.0 + 1.0));
+
+  // A module that names no speed: no floor, rather than a guess.
+  std::vector<rumex_nlp_constant> constants(unicycle_nlp.constants, unicycle_nlp.constants + unicycle_nlp.n_constants);
+  std::vector<rumex_nlp_constant> unnamed;
+  for (const rumex_nlp_constant& c : constants)
+    if (std::string(c.name) != "speed_input") unnamed.push_back(c);
+  rumex_nlp silent = unicycle_nlp;
+  silent.constants = unnamed.data();
+  silent.n_constants = static_cast<int>(unnamed.size());
+  const mission::Throughput none = mission::measure_throughput(silent, drive, mission::input_limits(silent, {}), 1.0);
+  CHECK(none.floor_s == 0.0);
+  CHECK(none.floor_ratio() == 0.0);
 }

@@ -37,13 +37,18 @@ class NlpProblem {
   // Names a stretch of x or p, so that the module's header tells a runtime
   // where each block lives (<PREFIX>_X_<NAME>, <PREFIX>_P_<NAME> and _SIZE)
   // and nobody does index arithmetic by hand. Blocks must not overlap.
+  // `description` says what the block's elements are, in order (e.g. "per
+  // slot: centre x, centre y, radius, enabled"): emitted in the descriptor's
+  // table and as a comment beside the block's macros. Printable ASCII
+  // without quotes, backslashes or "*/".
   struct Block {
     std::string name;
     std::size_t offset = 0;
     std::size_t size = 0;
+    std::string description;
   };
-  void name_variables(const std::string& name, std::size_t offset, std::size_t size);
-  void name_parameters(const std::string& name, std::size_t offset, std::size_t size);
+  void name_variables(const std::string& name, std::size_t offset, std::size_t size, std::string description = {});
+  void name_parameters(const std::string& name, std::size_t offset, std::size_t size, std::string description = {});
   // For optimal-control problems: the continuous model dx/dt = f(state, input)
   // the NLP discretises, emitted as <prefix>_ode so simulators integrate the
   // very model the controller predicts with. `xdot` uses only `state`, `input`.

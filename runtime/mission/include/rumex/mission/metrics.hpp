@@ -14,14 +14,12 @@ namespace rumex::mission {
 
 // The limits a run is checked against: the module itself, with the
 // parameters of the tuning in effect; and, for figures and throughput, the
-// input box, rate and r_min read from them.
+// input box and rate read from them.
 struct InputLimits {
   const rumex_nlp* model = nullptr;
   std::vector<double> parameters;    // [np], nmpc::tuned_parameters
   std::vector<double> lower, upper;  // [nu] box
   std::vector<double> du_max;        // [nu] per sample, empty: no rate limit
-  double r_min_m = 0.0;              // v >= r_min |omega| on (v, omega); 0: none
-  bool turning_on_states = false;    // (v, omega) are states 3, 4 (acceleration model), not inputs
 };
 
 InputLimits input_limits(const rumex_nlp& model, const nmpc::Tuning& tuning);

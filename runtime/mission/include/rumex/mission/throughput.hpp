@@ -21,6 +21,7 @@ struct Throughput {
   // the acceleration the rate limits allow, plus the dwell on every weed.
   // Turning limits are left out (the plan's radius keeps v_max feasible on
   // its arcs for the paper's model), so it is a floor, not a schedule.
+  // 0 for a module that names no forward speed.
   double floor_s = 0.0;
   double v_max_mps = 0.0;
   double a_max_mps2 = 0.0;
@@ -29,10 +30,10 @@ struct Throughput {
   double floor_ratio() const { return floor_s > 0.0 ? mission_s / floor_s : 0.0; }
 };
 
-// The model's speed and acceleration limits: v the first input with its
-// rate limit per sample as acceleration, or, for a model with velocity states
-// (limits.turning_on_states), the fourth state's bound and the first input's.
-// `dt_s` is the controller's sample time.
+// The model's speed and acceleration limits, from the speed its module
+// names: an input with its rate limit per sample as acceleration, or a state
+// with its bound and the box of the input that accelerates it. NaN for a
+// module that names none. `dt_s` is the controller's sample time.
 void speed_limits(const rumex_nlp& model, const InputLimits& limits, double dt_s, double& v_max_mps,
                   double& a_max_mps2);
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "rumex_nlp.h"
 
@@ -19,7 +20,7 @@ struct BlockRef {
 struct OcpLayout {
   int horizon = 0;     // N
   double dt_s = 0.0;   // sampling time
-  int nx = 0;          // model states (the first three are x, y, heading)
+  int nx = 0;          // model states; the first three are the pose x, y, heading (checked)
   int nu = 0;          // model inputs
   int stage_size = 0;  // variables per stage: nu + nx
   int stage_rows = 0;  // constraint rows per stage
@@ -27,6 +28,13 @@ struct OcpLayout {
   int terminal_slacks = 0;  // variables after s: the terminal pose's slacks
   int obstacle_slots = 0;
   int half_plane_slots = 0;  // 0 for a module without them
+  // What an unused slot holds (the module's defaults), 4 values each.
+  std::vector<double> unused_obstacle, unused_half_plane;
+  // The forward speed (constants speed_input, or speed_state with
+  // acceleration_input); -1: the module names none.
+  int speed_input = -1;
+  int speed_state = -1;
+  int acceleration_input = -1;
 
   // In x: u(0), x(1) (later stages follow at stage_size strides), s and
   // the terminal band's slacks (in tolerances).
