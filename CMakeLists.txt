@@ -40,8 +40,8 @@ set(RUMEX_GENERATED_C_FLAGS -std=c99 -Wall -Wextra -pedantic -Werror -O2)
 # checked-in ones, the build tree for variants (below).
 function(rumex_add_generated_module target folder stem)
   add_library(${target} STATIC ${folder}/${stem}.c)
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${folder}>
-                                              $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated>
+                                              $<BUILD_INTERFACE:${folder}>
                                               $<INSTALL_INTERFACE:include/rumex/generated>)
   target_compile_options(${target} PRIVATE ${RUMEX_GENERATED_C_FLAGS})
   if(RUMEX_SANITIZE AND NOT RUMEX_SANITIZE_GENERATED)
@@ -81,11 +81,15 @@ foreach(variant IN LISTS RUMEX_MODULE_VARIANTS)
                         "(e.g. unicycle_n40=unicycle:40:0.05)")
   endif()
   set(name ${CMAKE_MATCH_1})
-  if(TARGET rumex_generated_${name})
-    message(FATAL_ERROR "RUMEX_MODULE_VARIANTS: a module named ${name} exists already")
+  if(TARGET rumex_generated_${name} OR name STREQUAL "rumex")
+    message(FATAL_ERROR "RUMEX_MODULE_VARIANTS: a module named ${name} exists already (or is the ABI's rumex_nlp.h)")
   endif()
+  # rumex-gen writes its copy of the ABI header too: the same text as
+  # generated/rumex_nlp.h (a test checks that one against the generator),
+  # which comes first on every include path.
   add_custom_command(
     OUTPUT ${RUMEX_VARIANT_DIR}/${name}_nlp.c ${RUMEX_VARIANT_DIR}/${name}_nlp.h
+    BYPRODUCTS ${RUMEX_VARIANT_DIR}/rumex_nlp.h
     COMMAND rumex-gen ${CMAKE_MATCH_2} --horizon ${CMAKE_MATCH_3} --dt ${CMAKE_MATCH_4} --name ${name}
             --out ${RUMEX_VARIANT_DIR}
     DEPENDS rumex-gen
@@ -94,7 +98,6 @@ foreach(variant IN LISTS RUMEX_MODULE_VARIANTS)
   rumex_add_generated_module(rumex_generated_${name} ${RUMEX_VARIANT_DIR} ${name}_nlp)
   set(RUMEX_MODULE_HEADER_${name} ${RUMEX_VARIANT_DIR}/${name}_nlp.h)
   list(APPEND RUMEX_NLP_MODULES ${name})
-  list(APPEND RUMEX_VARIANT_NAMES ${name})
 endforeach()
 list(SORT RUMEX_NLP_MODULES)
 add_subdirectory(runtime)

@@ -57,8 +57,12 @@ typedef struct rumex_nlp_constant {
   double value;
 } rumex_nlp_constant;
 
-/* The row kinds a runtime understands, for g_kinds below. A module may use
- * other words; a runtime then leaves those rows to the solver. */
+/* The row kinds of g_kinds below that every module of models/ocp uses, so
+ * that a runtime can tell them apart: rumex's constraint check evaluates the
+ * rows of every kind on the applied inputs except dynamics (the plant is not
+ * the prediction), obstacle clearance and fence (checked on the driven path
+ * against the whole field), so a row of a word of a model's own is checked
+ * like a turning-radius row. */
 #define RUMEX_ROW_DYNAMICS "dynamics"                 /* x(k+1) = F(x(k), u(k)) */
 #define RUMEX_ROW_TURNING_RADIUS "turning radius"     /* no turn tighter than r_min */
 #define RUMEX_ROW_INPUT_RATE "input rate"             /* |u(k) - u(k-1)| <= du_max */
@@ -71,8 +75,10 @@ typedef struct rumex_nlp_constant {
  * sizes: pose_x_state, pose_y_state, pose_heading_state (which states are
  * the pose); speed_input or speed_state (which input or state is the
  * forward speed) and, with speed_state, acceleration_input (the input that
- * drives it). The blocks' descriptions give the order within each block,
- * and p_default holds the value of an unused obstacle or half-plane slot. */
+ * drives it); segment_size, obstacle_slot_size and half_plane_slot_size
+ * (values per segment and slot). The blocks' descriptions give the order
+ * within each block, and p_default holds an unused obstacle or half-plane
+ * slot, the same for every slot. */
 
 typedef struct rumex_nlp {
   int abi_version;             /* RUMEX_NLP_ABI_VERSION the module was generated for */

@@ -33,17 +33,15 @@ ShootingModel bicycle_model() {
   m.input_names = {"v", "steer_rate"};
   m.input_units = {"m/s", "rad/s"};
   m.speed_input = 0;
-  m.parameters = {{"Q", {0.1, 0.1, 0.01}},
-                  {"R", {0.1, 1.0}},
-                  {"q_s", {1e4}},
+  m.parameters = {{"Q", {0.1, 0.1, 0.01}, "weights on the x, y, heading errors"},
+                  {"R", {0.1, 1.0}, "weights on the inputs v, steer_rate"},
+                  {"q_s", {1e4}, "weight of the offset cost q_s (1 - s)^2"},
                   // The tightest turn: wheelbase / tan(steer) >= r_min, i.e. a
                   // steering lock of atan(1 / 1.5) = 0.59 rad.
-                  {"r_min", {1.5}},
-                  {"du_max", {0.05, 0.05}},  // per 0.1 s sample
-                  {"quadratic_weight", {1e-3}},
-                  {"distance_weight", {kDistanceWeight}},
-                  {"distance_smoothing", {kDistanceSmoothing_m}},
-                  {"progress_weight", {kProgressWeight}}};
+                  {"r_min", {1.5}, "the tightest turning radius, m"},
+                  {"du_max", {0.05, 0.05}, "the most v (m/s) and steer_rate (rad/s) change per sample"}};
+  const std::vector<ParameterBlock> cost_shape = cost_shape_parameters();
+  m.parameters.insert(m.parameters.end(), cost_shape.begin(), cost_shape.end());
 
   m.dynamics = [](const Vec& x, const Vec& u) {
     return Vec{u[0] * cos(x[2]), u[0] * sin(x[2]), u[0] * tan(x[3]) / kWheelbase_m, u[1]};

@@ -38,6 +38,16 @@ inline constexpr double kDistanceSmoothing_m = 0.05;
 // reach. w_p = 0 (nmpc::Tuning::paper_cost) leaves the paper's offset cost.
 inline constexpr double kProgressWeight = 100.0;
 
+// The parameter blocks these terms read, with the small quadratic weight
+// beside the paper's quartic terms (tracking_cost.hpp): every model of
+// models/ lists them after its own.
+inline std::vector<ParameterBlock> cost_shape_parameters() {
+  return {{"quadratic_weight", {1e-3}, "w of the quadratic terms beside the quartic ones"},
+          {"distance_weight", {kDistanceWeight}, "w_d of the distance pull, per m"},
+          {"distance_smoothing", {kDistanceSmoothing_m}, "d of the distance pull, m"},
+          {"progress_weight", {kProgressWeight}, "w_p of the progress reward, per m of segment left"}};
+}
+
 inline rumex::gen::Expr progress_reward(const rumex::gen::Expr& s, const ParameterView& p) {
   const Vec& segment = p("segment");  // [x, y, heading, then (curvature, length) of three pieces]
   return p("progress_weight")[0] * (1.0 - s) * (segment[4] + segment[6] + segment[8]);

@@ -26,15 +26,27 @@ Vec rk4_step(const std::function<Vec(const Vec&, const Vec&)>& f, const Vec& x, 
   return next;
 }
 
+namespace {
+
+// The speed is one input, or one state with the input that accelerates it.
+void check_speed(const ShootingModel& model) {
+  const auto refuse = [&](const std::string& why) { throw std::invalid_argument("model " + model.name + ": " + why); };
+  if (model.speed_input && model.speed_state) refuse("give speed_input or speed_state, not both");
+  if (model.speed_input && *model.speed_input >= model.nu) refuse("speed_input is not one of its inputs");
+  if (model.speed_state && *model.speed_state >= model.nx) refuse("speed_state is not one of its states");
+  if (model.speed_state.has_value() != model.acceleration_input.has_value())
+    refuse("speed_state needs acceleration_input, and only it");
+  if (model.acceleration_input && *model.acceleration_input >= model.nu)
+    refuse("acceleration_input is not one of its inputs");
+}
+
+}  // namespace
+
 rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSettings& settings) {
   const std::size_t nx = model.nx, nu = model.nu, N = settings.horizon, slots = settings.obstacle_slots,
                     planes = settings.half_plane_slots;
   if (nx < 3) throw std::invalid_argument("model " + model.name + ": the first three states must be x, y, heading");
-  if (model.speed_input ? *model.speed_input >= nu || model.speed_state
-                        : model.speed_state && (*model.speed_state >= nx || !model.acceleration_input ||
-                                                *model.acceleration_input >= nu))
-    throw std::invalid_argument("model " + model.name +
-                                ": the speed is one input, or one state with the input that accelerates it");
+  check_speed(model);
   if (N == 0 || settings.rk4_substeps < 1 || !(settings.dt_s > 0))
     throw std::invalid_argument("model " + model.name + ": horizon, substeps and dt must be positive");
 
@@ -45,11 +57,11 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
       {"x0", std::vector<double>(nx, 0.0), "the measured state x(0)"},
       {"u_prev", std::vector<double>(nu, 0.0), "the input applied last, u(-1), for the rate rows"},
       {"segment", std::vector<double>(kSegmentParameters, 0.0),
-       "the Dubins segment of p(s): start x, y, heading, then curvature and length of pieces 1, 2, 3"},
-      {"obstacles", {}, "per slot: centre x, centre y, radius, enabled (1) or not (0); unused: the default"},
+       "the Dubins segment of p(s): start x, y (m), heading (rad), then curvature (1/m) and length (m) of pieces 1, 2, 3"},
+      {"obstacles", {}, "per slot: centre x, y (m), radius (m), enabled (1) or not (0); unused: the default"},
       {"half_planes", std::vector<double>(4 * planes, 0.0),
-       "per slot: unit normal x, y into the free side, offset, enabled (1) or not (0); unused: the default"},
-      {"robot_radius", {0.3}, "the robot's disc, kept clear of obstacles and fences"},
+       "per slot: unit normal x, y into the free side, offset (m), enabled (1) or not (0); unused: the default"},
+      {"robot_radius", {0.3}, "the radius (m) of the robot's disc, kept clear of obstacles and fences"},
       {"terminal_tolerance", {1e-3, 1e-3}, "the band of x(N) = p(s): position in m, heading in rad"},
       {"terminal_slack_weight", {kTerminalSlackWeight}, "the price of leaving that band, per tolerance"}};
   // Unused slots are disabled, with a centre far away so that no prediction
@@ -192,6 +204,9 @@ rumex::gen::NlpProblem transcribe(const ShootingModel& model, const ShootingSett
   nlp.define_constant("stage_rows", static_cast<double>(stage_rows));
   nlp.define_constant("terminal_rows", static_cast<double>(nlp.constraints().size() - terminal_start));
   nlp.define_constant("terminal_slacks", static_cast<double>(kTerminalSlacks));
+  nlp.define_constant("segment_size", static_cast<double>(kSegmentParameters));
+  nlp.define_constant("obstacle_slot_size", 4.0);
+  nlp.define_constant("half_plane_slot_size", 4.0);
   nlp.define_constant("pose_x_state", 0.0);
   nlp.define_constant("pose_y_state", 1.0);
   nlp.define_constant("pose_heading_state", 2.0);

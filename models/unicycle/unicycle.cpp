@@ -24,15 +24,13 @@ ShootingModel unicycle_model() {
   m.input_names = {"v", "omega"};
   m.input_units = {"m/s", "rad/s"};
   m.speed_input = 0;
-  m.parameters = {{"Q", {0.1, 0.1, 0.01}},
-                  {"R", {0.1, 1.0}},
-                  {"q_s", {1e4}},
-                  {"r_min", {0.5}},
-                  {"du_max", {0.05, 0.19}},  // u_max / 10 per step
-                  {"quadratic_weight", {1e-3}},
-                  {"distance_weight", {kDistanceWeight}},
-                  {"distance_smoothing", {kDistanceSmoothing_m}},
-                  {"progress_weight", {kProgressWeight}}};
+  m.parameters = {{"Q", {0.1, 0.1, 0.01}, "weights on the x, y, heading errors"},
+                  {"R", {0.1, 1.0}, "weights on the inputs v, omega"},
+                  {"q_s", {1e4}, "weight of the offset cost q_s (1 - s)^2"},
+                  {"r_min", {0.5}, "the tightest turning radius, m"},
+                  {"du_max", {0.05, 0.19}, "the most v (m/s) and omega (rad/s) change per sample"}};  // u_max / 10
+  const std::vector<ParameterBlock> cost_shape = cost_shape_parameters();
+  m.parameters.insert(m.parameters.end(), cost_shape.begin(), cost_shape.end());
 
   m.dynamics = [](const Vec& x, const Vec& u) { return Vec{u[0] * cos(x[2]), u[0] * sin(x[2]), u[1]}; };
   // The paper's quartic cost with the terms that end the crawl onto a weed

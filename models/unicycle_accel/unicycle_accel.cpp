@@ -24,14 +24,12 @@ ShootingModel unicycle_accel_model() {
   m.input_units = {"m/s^2", "rad/s^2"};
   m.speed_state = 3;
   m.acceleration_input = 0;
-  m.parameters = {{"Q", {0.1, 0.1, 0.01}},
-                  {"R", {0.1, 1.0}},
-                  {"q_s", {1e4}},
-                  {"r_min", {0.5}},
-                  {"quadratic_weight", {1e-3}},
-                  {"distance_weight", {kDistanceWeight}},
-                  {"distance_smoothing", {kDistanceSmoothing_m}},
-                  {"progress_weight", {kProgressWeight}}};
+  m.parameters = {{"Q", {0.1, 0.1, 0.01}, "weights on the x, y, heading errors"},
+                  {"R", {0.1, 1.0}, "weights on the states v, omega"},
+                  {"q_s", {1e4}, "weight of the offset cost q_s (1 - s)^2"},
+                  {"r_min", {0.5}, "the tightest turning radius, m"}};
+  const std::vector<ParameterBlock> cost_shape = cost_shape_parameters();
+  m.parameters.insert(m.parameters.end(), cost_shape.begin(), cost_shape.end());
 
   m.dynamics = [](const Vec& x, const Vec& u) {
     return Vec{x[3] * cos(x[2]), x[3] * sin(x[2]), x[4], u[0], u[1]};

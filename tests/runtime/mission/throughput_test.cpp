@@ -1,10 +1,9 @@
 // Weeds per hour: the time floor of a drive and where a run's time went.
 #include <catch2/catch.hpp>
 
-#include <string>
-#include <vector>
 
 #include "rumex/mission/throughput.hpp"
+#include "support/edited_module.hpp"
 #include "bicycle_nlp.h"
 #include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
@@ -77,14 +76,10 @@ TEST_CASE("the floor follows the speed the module names: an input's rate, or a s
   CHECK(bicycle.floor_s == Approx(9.0 + 1.0));
 
   // A module that names no speed: no floor, rather than a guess.
-  std::vector<rumex_nlp_constant> constants(unicycle_nlp.constants, unicycle_nlp.constants + unicycle_nlp.n_constants);
-  std::vector<rumex_nlp_constant> unnamed;
-  for (const rumex_nlp_constant& c : constants)
-    if (std::string(c.name) != "speed_input") unnamed.push_back(c);
-  rumex_nlp silent = unicycle_nlp;
-  silent.constants = unnamed.data();
-  silent.n_constants = static_cast<int>(unnamed.size());
-  const mission::Throughput none = mission::measure_throughput(silent, drive, mission::input_limits(silent, {}), 1.0);
+  testing::EditedModule silent(unicycle_nlp);
+  silent.remove("speed_input");
+  const mission::Throughput none =
+      mission::measure_throughput(silent.nlp(), drive, mission::input_limits(silent.nlp(), {}), 1.0);
   CHECK(none.floor_s == 0.0);
   CHECK(none.floor_ratio() == 0.0);
 }

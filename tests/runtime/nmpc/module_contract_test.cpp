@@ -1,7 +1,7 @@
 // The contract an optimal-control module states about itself, as the runtime
 // reads it: row kinds from the shared vocabulary, the pose where the runtime
 // looks for it, a forward speed, the unused slots' values, every block
-// described. Checked on every module of the build, so a new model that breaks
+// described, slot and segment sizes. Checked on every module of the build, so a new model that breaks
 // the contract fails here, not in a run.
 #include <catch2/catch.hpp>
 
@@ -10,7 +10,10 @@
 #include <vector>
 
 #include "rumex/modules/registry.hpp"
+#include "rumex/nmpc/nmpc_controller.hpp"
 #include "rumex/nmpc/ocp_layout.hpp"
+#include "support/edited_module.hpp"
+#include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
 
 using namespace rumex;
@@ -41,48 +44,76 @@ TEST_CASE("every optimal-control module keeps the contract the runtime reads", "
       CHECK(vocabulary.count(nlp->g_kinds[j]) == 1);
     }
     CHECK((layout.speed_input >= 0 || layout.speed_state >= 0));
-    // The runtime fills an unused slot with the module's own defaults.
+    // An unused slot is the module's default, disabled (resolve_layout
+    // checks every slot's default is that one).
     REQUIRE(layout.unused_obstacle.size() == 4);
-    for (int j = 0; j < layout.obstacle_slots; ++j)
-      for (int i = 0; i < 4; ++i) CHECK(nlp->p_default[layout.obstacles.offset + 4 * j + i] == layout.unused_obstacle[i]);
     CHECK(layout.unused_obstacle[3] == 0.0);  // disabled
+    REQUIRE(layout.unused_half_plane.size() == 4);
+    CHECK(layout.unused_half_plane[3] == 0.0);
     for (int b = 0; b < nlp->n_p_blocks; ++b) {
-      const std::string name = nlp->p_blocks[b].name;
-      const bool common = name == "x0" || name == "u_prev" || name == "segment" || name == "obstacles" ||
-                          name == "half_planes" || name == "robot_radius" || name.starts_with("terminal_");
-      INFO("block p." << name);
-      if (common) CHECK(nlp->p_blocks[b].description != nullptr);
+      INFO("block p." << nlp->p_blocks[b].name);
+      CHECK(nlp->p_blocks[b].description != nullptr);
+    }
+    for (int b = 0; b < nlp->n_x_blocks; ++b) {
+      INFO("block x." << nlp->x_blocks[b].name);
+      CHECK(nlp->x_blocks[b].description != nullptr);
     }
   }
 }
 
 TEST_CASE("a module whose pose is not the first three states is refused when it is loaded", "[nmpc][layout][errors]") {
-  std::vector<rumex_nlp_constant> constants(unicycle_nlp.constants, unicycle_nlp.constants + unicycle_nlp.n_constants);
-  for (rumex_nlp_constant& c : constants)
-    if (std::string(c.name) == "pose_heading_state") c.value = 3.0;
-  rumex_nlp moved = unicycle_nlp;
-  moved.constants = constants.data();
-  CHECK_THROWS_WITH(nmpc::resolve_layout(moved),
+  testing::EditedModule moved(unicycle_nlp);
+  moved.set("pose_heading_state", 3.0);
+  CHECK_THROWS_WITH(nmpc::resolve_layout(moved.nlp()),
                     Catch::Contains("module unicycle") && Catch::Contains("pose_heading_state must be 2"));
-
-  std::vector<rumex_nlp_constant> unsaid;
-  for (const rumex_nlp_constant& c : constants)
-    if (!std::string(c.name).starts_with("pose_")) unsaid.push_back(c);
-  moved.constants = unsaid.data();
-  moved.n_constants = static_cast<int>(unsaid.size());
-  CHECK_THROWS_WITH(nmpc::resolve_layout(moved), Catch::Contains("pose_x_state must be 0"));
+  testing::EditedModule unsaid(unicycle_nlp);
+  unsaid.remove("pose_");
+  CHECK_THROWS_WITH(nmpc::resolve_layout(unsaid.nlp()), Catch::Contains("pose_x_state must be 0"));
 }
 
-TEST_CASE("a module whose speed names no input is refused; one that names none has no speed", "[nmpc][layout][errors]") {
-  std::vector<rumex_nlp_constant> constants(unicycle_nlp.constants, unicycle_nlp.constants + unicycle_nlp.n_constants);
-  rumex_nlp changed = unicycle_nlp;
-  changed.constants = constants.data();
-  for (rumex_nlp_constant& c : constants)
-    if (std::string(c.name) == "speed_input") c.value = 2.0;  // the unicycle has inputs 0 and 1
-  CHECK_THROWS_WITH(nmpc::resolve_layout(changed), Catch::Contains("speed_input"));
-  for (rumex_nlp_constant& c : constants)
-    if (std::string(c.name) == "speed_input") c.name = "not_a_speed";
-  const nmpc::OcpLayout layout = nmpc::resolve_layout(changed);
+TEST_CASE("a module's speed must name an input or a state; one that names none has no speed",
+          "[nmpc][layout][errors]") {
+  testing::EditedModule beyond(unicycle_nlp);
+  beyond.set("speed_input", 2.0);  // the unicycle has inputs 0 and 1
+  CHECK_THROWS_WITH(nmpc::resolve_layout(beyond.nlp()), Catch::Contains("speed_input 2 is no input (it has 2)"));
+  testing::EditedModule both(unicycle_nlp);
+  both.set("speed_state", 0.0).set("acceleration_input", 0.0);
+  CHECK_THROWS_WITH(nmpc::resolve_layout(both.nlp()), Catch::Contains("both speed_input and speed_state"));
+  testing::EditedModule unaccelerated(unicycle_accel_nlp);
+  unaccelerated.remove("acceleration_input");
+  CHECK_THROWS_WITH(nmpc::resolve_layout(unaccelerated.nlp()), Catch::Contains("come together"));
+  testing::EditedModule fractional(unicycle_nlp);
+  fractional.set("speed_input", 0.5);
+  CHECK_THROWS_WITH(nmpc::resolve_layout(fractional.nlp()), Catch::Contains("not a whole number"));
+
+  testing::EditedModule silent(unicycle_nlp);
+  silent.remove("speed_input");
+  const nmpc::OcpLayout layout = nmpc::resolve_layout(silent.nlp());
   CHECK(layout.speed_input == -1);
   CHECK(layout.speed_state == -1);
+}
+
+TEST_CASE("a module whose slots are not the runtime's four values is refused when it is loaded",
+          "[nmpc][layout][errors]") {
+  testing::EditedModule wide(unicycle_nlp);
+  wide.set("obstacle_slot_size", 5.0);
+  CHECK_THROWS_WITH(nmpc::resolve_layout(wide.nlp()),
+                    Catch::Contains("obstacle_slot_size is 5, this runtime writes 4"));
+  testing::EditedModule unsized(unicycle_nlp);
+  unsized.remove("segment_size");
+  CHECK_THROWS_WITH(nmpc::resolve_layout(unsized.nlp()), Catch::Contains("segment_size is missing"));
+}
+
+TEST_CASE("the controller writes the module's own unused value into every slot it leaves empty", "[nmpc][layout]") {
+  nmpc::NmpcController controller(unicycle_nlp);
+  const nmpc::OcpLayout& layout = controller.layout();
+  controller.set_obstacles(std::vector<nmpc::Circle>{{2.0, 3.0, 0.5}});
+  controller.set_half_planes({});
+  const std::span<const double> p = controller.parameters();
+  CHECK(p[layout.obstacles.offset + 0] == 2.0);  // the one given
+  CHECK(p[layout.obstacles.offset + 3] == 1.0);
+  for (int i = nmpc::kSlotSize; i < layout.obstacles.size; ++i)
+    CHECK(p[layout.obstacles.offset + i] == unicycle_nlp.p_default[layout.obstacles.offset + i]);
+  for (int i = 0; i < layout.half_planes.size; ++i)
+    CHECK(p[layout.half_planes.offset + i] == unicycle_nlp.p_default[layout.half_planes.offset + i]);
 }

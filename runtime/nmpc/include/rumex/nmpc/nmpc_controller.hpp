@@ -194,6 +194,9 @@ class NmpcController {
   void set_iteration_budget(int iterations);
   void set_max_iterations(int iterations);
   double time_budget_s() const { return time_budget_s_; }
+  // The module's parameter vector p the next solve uses: the tuning, the
+  // segment, the obstacle and half-plane slots, x0 and u_prev as set.
+  std::span<const double> parameters() const { return p_; }
   int max_iterations() const { return max_iterations_; }
 
   int failed_solves() const { return failed_solves_; }

@@ -10,6 +10,12 @@
 
 namespace rumex::nmpc {
 
+// The values of one obstacle slot (centre x, centre y, radius, enabled) or
+// half-plane slot (normal x, normal y, offset, enabled), as the runtime
+// writes them; a module's obstacle_slot_size and half_plane_slot_size must
+// say the same (checked at load).
+inline constexpr int kSlotSize = 4;
+
 // A resolved block of x or p.
 struct BlockRef {
   int offset = 0;
@@ -28,7 +34,7 @@ struct OcpLayout {
   int terminal_slacks = 0;  // variables after s: the terminal pose's slacks
   int obstacle_slots = 0;
   int half_plane_slots = 0;  // 0 for a module without them
-  // What an unused slot holds (the module's defaults), 4 values each.
+  // What an unused slot holds (the module's defaults), kSlotSize values each.
   std::vector<double> unused_obstacle, unused_half_plane;
   // The forward speed (constants speed_input, or speed_state with
   // acceleration_input); -1: the module names none.
@@ -52,7 +58,10 @@ struct OcpLayout {
   int x(int k) const { return x1.offset + (k - 1) * stage_size; }  // first element of x(k), 1 <= k <= N
 };
 
-// Throws std::invalid_argument naming the module and what it lacks.
+// Throws std::invalid_argument naming the module and what it lacks or gets
+// wrong (a missing block or constant, a pose that is not states 0-2, a speed
+// that names no input or state, slot or segment sizes other than the
+// runtime's, unused slots that are not one disabled default).
 OcpLayout resolve_layout(const rumex_nlp& nlp);
 
 // A block of p by name, or size 0 if there is none.

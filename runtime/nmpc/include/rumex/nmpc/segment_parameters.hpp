@@ -8,7 +8,10 @@
 
 namespace rumex::nmpc {
 
-inline std::array<double, 9> segment_parameters(const dubins::Path& path) {
+// What a module's constant segment_size must say (checked at load).
+inline constexpr int kSegmentSize = 9;
+
+inline std::array<double, kSegmentSize> segment_parameters(const dubins::Path& path) {
   return {path.start.x_m,
           path.start.y_m,
           path.start.heading_rad,
