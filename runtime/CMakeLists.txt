@@ -106,6 +106,7 @@ add_library(rumex::sim ALIAS rumex_sim)
 add_library(rumex_dtsp STATIC
   dtsp/src/field_checks.cpp
   dtsp/src/euclidean.cpp
+  dtsp/src/held_karp.cpp
   dtsp/src/dubins_costs.cpp
   dtsp/src/coupled.cpp
   dtsp/src/exact.cpp

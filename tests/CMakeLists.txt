@@ -31,8 +31,7 @@ function(rumex_add_test_executable name)
   add_executable(${name} ${arg_SOURCES} $<TARGET_OBJECTS:rumex_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${arg_LIBRARIES})
   target_compile_definitions(${name} PRIVATE ${arg_DEFINITIONS})
-  # tests/runtime/support: helpers shared by runtime tests (support/...).
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/runtime ${arg_INCLUDE_DIRECTORIES})
+  target_include_directories(${name} PRIVATE ${arg_INCLUDE_DIRECTORIES})
   add_dependencies(rumex_test_executables ${name})
   # Catch discovers and ctest runs the tests through this prefix: in a
   # sanitizer build it sets the sanitizers' options (cmake/sanitize.cmake).

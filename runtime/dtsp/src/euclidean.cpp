@@ -1,7 +1,8 @@
-// The Euclidean TSP: a tour by 2-opt and Or-opt, and the Held-Karp bound.
+// The Euclidean TSP: a tour by 2-opt and Or-opt (the bound: held_karp.cpp).
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -88,10 +89,14 @@ bool or_opt_exhaustive(const std::vector<Weed>& w, std::vector<int>& o) {
   return false;
 }
 
-// Large fields: candidate lists.
-// Candidate lists: a move only ever joins a weed to one of its 10 nearest.
+// Large fields: candidate lists: a move only ever joins a weed to one of its
+// 10 nearest.
 constexpr int kCandidates = 10;
 constexpr int kExhaustiveUpTo = 250;
+// Large fields' iterated search: a kick per this many weeds, its cuts at most
+// kKickStretch places apart.
+constexpr int kWeedsPerKick = 2;
+constexpr int kKickStretch = 50;
 
 // An order with its inverse, kept in step.
 struct Cycle {
@@ -118,73 +123,114 @@ struct Cycle {
   }
 };
 
-// One sweep of 2-opt moves: replace edges (a, b) and (c, d) by (a, c) and
-// (b, d) for c near a and closer to it than b.
-bool two_opt(const std::vector<Weed>& w, const std::vector<std::vector<int>>& near, Cycle& t) {
-  bool improved = false;
-  const int n = t.n();
-  for (int i = 0; i < n; ++i) {
-    for (bool moved = true; moved;) {
-      moved = false;
-      const int a = t.at(i), b = t.at(i + 1);
-      const double ab = distance(w[a], w[b]);
-      for (int c : near[a]) {
-        const double ac = distance(w[a], w[c]);
-        if (ac >= ab) break;
-        const int j = t.pos[c], d = t.at(j + 1);
-        if (c == b || d == a) continue;
-        if (ac + distance(w[b], w[d]) < ab + distance(w[c], w[d]) - 1e-12) {
-          t.reverse(i + 1, j);
-          moved = improved = true;
-          break;
-        }
-      }
-    }
-  }
-  return improved;
-}
+// Local search driven by a queue of weeds ("don't-look bits"): a weed is
+// tried as an end of 2-opt moves and of Or-opt runs, and a move queues the
+// ends of the edges it changed. A kick of the iterated search below changes
+// eight edges, so only the weeds around them are looked at again, where
+// sweeps over every weed cost O(n m) per kick (at 10 000 weeds most of the
+// planner's set-up).
+class QueuedSearch {
+ public:
+  QueuedSearch(const std::vector<Weed>& w, const std::vector<std::vector<int>>& near, Cycle& t)
+      : w_(w), near_(near), t_(t), queued_(w.size(), 0) {}
 
-// One sweep of Or-opt moves: a run of 1 to 3 weeds moved next to a weed near
-// one of its ends, either way round.
-bool or_opt(const std::vector<Weed>& w, const std::vector<std::vector<int>>& near, Cycle& t) {
-  bool improved = false;
-  const int n = t.n();
-  for (int len = 1; len <= 3 && len + 3 <= n; ++len) {
-    for (int i = 0; i < n; ++i) {
-      const int first = t.at(i), last = t.at(i + len - 1), p = t.at(i - 1), q = t.at(i + len);
-      const double removed = distance(w[p], w[first]) + distance(w[last], w[q]) - distance(w[p], w[q]);
-      auto inside = [&](int weed) { return ((t.pos[weed] - i) % n + n) % n < len; };
-      bool moved = false;
-      for (int end : {first, last}) {
-        for (int c : near[end]) {
-          if (inside(c)) continue;
-          for (int side : {0, -1}) {  // the edge after c, then the edge before it
-            const int x = t.at(t.pos[c] + side), y = t.at(t.pos[c] + side + 1);
-            if (inside(x) || inside(y)) continue;
-            const double base = distance(w[x], w[y]);
-            const double forward = distance(w[x], w[first]) + distance(w[last], w[y]) - base;
-            const double backward = distance(w[x], w[last]) + distance(w[first], w[y]) - base;
-            if (std::min(forward, backward) < removed - 1e-12) {
-              std::vector<int> run, rest;
-              for (int k = 0; k < len; ++k) run.push_back(t.at(i + k));
-              for (int k = len; k < n; ++k) rest.push_back(t.at(i + k));
-              if (backward < forward) std::reverse(run.begin(), run.end());
-              const auto after = std::find(rest.begin(), rest.end(), x) - rest.begin();
-              rest.insert(rest.begin() + after + 1, run.begin(), run.end());
-              t.order = std::move(rest);
-              t.reindex();
-              moved = improved = true;
-              break;
-            }
-          }
-          if (moved) break;
-        }
-        if (moved) break;
-      }
+  void push(int weed) {
+    if (!queued_[weed]) queued_[weed] = 1, queue_.push_back(weed);
+  }
+  void run() {
+    while (!queue_.empty()) {
+      const int a = queue_.front();
+      queue_.pop_front();
+      queued_[a] = 0;
+      if (two_opt(a) || or_opt(a)) push(a);  // it may have more
     }
   }
-  return improved;
-}
+
+ private:
+  double d(int a, int b) const { return distance(w_[a], w_[b]); }
+  int succ(int a) const { return t_.at(t_.pos[a] + 1); }
+  int pred(int a) const { return t_.at(t_.pos[a] - 1); }
+
+  // Edges (x1, x2) and (y1, y2), each x2 = succ(x1), y2 = succ(y1), become
+  // (x1, y1) and (x2, y2): x2 .. y1 reversed.
+  void apply_two_opt(int x1, int x2, int y1, int y2) {
+    t_.reverse(t_.pos[x2], t_.pos[y1]);
+    for (int e : {x1, x2, y1, y2}) push(e);
+  }
+
+  bool two_opt(int a) {
+    const int n = t_.n();
+    if (n < 5) return false;
+    for (const bool forward : {true, false}) {
+      const int b = forward ? succ(a) : pred(a);
+      const double ab = d(a, b);
+      for (int c : near_[a]) {
+        const double ac = d(a, c);
+        if (ac >= ab) break;
+        // Forward: (a, b), (c, succ c) -> (a, c), (b, succ c). Backward:
+        // (pred c, c), (b, a) -> (pred c, b), (c, a).
+        const int e = forward ? succ(c) : pred(c);
+        if (c == b || e == a) continue;
+        if (ac + d(b, e) < ab + d(c, e) - 1e-12) {
+          if (forward) apply_two_opt(a, b, c, e);
+          else apply_two_opt(e, c, b, a);
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // Runs of 1 to 3 weeds holding a at either end, moved next to a weed near
+  // one of its ends, either way round.
+  bool or_opt(int a) {
+    const int n = t_.n();
+    for (int len = 1; len <= 3 && len + 3 <= n; ++len)
+      for (const int i : {t_.pos[a], t_.pos[a] - len + 1}) {
+        if (try_run(i, len)) return true;
+        if (len == 1) break;  // both starts are a's position
+      }
+    return false;
+  }
+
+  bool try_run(int i, int len) {
+    const int n = t_.n();
+    const int first = t_.at(i), last = t_.at(i + len - 1), p = t_.at(i - 1), q = t_.at(i + len);
+    const double removed = d(p, first) + d(last, q) - d(p, q);
+    const int start = ((i % n) + n) % n;
+    auto inside = [&](int weed) { return ((t_.pos[weed] - start) % n + n) % n < len; };
+    for (int end : {first, last})
+      for (int c : near_[end]) {
+        if (inside(c)) continue;
+        for (int side : {0, -1}) {  // the edge after c, then the edge before it
+          const int x = t_.at(t_.pos[c] + side), y = t_.at(t_.pos[c] + side + 1);
+          if (inside(x) || inside(y)) continue;
+          const double base = d(x, y);
+          const double forward = d(x, first) + d(last, y) - base;
+          const double backward = d(x, last) + d(first, y) - base;
+          if (std::min(forward, backward) < removed - 1e-12) {
+            std::vector<int> run, rest;
+            for (int k = 0; k < len; ++k) run.push_back(t_.at(start + k));
+            for (int k = len; k < n; ++k) rest.push_back(t_.at(start + k));
+            if (backward < forward) std::reverse(run.begin(), run.end());
+            const auto after = std::find(rest.begin(), rest.end(), x) - rest.begin();
+            rest.insert(rest.begin() + after + 1, run.begin(), run.end());
+            t_.order = std::move(rest);
+            t_.reindex();
+            for (int e : {p, q, first, last, x, y}) push(e);
+            return true;
+          }
+        }
+      }
+    return false;
+  }
+
+  const std::vector<Weed>& w_;
+  const std::vector<std::vector<int>>& near_;
+  Cycle& t_;
+  std::vector<char> queued_;
+  std::deque<int> queue_;
+};
 
 }  // namespace
 
@@ -193,18 +239,21 @@ EuclideanTour euclidean_tour(const std::vector<Weed>& weeds) {
   std::vector<int> order = nearest_neighbour(weeds);
   const bool exhaustive = static_cast<int>(weeds.size()) <= kExhaustiveUpTo;
   const auto near = exhaustive ? std::vector<std::vector<int>>{} : detail::nearest_weeds(weeds, kCandidates);
-  auto improve = [&](std::vector<int>& o) {
+  // Large fields: from every weed at first, then from the ends of a kick's
+  // edges only.
+  auto improve = [&](std::vector<int>& o, std::vector<int> around) {  // (a copy: `o` may be it)
     if (exhaustive) {
       while (two_opt_exhaustive(weeds, o) || or_opt_exhaustive(weeds, o)) {
       }
       return;
     }
     Cycle t(std::move(o));
-    while (two_opt(weeds, near, t) || or_opt(weeds, near, t)) {
-    }
+    QueuedSearch search(weeds, near, t);
+    for (int weed : around) search.push(weed);
+    search.run();
     o = std::move(t.order);
   };
-  improve(order);
+  improve(order, order);
   // Iterated local search: a double-bridge kick (which 2-opt cannot undo),
   // then local search again; keep the better tour. Fixed seed and round count,
   // so the tour depends on the field only.
@@ -213,15 +262,27 @@ EuclideanTour euclidean_tour(const std::vector<Weed>& weeds) {
     std::mt19937_64 rng(12345);
     std::uniform_int_distribution<int> pick(1, n - 1);
     double best = closed_length(weeds, order);
-    for (int round = 0; round < 100; ++round) {
+    // Large fields: more kicks, each within a stretch of the tour (cuts a
+    // whole tour apart join weeds far apart, which local search rarely
+    // repairs into a shorter tour); each costs O(n) for the copy, not O(n m).
+    const int rounds = exhaustive ? 100 : std::max(100, n / kWeedsPerKick);
+    std::uniform_int_distribution<int> within(1, kKickStretch);
+    for (int round = 0; round < rounds; ++round) {
       std::array<int, 3> cut{pick(rng), pick(rng), pick(rng)};
+      if (!exhaustive) {
+        cut[1] = std::min(n - 1, cut[0] + within(rng));
+        cut[2] = std::min(n - 1, cut[1] + within(rng));
+      }
       std::sort(cut.begin(), cut.end());
       if (cut[0] == cut[1] || cut[1] == cut[2]) continue;
       std::vector<int> kicked(order.begin(), order.begin() + cut[0]);
       kicked.insert(kicked.end(), order.begin() + cut[1], order.begin() + cut[2]);
       kicked.insert(kicked.end(), order.begin() + cut[0], order.begin() + cut[1]);
       kicked.insert(kicked.end(), order.begin() + cut[2], order.end());
-      improve(kicked);
+      std::vector<int> ends;  // of the four edges the kick broke and the four it made
+      for (int c : cut) ends.insert(ends.end(), {order[c - 1], order[c]});
+      ends.insert(ends.end(), {order.back(), order.front()});
+      improve(kicked, ends);
       const double l = closed_length(weeds, kicked);
       if (l < best - 1e-12) best = l, order = std::move(kicked);
     }
@@ -229,85 +290,6 @@ EuclideanTour euclidean_tour(const std::vector<Weed>& weeds) {
   // Start at weed 0, as every plan does, so tours compare position by position.
   std::rotate(order.begin(), std::find(order.begin(), order.end(), 0), order.end());
   return {order, closed_length(weeds, order)};
-}
-
-double held_karp_bound(const std::vector<Weed>& weeds, int iterations, std::optional<double> tour_length_m) {
-  detail::check_field(weeds);
-  const int n = static_cast<int>(weeds.size());
-  if (n == 2) return 2.0 * distance(weeds[0], weeds[1]);
-  if (tour_length_m && !(*tour_length_m > 0.0 && std::isfinite(*tour_length_m)))
-    throw std::invalid_argument("held_karp_bound: a tour length must be a positive number of metres");
-  const double upper = tour_length_m ? *tour_length_m : euclidean_tour(weeds).length_m;
-  std::vector<double> pi(n, 0.0);
-  std::vector<int> degree(n);
-  double best = 0.0, step_scale = 2.0;
-  int since_improvement = 0;
-  auto cost = [&](int i, int j) { return distance(weeds[i], weeds[j]) + pi[i] + pi[j]; };
-  std::vector<double> key(n);
-  std::vector<int> parent(n), outside;
-  for (int it = 0; it < iterations; ++it) {
-    // Minimum spanning tree on 1..n-1 (Prim), plus the two cheapest edges at 0.
-    // The vertices not yet in the tree are kept in one array (swap-removed),
-    // and one pass over them both relaxes their keys and picks the next vertex:
-    // half the work of scanning all n twice per vertex, and the same tree, since
-    // ties go to the smallest index as in that plain form.
-    std::fill(degree.begin(), degree.end(), 0);
-    std::fill(key.begin(), key.end(), std::numeric_limits<double>::infinity());
-    std::fill(parent.begin(), parent.end(), -1);
-    outside.resize(n - 2);
-    std::iota(outside.begin(), outside.end(), 2);
-    double tree = 0.0;
-    for (int u = 1;;) {
-      if (parent[u] >= 0) {
-        tree += cost(u, parent[u]);
-        ++degree[u];
-        ++degree[parent[u]];
-      }
-      if (outside.empty()) break;
-      std::size_t next = 0;
-      const Weed& at = weeds[u];
-      for (std::size_t k = 0; k < outside.size(); ++k) {
-        const int v = outside[k];
-        // The square root only where the edge can beat the key: the test on
-        // squares lets through everything the exact test below accepts
-        // (with a nanometre to spare for rounding), and most edges fail it.
-        const double room = key[v] - pi[u] - pi[v] + 1e-9;
-        const double dx = at.x_m - weeds[v].x_m, dy = at.y_m - weeds[v].y_m;
-        if (room > 0.0 && dx * dx + dy * dy < room * room) {
-          const double c = cost(u, v);
-          if (c < key[v]) key[v] = c, parent[v] = u;
-        }
-        const int w = outside[next];
-        if (key[v] < key[w] || (key[v] == key[w] && v < w)) next = k;
-      }
-      u = outside[next];
-      outside[next] = outside.back();
-      outside.pop_back();
-    }
-    int first = -1, second = -1;
-    for (int v = 1; v < n; ++v) {
-      if (first < 0 || cost(0, v) < cost(0, first)) second = first, first = v;
-      else if (second < 0 || cost(0, v) < cost(0, second)) second = v;
-    }
-    tree += cost(0, first) + cost(0, second);
-    degree[0] = 2;
-    ++degree[first];
-    ++degree[second];
-    const double bound = tree - 2.0 * std::accumulate(pi.begin(), pi.end(), 0.0);
-    if (bound > best + 1e-12) {
-      best = bound;
-      since_improvement = 0;
-    } else if (++since_improvement >= 20) {
-      step_scale /= 2.0;
-      since_improvement = 0;
-    }
-    double norm = 0.0;
-    for (int v = 0; v < n; ++v) norm += (degree[v] - 2.0) * (degree[v] - 2.0);
-    if (norm == 0.0) break;  // the 1-tree is a tour: the bound is exact
-    const double step = step_scale * (upper - bound) / norm;
-    for (int v = 0; v < n; ++v) pi[v] += step * (degree[v] - 2.0);
-  }
-  return best;
 }
 
 }  // namespace rumex::dtsp

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -85,6 +86,17 @@ TEST_CASE("the Held-Karp bound is exact when the best 1-tree is a tour", "[dtsp]
   const double polygon = 12 * 2 * std::sin(std::numbers::pi / 12);
   CHECK(euclidean_tour(w).length_m == Approx(polygon).epsilon(1e-12));
   CHECK(held_karp_bound(w) == Approx(polygon).epsilon(1e-6));
+}
+
+TEST_CASE("a bound whose ascent is cut short is weaker, never invalid", "[dtsp][bound]") {
+  for (const auto& w : {uniform_field_at_paper_density(1500, 8), clustered_field_at_paper_density(1500, 9)}) {
+    const EuclideanTour euclid = euclidean_tour(w);
+    const double bound = held_karp_bound(w, 300, euclid.length_m);
+    CHECK(bound <= euclid.length_m);
+    const double cut = held_karp_bound(w, 300, euclid.length_m, std::chrono::steady_clock::now());
+    CHECK(cut > 0.0);
+    CHECK(cut <= bound);
+  }
 }
 
 TEST_CASE("the planners refuse bad fields and options", "[dtsp][errors]") {

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "dubins_costs.hpp"
+#include "held_karp.hpp"
 #include "neighbours.hpp"
 #include "remove_reinsert.hpp"
 #include "rumex/dubins/dubins.hpp"
@@ -142,5 +143,58 @@ TEST_CASE("the coupled search's Dubins lengths: computed up front, when first as
       if (a != b) check_pair(a, b);             // mostly not candidates
       check_pair(a, near[a][trial % 4]);         // candidates
     }
+  }
+}
+
+namespace {
+
+// What the neighbour lists must equal: every other weed sorted by
+// (distance, index), the first m.
+std::vector<std::vector<int>> nearest_by_scanning(const std::vector<Weed>& w, int m) {
+  std::vector<std::vector<int>> near(w.size());
+  for (int a = 0; a < static_cast<int>(w.size()); ++a) {
+    std::vector<int> others;
+    for (int b = 0; b < static_cast<int>(w.size()); ++b)
+      if (b != a) others.push_back(b);
+    std::sort(others.begin(), others.end(), [&](int x, int y) {
+      const double dx = distance(w[a], w[x]), dy = distance(w[a], w[y]);
+      return dx != dy ? dx < dy : x < y;
+    });
+    others.resize(std::min<std::size_t>(m, others.size()));
+    near[a] = others;
+  }
+  return near;
+}
+
+}  // namespace
+
+TEST_CASE("the neighbour lists of the tree search are the lists a full scan gives, ties and all", "[dtsp][neighbours]") {
+  // A lattice (every distance tied many times over), a random field, patches,
+  // and a line (the tree splits along one axis only).
+  std::vector<Weed> lattice, line;
+  for (int i = 0; i < 15; ++i)
+    for (int j = 0; j < 12; ++j) lattice.push_back({0.5 * i, 0.5 * j});
+  for (int i = 0; i < 60; ++i) line.push_back({0.25 * i, 3.0});
+  const std::vector<std::vector<Weed>> fields{lattice, line, uniform_field_at_paper_density(300, 4),
+                                              clustered_field_at_paper_density(300, 5)};
+  for (const auto& w : fields)
+    for (int m : {1, 6, 12, 40}) {
+      INFO(w.size() << " weeds, m = " << m);
+      CHECK(nearest_weeds(w, m) == nearest_by_scanning(w, m));
+    }
+  const std::vector<Weed> two{{0.0, 0.0}, {1.0, 0.0}};
+  CHECK(nearest_weeds(two, 12) == std::vector<std::vector<int>>{{1}, {0}});
+}
+
+TEST_CASE("the bound's ascent on candidate edges ends where the ascent on all edges does", "[dtsp][bound]") {
+  // What held_karp_bound does beyond a thousand weeds, against what it does
+  // below: both valid bounds (each an exact 1-tree), within 0.2 % here.
+  for (const auto& w : {uniform_field_at_paper_density(1200, 8), clustered_field_at_paper_density(1200, 9)}) {
+    const double tour = euclidean_tour(w).length_m;
+    const double all = held_karp_ascent(w, 300, tour, std::nullopt, Ascent::kAllEdges);
+    const double candidates = held_karp_ascent(w, 300, tour, std::nullopt, Ascent::kCandidateEdges);
+    INFO(w.size() << " weeds: all edges " << all << " m, candidate edges " << candidates << " m, tour " << tour << " m");
+    CHECK(candidates <= tour);
+    CHECK(candidates >= 0.998 * all);
   }
 }

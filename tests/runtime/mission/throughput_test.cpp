@@ -3,7 +3,7 @@
 
 
 #include "rumex/mission/throughput.hpp"
-#include "support/edited_module.hpp"
+#include "../../support/edited_module.hpp"
 #include "bicycle_nlp.h"
 #include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
@@ -76,7 +76,7 @@ TEST_CASE("the floor follows the speed the module names: an input's rate, or a s
   CHECK(bicycle.floor_s == Approx(9.0 + 1.0));
 
   // A module that names no speed: no floor, rather than a guess.
-  testing::EditedModule silent(unicycle_nlp);
+  test::EditedModule silent(unicycle_nlp);
   silent.remove("speed_input");
   const mission::Throughput none =
       mission::measure_throughput(silent.nlp(), drive, mission::input_limits(silent.nlp(), {}), 1.0);

@@ -12,7 +12,7 @@
 #include "rumex/modules/registry.hpp"
 #include "rumex/nmpc/nmpc_controller.hpp"
 #include "rumex/nmpc/ocp_layout.hpp"
-#include "support/edited_module.hpp"
+#include "../../support/edited_module.hpp"
 #include "unicycle_accel_nlp.h"
 #include "unicycle_nlp.h"
 
@@ -62,31 +62,31 @@ TEST_CASE("every optimal-control module keeps the contract the runtime reads", "
 }
 
 TEST_CASE("a module whose pose is not the first three states is refused when it is loaded", "[nmpc][layout][errors]") {
-  testing::EditedModule moved(unicycle_nlp);
+  test::EditedModule moved(unicycle_nlp);
   moved.set("pose_heading_state", 3.0);
   CHECK_THROWS_WITH(nmpc::resolve_layout(moved.nlp()),
                     Catch::Contains("module unicycle") && Catch::Contains("pose_heading_state must be 2"));
-  testing::EditedModule unsaid(unicycle_nlp);
+  test::EditedModule unsaid(unicycle_nlp);
   unsaid.remove("pose_");
   CHECK_THROWS_WITH(nmpc::resolve_layout(unsaid.nlp()), Catch::Contains("pose_x_state must be 0"));
 }
 
 TEST_CASE("a module's speed must name an input or a state; one that names none has no speed",
           "[nmpc][layout][errors]") {
-  testing::EditedModule beyond(unicycle_nlp);
+  test::EditedModule beyond(unicycle_nlp);
   beyond.set("speed_input", 2.0);  // the unicycle has inputs 0 and 1
   CHECK_THROWS_WITH(nmpc::resolve_layout(beyond.nlp()), Catch::Contains("speed_input 2 is no input (it has 2)"));
-  testing::EditedModule both(unicycle_nlp);
+  test::EditedModule both(unicycle_nlp);
   both.set("speed_state", 0.0).set("acceleration_input", 0.0);
   CHECK_THROWS_WITH(nmpc::resolve_layout(both.nlp()), Catch::Contains("both speed_input and speed_state"));
-  testing::EditedModule unaccelerated(unicycle_accel_nlp);
+  test::EditedModule unaccelerated(unicycle_accel_nlp);
   unaccelerated.remove("acceleration_input");
   CHECK_THROWS_WITH(nmpc::resolve_layout(unaccelerated.nlp()), Catch::Contains("come together"));
-  testing::EditedModule fractional(unicycle_nlp);
+  test::EditedModule fractional(unicycle_nlp);
   fractional.set("speed_input", 0.5);
   CHECK_THROWS_WITH(nmpc::resolve_layout(fractional.nlp()), Catch::Contains("not a whole number"));
 
-  testing::EditedModule silent(unicycle_nlp);
+  test::EditedModule silent(unicycle_nlp);
   silent.remove("speed_input");
   const nmpc::OcpLayout layout = nmpc::resolve_layout(silent.nlp());
   CHECK(layout.speed_input == -1);
@@ -95,11 +95,11 @@ TEST_CASE("a module's speed must name an input or a state; one that names none h
 
 TEST_CASE("a module whose slots are not the runtime's four values is refused when it is loaded",
           "[nmpc][layout][errors]") {
-  testing::EditedModule wide(unicycle_nlp);
+  test::EditedModule wide(unicycle_nlp);
   wide.set("obstacle_slot_size", 5.0);
   CHECK_THROWS_WITH(nmpc::resolve_layout(wide.nlp()),
                     Catch::Contains("obstacle_slot_size is 5, this runtime writes 4"));
-  testing::EditedModule unsized(unicycle_nlp);
+  test::EditedModule unsized(unicycle_nlp);
   unsized.remove("segment_size");
   CHECK_THROWS_WITH(nmpc::resolve_layout(unsized.nlp()), Catch::Contains("segment_size is missing"));
 }

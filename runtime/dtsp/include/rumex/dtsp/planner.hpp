@@ -8,6 +8,7 @@
 //   euclidean  the straight-line tour, a lower reference with no headings.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -69,6 +70,9 @@ struct Plan {
   std::vector<double> headings_rad;
   double length_m = 0.0;  // the Dubins tour or path through exactly these poses
   bool closed = true;
+  // The headings per weed refine_headings chose these from; 0: not refined
+  // (the search's K).
+  int fine_headings = 0;
 };
 
 // Beyond the paper: the best headings for the plan's fixed order from a much
@@ -82,8 +86,15 @@ struct Plan {
 // lengths count detours: the result is never longer than `plan` through free
 // space (plan.length_m must be priced that way), and is `plan` itself when
 // no refinement is free of contact.
+// Closed tours of more than 1000 weeds: the cycle cut at its first weed,
+// which keeps its heading (O(n k^2) instead of O(n k^3)).
+// With a `deadline`, fine_headings shrinks to what the time left allows
+// (timed on the first pairs), the plan's own headings stay candidates, and
+// where the deadline comes anyway the plan is returned as it is;
+// Plan::fine_headings says what was used.
 Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine_headings, double turning_radius_m,
-                     const std::optional<OpenEnds>& open = std::nullopt, const FreeSpaceLengths* free_space = nullptr);
+                     const std::optional<OpenEnds>& open = std::nullopt, const FreeSpaceLengths* free_space = nullptr,
+                     std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
 // Closed Dubins tour length through the given poses; with `free_space`
 // (may be null), blocked edges count their detours.
@@ -137,8 +148,13 @@ EuclideanTour euclidean_tour(const std::vector<Weed>& weeds);
 // Held-Karp 1-tree bound of the Euclidean instance by subgradient ascent: no
 // closed tour through the weeds, Dubins or not, is shorter. The ascent aims
 // its steps at the length of a known tour: the Euclidean tour's, computed
-// here unless given as tour_length_m.
+// here unless given as tour_length_m. Beyond 1000 weeds the ascent's 1-trees
+// use candidate edges only (each weed's 10 nearest and the minimum spanning
+// tree's), O(n log n) a step, and the bound is one exact O(n^2) 1-tree at
+// the best penalties found. The ascent stops at `deadline` if given: the
+// bound is then weaker, never invalid.
 double held_karp_bound(const std::vector<Weed>& weeds, int iterations = 300,
-                       std::optional<double> tour_length_m = std::nullopt);
+                       std::optional<double> tour_length_m = std::nullopt,
+                       std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
 }  // namespace rumex::dtsp

@@ -9,7 +9,7 @@
 
 #include "rumex_nlp.h"
 
-namespace rumex::testing {
+namespace rumex::test {
 
 class EditedModule {
  public:
@@ -49,4 +49,4 @@ class EditedModule {
   std::deque<std::string> names_;  // stable storage for added names
 };
 
-}  // namespace rumex::testing
+}  // namespace rumex::test
