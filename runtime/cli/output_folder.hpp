@@ -33,6 +33,7 @@ class OutputFolder {
   void check_replaceable() const;
 
   void add(const std::string& name, std::string text) { files_[name] = std::move(text); }
+  void set_render_timeout(double seconds) { render_timeout_s_ = seconds; }
 
   // Writes every file, the marker and the PNGs into the temporary folder and
   // swaps it into place; returns what was written, one path per line, for

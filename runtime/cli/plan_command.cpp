@@ -1,4 +1,5 @@
 // `rumex plan FIELD --out DIR`: the tour, its files and its map.
+#include <algorithm>
 #include <memory>
 
 #include "commands.hpp"
@@ -30,13 +31,16 @@ Action add_plan_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     OutputFolder folder(args->common.out_dir);
     folder.check_replaceable();  // before the work, not after it
     Progress progress(err, args->common.quiet);
-    const PlanStage stage = plan_stage(args->field, args->planner, args->robot_radius_m, progress);
+    PlanStage stage = plan_stage(args->field, args->planner, args->robot_radius_m, progress);
     if (!stage.chosen.skipped.empty())
       err << "rumex: skipped " << stage.chosen.skipped.size() << " of " << stage.chosen.input_weeds.size()
           << " weeds the robot cannot visit: " << skipped_list(stage.chosen) << "\n";
     add_plan_files(stage, args->planner, folder);
     out << summary(stage, nullptr);
+    // The PNGs get what is left of the limit (half a second at least).
+    folder.set_render_timeout(std::max(0.5, seconds_left(stage.deadline)));
     out << "wrote\n" << folder.write_all(err);
+    warn_if_over_limit(stage, args->planner.time_limit_s, err);
     return 0;
   };
 }

@@ -33,7 +33,7 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     OutputFolder folder(args->common.out_dir);
     folder.check_replaceable();
     Progress progress(err, args->common.quiet);
-    const PlanStage plan = plan_stage(args->field, args->planner, args->drive.robot_radius_m, progress);
+    PlanStage plan = plan_stage(args->field, args->planner, args->drive.robot_radius_m, progress);
     if (!plan.chosen.skipped.empty())
       err << "rumex: skipped " << plan.chosen.skipped.size() << " of " << plan.chosen.input_weeds.size()
           << " weeds the robot cannot visit: " << skipped_list(plan.chosen) << "\n";

@@ -65,26 +65,87 @@ ordered_json skipped_json(const ChosenWeeds& chosen) {
 
 }  // namespace
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Clock::time_point after(Clock::time_point t, double seconds) {
+  return t + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+std::string phase_line(const std::vector<dtsp::PhaseSeconds>& phases) {
+  std::string line;
+  for (const dtsp::PhaseSeconds& p : phases) line += fmt::format("{}{} {:.2f} s", line.empty() ? "" : ", ", p.name, p.seconds);
+  return line;
+}
+
+}  // namespace
+
+double seconds_left(Clock::time_point t) { return std::chrono::duration<double>(t - Clock::now()).count(); }
+
+void warn_if_over_limit(const PlanStage& stage, double time_limit_s, std::ostream& err) {
+  const double wall_s = -seconds_left(stage.started);
+  if (wall_s <= 1.1 * time_limit_s) return;
+  double floor_s = 0.0;
+  std::string fixed;
+  for (const dtsp::PhaseSeconds& p : stage.phases) {
+    const std::string& name = p.name;  // (with --method both: "coupled: search", ...)
+    const bool shrinks = name.ends_with("lower bound") || name.ends_with("refine headings") ||
+                         (name.ends_with("search") && !name.ends_with("first local search"));
+    if (shrinks) continue;
+    floor_s += p.seconds;
+    if (p.seconds >= 0.1 * wall_s) fixed += fmt::format("{}{} {:.1f} s", fixed.empty() ? "" : ", ", p.name, p.seconds);
+  }
+  if (floor_s > time_limit_s)
+    err << fmt::format("rumex: planning took {:.1f} s for --time-limit {:g} s: on this field the set-up alone takes "
+                       "{:.1f} s ({}), a floor no limit goes below\n",
+                       wall_s, time_limit_s, floor_s, fixed.empty() ? "many small phases" : fixed);
+  else
+    err << fmt::format("rumex: planning took {:.1f} s for --time-limit {:g} s: the search and the refinement ran "
+                       "over their shares (the set-up took {:.1f} s); please report it with the field\n",
+                       wall_s, time_limit_s, floor_s);
+}
+
 PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, double robot_radius_m,
                      Progress& progress) {
   PlanStage stage;
+  stage.started = Clock::now();
+  const double limit_s = args.time_limit_s;
+  stage.deadline = after(stage.started, limit_s);
+  const Clock::time_point outputs_from = after(stage.started, (1.0 - kOutputShare) * limit_s);
+  dtsp::PhaseClock clock;
   stage.field_path = field_path;
   stage.loaded = io::read_field(field_path, args.skip_unreachable ? io::WeedsOutside::kKeep : io::WeedsOutside::kRefuse);
+  clock.end("read field");
   progress.show("checking which weeds the robot can reach", true);
   stage.chosen = choose_reachable_weeds(stage.loaded, args, robot_radius_m);
   check_start_pose(args.start, stage.loaded);
+  clock.end("reachability");
   mission::PlanSettings settings = plan_settings(args);
   // The reference first: its Euclidean tour is every planner's start.
   progress.show("planning: Euclidean tour and lower bound", true);
-  stage.reference = mission::reference_lengths(stage.loaded.field);
+  stage.reference = mission::reference_lengths(stage.loaded.field, after(Clock::now(), kBoundShare * limit_s), &clock);
   settings.planner.euclidean_order = stage.reference.euclidean_order;
-  for (const mission::Method method : methods_of(args.method)) {
+  const bool refines = args.refine > 0;
+  const std::vector<mission::Method> methods = methods_of(args.method);
+  for (const mission::Method method : methods) {
     settings.planner.progress = [&progress, method](double elapsed_s, double best_m) {
       progress.show(fmt::format("planning ({}): {:.1f} s, best {:.2f} m", mission::to_string(method), elapsed_s, best_m));
     };
-    progress.show(fmt::format("planning ({})", mission::to_string(method)), true);
+    progress.show(fmt::format("planning ({}): {}", mission::to_string(method), phase_line(clock.phases())), true);
+    // The search takes what is left but the refinement's and the outputs'
+    // shares; the refinement then ends where the outputs' share begins.
+    settings.planner.time_limit_s =
+        std::max(0.0, seconds_left(outputs_from) - (refines ? kRefineShare * limit_s : 0.0));
+    settings.refine_deadline = outputs_from;
     stage.tours.push_back(mission::plan_field(stage.loaded.field, method, settings, robot_radius_m));
+    std::vector<dtsp::PhaseSeconds> phases = stage.tours.back().phases;
+    if (methods.size() > 1)  // which plan each phase belongs to
+      for (dtsp::PhaseSeconds& p : phases) p.name = std::string(mission::to_string(method)) + ": " + p.name;
+    clock.end_as(phases, std::string(mission::to_string(method)) + " plan");
   }
+  stage.phases = clock.phases();
+  progress.show(fmt::format("planned: {}", phase_line(stage.phases)), true);
   progress.done();
   return stage;
 }
@@ -117,7 +178,8 @@ PlanStage read_tour_stage(const std::string& tour_path, const std::string& field
   return stage;
 }
 
-void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolder& out) {
+void add_plan_files(PlanStage& stage, const PlannerArgs& args, OutputFolder& out) {
+  dtsp::PhaseClock clock;
   const mission::Field& field = stage.loaded.field;
   const mission::PlannedTour& main = stage.tours.front();
   mission::Field input;  // the input's weeds, which tour.csv's indices refer to
@@ -133,8 +195,7 @@ void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolde
                     {"skipped", skipped_json(stage.chosen)},
                     {"turning_radius_m", args.radius_m},
                     {"headings", args.headings},
-                    {"refine_headings",
-                     main.method == mission::Method::kCoupled || main.method == mission::Method::kExact ? args.refine : 0},
+                    {"refine_headings", main.fine_headings},
                     {"seed", args.seed},
                     {"geofence_breaches", stretches_json(main.outside_fence)},
                     {"obstacle_crossings", crossings_json(field, main.through_obstacles)}};
@@ -147,7 +208,6 @@ void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolde
             io::tour_csv(in_input_indices(other.tour, stage.chosen.input_index), input));
   }
   if (stage.loaded.frame) json["crs"] = stage.loaded.frame->crs();
-  out.add("plan.json", json.dump(2) + "\n");
   const mission::Tour input_tour = in_input_indices(main.tour, stage.chosen.input_index);
   out.add("tour.csv", io::tour_csv(input_tour, input));
   out.add("path.csv", io::path_csv(main.tour.driven_paths()));
@@ -157,6 +217,15 @@ void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolde
                                                     mission::to_string(main.method), main.tour.length_m,
                                                     main.tour.length_m / stage.reference.lower_bound_m)));
   if (stage.tours.size() == 2) out.add("planners.svg", report::planners_figure(field, stage.tours[0], stage.tours[1]));
+  // Last, so that it holds its own phase; rendering the PNGs and writing
+  // the files come after it (OutputFolder::write_all).
+  clock.end("files and figures");
+  stage.phases.insert(stage.phases.end(), clock.phases().begin(), clock.phases().end());
+  json["time_limit_s"] = args.time_limit_s;
+  ordered_json phases = ordered_json::array();
+  for (const dtsp::PhaseSeconds& p : stage.phases) phases.push_back({{"phase", p.name}, {"seconds", p.seconds}});
+  json["phase_seconds"] = phases;
+  out.add("plan.json", json.dump(2) + "\n");
 }
 
 DriveStage drive_stage(const PlanStage& plan, const DriveArgs& args, const PlannerArgs& planner, Progress& progress) {

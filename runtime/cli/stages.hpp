@@ -2,6 +2,7 @@
 // and the summary each step produces.
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,7 +23,19 @@ struct PlanStage {
   ChosenWeeds chosen;      // which of the input's weeds they are
   mission::FieldReference reference;
   std::vector<mission::PlannedTour> tours;  // tours[0] is the one to drive
+  // --time-limit bounds the whole of `rumex plan`: every phase ends by
+  // `deadline` (the outputs' share of the limit left for them), or reports
+  // in `phases` that it could not (a set-up that alone takes longer).
+  std::chrono::steady_clock::time_point started, deadline;
+  std::vector<dtsp::PhaseSeconds> phases;  // up to the planned tours; add_plan_files adds its own
 };
+
+// Shares of --time-limit kept for what comes after the search: the heading
+// refinement, and the files and figures (PNG rendering included). The bound's
+// ascent stops after its own share.
+inline constexpr double kRefineShare = 0.15;
+inline constexpr double kOutputShare = 0.10;
+inline constexpr double kBoundShare = 0.10;
 
 // Refuses the weeds the robot cannot visit (reachable_field), or with
 // args.skip_unreachable plans the rest.
@@ -33,7 +46,18 @@ PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, dou
 PlanStage read_tour_stage(const std::string& tour_path, const std::string& field_path, const PlannerArgs& args,
                           double robot_radius_m);
 
-void add_plan_files(const PlanStage& stage, const PlannerArgs& args, OutputFolder& out);
+// Seconds from now until `t` (negative once past).
+double seconds_left(std::chrono::steady_clock::time_point t);
+
+// After `rumex plan` wrote its files: a warning on `err` if the whole took
+// more than 10 % over the limit, naming what the set-up took (the phases
+// that do not shrink with the limit): the floor below which the limit
+// cannot be kept on this field.
+void warn_if_over_limit(const PlanStage& stage, double time_limit_s, std::ostream& err);
+
+// Adds plan.json (with the phases, its own "files and figures" among them),
+// the tours, paths and figures.
+void add_plan_files(PlanStage& stage, const PlannerArgs& args, OutputFolder& out);
 
 struct DriveStage {
   mission::Drive drive;

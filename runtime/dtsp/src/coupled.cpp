@@ -55,7 +55,7 @@ void polish(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tou
   for (int pass = 0; pass < kMostPolishPasses; ++pass) {
     const double before = length(c, t);
     detail::reorder_windows(c, t, kWindow);
-    local_search(c, near, t);
+    local_search(c, near, t, time_left);
     if (length(c, t) >= before - 1e-9 || !time_left()) return;
   }
 }
@@ -175,6 +175,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   detail::check_field(weeds);
   detail::check_options(options);
   const auto start = std::chrono::steady_clock::now();
+  PhaseClock clock;
   // An open path is a closed tour through one more node, the anchor: from it
   // to the first weed is the lead-in from the start pose, from the last weed
   // back to it is the way to the end pose (or nothing).
@@ -182,12 +183,23 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   const int anchor = options.open ? static_cast<int>(weeds.size()) : -1;
   if (options.open) all.push_back({options.open->start.x_m, options.open->start.y_m});
   const auto near = detail::nearest_weeds(all, kNeighbours);
+  clock.end("neighbour lists");
   const DubinsCosts costs(all, options.headings, options.turning_radius_m, near, options.open,
                           options.free_space.get());
+  clock.end("Dubins costs");
 
   Tour start_tour{starting_order(weeds, all, anchor, options), std::vector<int>(all.size(), 0), anchor};
   best_headings(costs, start_tour);
-  local_search(costs, near, start_tour);
+  // At most half the limit: the search's phases improve more per second.
+  local_search(costs, near, start_tour, [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <= 0.5 * options.time_limit_s;
+  });
+  clock.end("first local search");
+  // The search's phases share what the set-up left of the limit; a kick
+  // round, a local search of the whole tour, costs about what the first did.
+  const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double first_search_s = clock.phases().back().seconds;
+  const double removal_until_s = setup_s + 0.6 * std::max(0.0, options.time_limit_s - setup_s);
 
   // Two independent searches from the same local optimum, one per core, with
   // seeds `seed` and `seed + 1`; the shorter wins (the first on a tie), so
@@ -201,7 +213,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   auto search = [&](std::uint64_t seed, bool report) {
     std::mt19937_64 rng(seed);
     // Phases, cheapest per weed first: remove-and-reinsert rounds (up to
-    // 60 % of the time limit), exact stretch re-ordering, then kicks of the
+    // 60 % of the time the set-up left), exact stretch re-ordering, then kicks of the
     // whole tour with full local searches, which polish but cost O(n K^3)
     // each, and a last re-ordering. Each phase stops at its share of the
     // limit or after its rounds. (Kicks inside short stretches were tried as
@@ -219,7 +231,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
       if (++removal_round % 16 != 0) return true;  // the clock is read every 16 rounds
       const double elapsed_s = seconds_so_far();
       if (report && options.progress) options.progress(elapsed_s, length_m);
-      return elapsed_s <= 0.6 * options.time_limit_s;
+      return elapsed_s <= removal_until_s;
     };
     detail::remove_and_reinsert(costs, near, tour, removal, rng);
     polish(costs, near, tour, within_limit);
@@ -228,11 +240,11 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     for (int round = 0; round < options.rounds; ++round) {
       const double elapsed_s = seconds_so_far();
       if (report && options.progress) options.progress(elapsed_s, out.length);
-      if (elapsed_s > options.time_limit_s) break;
+      if (elapsed_s + first_search_s > options.time_limit_s) break;
       Tour candidate = out.best;
       double_bridge(candidate, rng);
       best_headings(costs, candidate);
-      local_search(costs, near, candidate);
+      local_search(costs, near, candidate, within_limit);
       const double l = length(costs, candidate);
       if (l < out.length - 1e-9) {
         out.best = std::move(candidate);
@@ -250,7 +262,10 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   Search first = search(options.seed, true);
   other.join();
   const Tour& best = second.length < first.length - 1e-9 ? second.best : first.best;
-  return detail::to_plan(weeds, costs, best, options.turning_radius_m, options.open);
+  Plan plan = detail::to_plan(weeds, costs, best, options.turning_radius_m, options.open);
+  clock.end("search");
+  plan.phases = clock.phases();
+  return plan;
 }
 
 Plan plan_euclidean(const std::vector<Weed>& weeds, const PlanOptions& options) {

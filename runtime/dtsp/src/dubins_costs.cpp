@@ -34,6 +34,7 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
     return;
   }
   candidates_.assign(static_cast<std::size_t>(n) * m_ * k_ * k_, 0.0);
+  extra_ = std::vector<ExtraPairs>(n);
   auto fill_weeds = [&](int first, int stride) {
     for (int a = first; a < n; a += stride)
       for (int c = 0; c < m_; ++c)
@@ -62,7 +63,24 @@ double DubinsCosts::sparse(int a, int ha, int b, int hb) const {
   const std::vector<int>& candidates = near_[a];
   for (int c = 0; c < m_; ++c)
     if (candidates[c] == b) return candidates_[((static_cast<std::size_t>(a) * m_ + c) * k_ + ha) * k_ + hb];
-  return compute(a, ha, b, hb);
+  std::atomic<double>& slot = extra_slots(a, b)[ha * k_ + hb];
+  double length = slot.load(std::memory_order_relaxed);
+  if (length < 0.0) {  // not computed yet
+    length = a == b ? 0.0 : compute(a, ha, b, hb);
+    slot.store(length, std::memory_order_relaxed);
+  }
+  return length;
+}
+
+std::atomic<double>* DubinsCosts::extra_slots(int a, int b) const {
+  ExtraPairs& pairs = extra_[a];
+  const std::lock_guard<std::mutex> hold(pairs.lock);
+  for (const auto& [to, slots] : pairs.to)
+    if (to == b) return slots.get();
+  auto slots = std::make_unique<std::atomic<double>[]>(static_cast<std::size_t>(k_) * k_);
+  for (int i = 0; i < k_ * k_; ++i) slots[i].store(-1.0, std::memory_order_relaxed);
+  pairs.to.emplace_back(b, std::move(slots));
+  return pairs.to.back().second.get();
 }
 
 }  // namespace rumex::dtsp::detail

@@ -6,9 +6,10 @@
 // candidate weeds are computed up front; any other is computed when first
 // asked for and kept (computing all of them took 7 s at 400 weeds, K = 10,
 // most never read). Beyond, only the candidate lengths are stored (n m K^2
-// doubles: 2000 weeds, m = 12, K = 10 is 19 MB) and any other length is
-// computed each time it is asked for, which the local search rarely does:
-// its moves join weeds to candidates.
+// doubles: 2000 weeds, m = 12, K = 10 is 19 MB) and any other pair of
+// weeds gets its K^2 slots when first read, filled as read: the local search
+// joins a weed to a candidate's tour neighbours too, and computing those each
+// time was most of the first local search at 10 000 weeds (9 s).
 //
 // Lookups are safe from several threads: a length computed by two threads at
 // once is stored twice, with the same value.
@@ -22,6 +23,8 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -67,6 +70,7 @@ class DubinsCosts {
 
  private:
   double sparse(int a, int ha, int b, int hb) const;
+  std::atomic<double>* extra_slots(int a, int b) const;
   double compute(int a, int ha, int b, int hb) const;
   std::pair<dubins::Pose, std::optional<dubins::Pose>> poses(int a, int ha, int b, int hb) const;
 
@@ -81,6 +85,13 @@ class DubinsCosts {
   mutable std::vector<std::atomic<double>> full_;  // [(n K)^2], -1 until computed; or empty
   std::vector<double> candidates_;  // [n][m][K][K] when full_ is empty
   int m_ = 0;
+  // When full_ is empty: per weed a, the other weeds b read so far with
+  // their K^2 slots (-1 until computed), under a lock per weed.
+  struct ExtraPairs {
+    std::mutex lock;
+    std::vector<std::pair<int, std::unique_ptr<std::atomic<double>[]>>> to;
+  };
+  mutable std::vector<ExtraPairs> extra_;
 };
 
 }  // namespace rumex::dtsp::detail

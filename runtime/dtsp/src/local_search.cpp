@@ -6,12 +6,16 @@
 
 namespace rumex::dtsp::detail {
 
-// Optimal headings for a fixed order.
+// Optimal headings for a fixed order. The cycle DP reads each edge's K^2
+// lengths K times: they are looked up once, into a table.
 void best_headings(const DubinsCosts& c, Tour& t) {
-  const int n = static_cast<int>(t.order.size());
-  t.heading = detail::best_cycle_headings(n, c.headings(), [&](int i, int a, int b) {
-    return c(t.order[i], a, t.order[(i + 1) % n], b);
-  });
+  const int n = static_cast<int>(t.order.size()), k = c.headings();
+  std::vector<double> edge(static_cast<std::size_t>(n) * k * k);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < k; ++a)
+      for (int b = 0; b < k; ++b) edge[(static_cast<std::size_t>(i) * k + a) * k + b] = c(t.order[i], a, t.order[(i + 1) % n], b);
+  t.heading = detail::best_cycle_headings(
+      n, k, [&](int i, int a, int b) { return edge[(static_cast<std::size_t>(i) * k + a) * k + b]; });
 }
 
 // Moves weeds next to one of their near weeds, with their best heading there,
@@ -94,9 +98,15 @@ bool reverse_stretch(const DubinsCosts& c, const std::vector<std::vector<int>>& 
   return improved;
 }
 
-void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t) {
+void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t,
+                  const std::function<bool()>& keep_going) {
+  const auto stop = [&] { return keep_going && !keep_going(); };
   for (;;) {
-    while (relocate(c, near, t) || reverse_stretch(c, near, t)) {
+    while (!stop() && (relocate(c, near, t) || reverse_stretch(c, near, t))) {
+    }
+    if (stop()) {
+      best_headings(c, t);  // the headings for the order reached
+      return;
     }
     const double before = length(c, t);
     best_headings(c, t);

@@ -2,6 +2,7 @@
 // search that applies them until none improves.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "dubins_costs.hpp"
@@ -22,6 +23,10 @@ bool reverse_stretch(const DubinsCosts& c, const std::vector<std::vector<int>>& 
 double rechoose_headings(const DubinsCosts& c, Tour& t, int a, int b);
 // Both sweeps until neither improves, then the optimal headings, until those
 // do not improve either.
-void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t);
+// Stops between sweeps once keep_going() is false (if given): on dense fields
+// of thousands of weeds one local search from the Euclidean tour takes
+// longer than a whole time limit.
+void local_search(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t,
+                  const std::function<bool()>& keep_going = {});
 
 }  // namespace rumex::dtsp::detail

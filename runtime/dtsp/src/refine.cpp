@@ -38,7 +38,7 @@ double free_or_infinite(const FreeSpaceLengths& space, const dubins::Pose& from,
 // ones the path DP cut at the first weed (below).
 constexpr int kExactCycleUpTo = 1000;
 // Weeds whose pairs are timed to size the fine set under a deadline.
-constexpr int kProbeWeeds = 20;
+constexpr int kProbeWeeds = 200;
 // Positions whose pair lengths are computed at a time.
 constexpr int kStretch = 64;
 
@@ -90,11 +90,14 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
   Plan kept = plan;
   kept.closed = !open;
   if (deadline && now() >= *deadline) return kept;
-  // With a deadline, the fine set shrinks to what the time left allows (the
-  // pair lengths are the work, n fine^2 of them, timed on the first stretch),
-  // and the plan's own headings stay candidates (so that any fine set, not
-  // only multiples of the plan's K, never lengthens it).
-  const bool keep_own = free_space || deadline;
+  // With a deadline the time left may not allow every fine heading: the
+  // pair lengths are the work, n fine^2 of them (timed on the first pairs),
+  // and the cycle DP's n fine^3 steps about as much again on small fields.
+  // Then the fine set shrinks to what it allows, and the plan's own headings
+  // stay candidates (so that any fine set, not only multiples of the plan's
+  // K, never lengthens it). Where all fit, the result is the one without a
+  // deadline.
+  bool reduced = false;
   if (deadline) {
     const Clock::time_point started = now();
     int pairs = 0;
@@ -106,12 +109,17 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
       }
     const double per_pair_s = std::chrono::duration<double>(now() - started).count() / pairs;
     const double left_s = std::chrono::duration<double>(*deadline - now()).count();
-    // n k^2 pairs on two cores; the DP and the rest take about a third more.
-    const double affordable = std::sqrt(std::max(0.0, left_s * 2.0 / 1.35 / (per_pair_s * n)));
-    fine = std::min(fine, static_cast<int>(affordable) - 1);
-    if (fine < 2) return kept;
+    // n k^2 pairs on two cores, and the DP after them.
+    const double dp_factor = !open && n <= kExactCycleUpTo ? 2.0 : 1.35;
+    const int affordable = static_cast<int>(std::sqrt(std::max(0.0, left_s * 2.0 / dp_factor / (per_pair_s * n))));
+    if (affordable < fine) {
+      reduced = true;
+      fine = affordable - 1;  // and the plan's own heading
+      if (fine < 2) return kept;
+    }
   }
-  // Through free space (and with a deadline), each position also keeps the
+  const bool keep_own = free_space || reduced;
+  // Through free space (and with a reduced set), each position also keeps the
   // plan's own heading as candidate `fine`: the plan's tour, detours and all,
   // stays feasible for the DP, so the result is never longer than the plan.
   // Without either, the candidates are the fine set alone.
@@ -151,7 +159,7 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
     return cut ? 0.0 : stretch(i, a, b);
   };
   Plan refined{plan.order, {}, 0.0, !open};
-  if (!open && n <= kExactCycleUpTo && !deadline) {
+  if (!open && n <= kExactCycleUpTo && !reduced) {
     // The cycle DP reads every pair k times: all n k^2 kept.
     std::vector<std::vector<double>> edge(n, std::vector<double>(static_cast<std::size_t>(k) * k));
     detail::on_two_cores([&](int first, int stride) {

@@ -58,9 +58,12 @@ std::size_t entry_stop(const std::vector<dubins::Pose>& stops, const dubins::Pos
   return best;
 }
 
-FieldReference reference_lengths(const Field& field) {
+FieldReference reference_lengths(const Field& field, std::optional<std::chrono::steady_clock::time_point> bound_deadline,
+                                 dtsp::PhaseClock* phases) {
   dtsp::EuclideanTour tour = dtsp::euclidean_tour(field.weeds);
-  const double bound = dtsp::held_karp_bound(field.weeds, 300, tour.length_m);
+  if (phases) phases->end("Euclidean tour");
+  const double bound = dtsp::held_karp_bound(field.weeds, 300, tour.length_m, bound_deadline);
+  if (phases) phases->end("lower bound");
   return {tour.length_m, bound, std::move(tour.order)};
 }
 
@@ -127,6 +130,7 @@ void add_detours(const Field& field, double robot_radius_m, double turning_radiu
 
 PlannedTour plan_field(const Field& field, Method method, const PlanSettings& settings, double robot_radius_m) {
   const auto start = std::chrono::steady_clock::now();
+  dtsp::PhaseClock clock;
   dtsp::PlanOptions options = settings.planner;
   if (!options.free_space && (!field.boundary.empty() || !field.obstacles.empty()))
     options.free_space = std::make_shared<dtsp::FreeSpaceLengths>(planning_space(field, robot_radius_m));
@@ -134,10 +138,15 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
                     : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, options)
                     : method == Method::kExact     ? dtsp::plan_exact(field.weeds, options)
                                                    : dtsp::plan_euclidean(field.weeds, options);
+  clock.end_as(plan.phases, std::string(to_string(method)) + " plan");
   // Both answer the generalized TSP on K headings; finer ones still shorten it.
-  if ((method == Method::kCoupled || method == Method::kExact) && settings.refine_headings > 0)
+  int fine_headings = 0;
+  if ((method == Method::kCoupled || method == Method::kExact) && settings.refine_headings > 0) {
     plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m,
-                                 settings.planner.open, options.free_space.get());
+                                 settings.planner.open, options.free_space.get(), settings.refine_deadline);
+    fine_headings = plan.fine_headings;
+    clock.end("refine headings");
+  }
   std::vector<dubins::Pose> stops;
   for (std::size_t i = 0; i < plan.order.size(); ++i) {
     const dtsp::Weed& w = field.weeds[plan.order[i]];
@@ -156,8 +165,12 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
       settings.planner.open ? std::optional(settings.planner.open->start) : std::nullopt;
   planned.tour = tour_through(plan.order, stops, settings.planner.turning_radius_m, open_start);
   if (options.free_space) add_detours(*options.free_space, settings.planner.turning_radius_m, planned.tour);
+  clock.end("tour and detours");
   planned.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   check_against_field(field, robot_radius_m, planned);
+  clock.end("fence and obstacle checks");
+  planned.phases = clock.phases();
+  planned.fine_headings = fine_headings;
   return planned;
 }
 

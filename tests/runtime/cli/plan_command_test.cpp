@@ -53,6 +53,21 @@ TEST_CASE("rumex plan writes a tour and a plan that agree with each other", "[cl
         Approx(rumex::dtsp::dubins_tour_length(weeds, order, headings, 0.5)).epsilon(1e-12));
   CHECK(plan["lower_bound_m"].get<double>() <= plan["euclidean_tour_m"].get<double>() + 1e-9);
   CHECK(plan["euclidean_tour_m"].get<double>() <= plan["length_m"].get<double>());
+  // Where the time went, phase by phase in the order they ran: the limit
+  // bounds all of them, not only the search.
+  std::vector<std::string> phases;
+  double total_s = 0.0;
+  for (const auto& phase : plan["phase_seconds"]) {
+    phases.push_back(phase["phase"].get<std::string>());
+    CHECK(phase["seconds"].get<double>() >= 0.0);
+    total_s += phase["seconds"].get<double>();
+  }
+  CHECK(phases == std::vector<std::string>{"read field", "reachability", "Euclidean tour", "lower bound",
+                                           "neighbour lists", "Dubins costs", "first local search", "search",
+                                           "refine headings", "tour and detours", "fence and obstacle checks",
+                                           "files and figures"});
+  CHECK(total_s > 0.0);
+  CHECK(plan["time_limit_s"].get<double>() == 5.0);  // the default
   fs::remove_all(dir);
 }
 

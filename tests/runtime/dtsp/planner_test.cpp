@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
@@ -97,6 +98,37 @@ TEST_CASE("a bound whose ascent is cut short is weaker, never invalid", "[dtsp][
     CHECK(cut > 0.0);
     CHECK(cut <= bound);
   }
+}
+
+TEST_CASE("a refinement whose deadline has passed keeps the plan; one with time to spare refines as without",
+          "[dtsp][refine]") {
+  const auto w = uniform_field(40, 6.0, 8.0, 5);
+  PlanOptions o;
+  o.rounds = 20;
+  o.time_limit_s = 60;
+  const Plan plan = plan_coupled(w, o);
+  const Plan free = refine_headings(w, plan, 40, o.turning_radius_m);
+  CHECK(free.fine_headings == 40);
+  CHECK(free.length_m <= plan.length_m);
+  const Plan late =
+      refine_headings(w, plan, 40, o.turning_radius_m, std::nullopt, nullptr, std::chrono::steady_clock::now());
+  CHECK(late.headings_rad == plan.headings_rad);
+  CHECK(late.fine_headings == 0);
+  const Plan early = refine_headings(w, plan, 40, o.turning_radius_m, std::nullopt, nullptr,
+                                     std::chrono::steady_clock::now() + std::chrono::hours(1));
+  CHECK(early.headings_rad == free.headings_rad);
+  CHECK(early.length_m == free.length_m);
+}
+
+TEST_CASE("the coupled plan says where its time went", "[dtsp][phases]") {
+  const auto w = uniform_field(30, 5.0, 7.0, 2);
+  PlanOptions o;
+  o.rounds = 10;
+  o.time_limit_s = 60;
+  const Plan plan = plan_coupled(w, o);
+  std::vector<std::string> names;
+  for (const PhaseSeconds& p : plan.phases) names.push_back(p.name);
+  CHECK(names == std::vector<std::string>{"neighbour lists", "Dubins costs", "first local search", "search"});
 }
 
 TEST_CASE("the planners refuse bad fields and options", "[dtsp][errors]") {

@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "rumex/dtsp/phase_clock.hpp"
 #include "rumex/dubins/dubins.hpp"
 
 namespace rumex::dtsp {
@@ -39,7 +40,7 @@ struct PlanOptions {
   std::uint64_t seed = 1;   // the perturbations of the coupled search
   int rounds = 200;         // perturbation rounds of the coupled search
   // Remove-and-reinsert rounds before them (-1: 100 per weed, at least
-  // 10 000); they stop at 60 % of the time limit.
+  // 10 000); they stop at 60 % of what the set-up left of the time limit.
   int removal_rounds = -1;
   double time_limit_s = 5;  // stops the rounds early (then results depend on speed)
   // Unset: the closed tour (the paper's). Set: the open path from start.
@@ -73,6 +74,9 @@ struct Plan {
   // The headings per weed refine_headings chose these from; 0: not refined
   // (the search's K).
   int fine_headings = 0;
+  // Where plan_coupled's time went (neighbour lists, Dubins costs, first
+  // local search, search); empty for the other planners.
+  std::vector<PhaseSeconds> phases;
 };
 
 // Beyond the paper: the best headings for the plan's fixed order from a much

@@ -6,6 +6,7 @@
 // along their detours.
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ inline constexpr double kPlanMargin_m = 0.1;
 struct PlanSettings {
   dtsp::PlanOptions planner;  // planner.open: an open path from its start
   int refine_headings = 80;  // coupled and exact: re-choose headings from this many (0: off)
+  // The refinement ends by then, with fewer headings if need be
+  // (dtsp::refine_headings); unset: all refine_headings, however long.
+  std::optional<std::chrono::steady_clock::time_point> refine_deadline;
 };
 
 // A closed tour: stops[i] is field.weeds[order[i]] with its heading;
@@ -79,6 +83,8 @@ struct PlannedTour {
   Method method = Method::kCoupled;
   Tour tour;
   double seconds = 0.0;
+  std::vector<dtsp::PhaseSeconds> phases;  // of plan_field: the planner's, refinement, detours, checks
+  int fine_headings = 0;                   // the refinement's headings per weed (0: none)
   std::vector<Stretch> outside_fence;           // empty without a boundary
   std::vector<ObstacleCrossing> through_obstacles;  // clearance: the robot radius
 };
@@ -91,7 +97,12 @@ struct FieldReference {
   std::vector<int> euclidean_order;
 };
 
-FieldReference reference_lengths(const Field& field);
+// The Euclidean tour and the Held-Karp bound (its ascent ends by
+// bound_deadline if given: a weaker bound, never an invalid one); `phases`,
+// if given, gets their seconds.
+FieldReference reference_lengths(const Field& field,
+                                 std::optional<std::chrono::steady_clock::time_point> bound_deadline = std::nullopt,
+                                 dtsp::PhaseClock* phases = nullptr);
 
 // Throws std::invalid_argument for an unusable field or settings.
 PlannedTour plan_field(const Field& field, Method method, const PlanSettings& settings, double robot_radius_m);
