@@ -27,3 +27,9 @@ target_link_libraries(detour_bench PRIVATE rumex::detour fmt::fmt)
 # The coupled planner with a fence and obstacles: blind and with free space.
 add_executable(dtsp_obstacles_bench dtsp_obstacles_bench.cpp)
 target_link_libraries(dtsp_obstacles_bench PRIVATE rumex::dtsp fmt::fmt)
+
+# `rumex plan` end to end on thousands of weeds: wall time against
+# --time-limit, peak memory, seconds per phase (issue 15).
+add_executable(plan_scale_bench plan_scale_bench.cpp)
+target_link_libraries(plan_scale_bench PRIVATE rumex::dtsp fmt::fmt nlohmann_json::nlohmann_json)
+add_dependencies(plan_scale_bench rumex)

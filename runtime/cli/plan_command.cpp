@@ -37,8 +37,9 @@ Action add_plan_command(CLI::App& app, std::ostream& out, std::ostream& err) {
           << " weeds the robot cannot visit: " << skipped_list(stage.chosen) << "\n";
     add_plan_files(stage, args->planner, folder);
     out << summary(stage, nullptr);
-    // The PNGs get what is left of the limit (half a second at least).
-    folder.set_render_timeout(std::max(0.5, seconds_left(stage.deadline)));
+    // The PNGs get what is left of the limit (a fifth of a second at least:
+    // a figure that takes longer is left out, with a warning).
+    folder.set_render_timeout(std::max(0.2, seconds_left(stage.deadline)));
     out << "wrote\n" << folder.write_all(err);
     warn_if_over_limit(stage, args->planner.time_limit_s, err);
     return 0;
