@@ -87,7 +87,7 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
       ->check(kRemovalRounds)
       ->capture_default_str();
   c.add_option("--time-limit", a.time_limit_s,
-               "Stop the coupled search's phases after this, seconds (set-up and a last re-ordering pass come on top)")
+               "Seconds the whole plan may take, from reading the field to the written files (below what a field's set-up takes, that set-up's time: rumex says so)")
       ->check(kTimeLimit)
       ->capture_default_str();
   c.add_option("--refine", a.refine, "Re-choose the coupled (or exact) plan's headings from this many per weed (0: off)")

@@ -86,23 +86,28 @@ double seconds_left(Clock::time_point t) { return std::chrono::duration<double>(
 void warn_if_over_limit(const PlanStage& stage, double time_limit_s, std::ostream& err) {
   const double wall_s = -seconds_left(stage.started);
   if (wall_s <= 1.1 * time_limit_s) return;
-  double floor_s = 0.0;
+  // The floor: all but the phases that shrink with the limit (the bound's
+  // ascent, the search and the refinement), the files' writing and the
+  // figures' rendering after plan.json included.
+  double shrinking_s = 0.0;
   std::string fixed;
   for (const dtsp::PhaseSeconds& p : stage.phases) {
     const std::string& name = p.name;  // (with --method both: "coupled: search", ...)
     const bool shrinks = name.ends_with("lower bound") || name.ends_with("refine headings") ||
                          (name.ends_with("search") && !name.ends_with("first local search"));
-    if (shrinks) continue;
-    floor_s += p.seconds;
-    if (p.seconds >= 0.1 * wall_s) fixed += fmt::format("{}{} {:.1f} s", fixed.empty() ? "" : ", ", p.name, p.seconds);
+    if (shrinks)
+      shrinking_s += p.seconds;
+    else if (p.seconds >= 0.1 * wall_s)
+      fixed += fmt::format("{}{} {:.1f} s", fixed.empty() ? "" : ", ", name, p.seconds);
   }
+  const double floor_s = wall_s - shrinking_s;
   if (floor_s > time_limit_s)
-    err << fmt::format("rumex: planning took {:.1f} s for --time-limit {:g} s: on this field the set-up alone takes "
-                       "{:.1f} s ({}), a floor no limit goes below\n",
+    err << fmt::format("rumex: planning took {:.1f} s for --time-limit {:g} s: on this field all but the search "
+                       "takes {:.1f} s ({}), a floor no limit goes below\n",
                        wall_s, time_limit_s, floor_s, fixed.empty() ? "many small phases" : fixed);
   else
     err << fmt::format("rumex: planning took {:.1f} s for --time-limit {:g} s: the search and the refinement ran "
-                       "over their shares (the set-up took {:.1f} s); please report it with the field\n",
+                       "over their shares (all else took {:.1f} s); please report it with the field\n",
                        wall_s, time_limit_s, floor_s);
 }
 
@@ -124,10 +129,13 @@ PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, dou
   mission::PlanSettings settings = plan_settings(args);
   // The reference first: its Euclidean tour is every planner's start.
   progress.show("planning: Euclidean tour and lower bound", true);
-  stage.reference = mission::reference_lengths(stage.loaded.field, after(Clock::now(), kBoundShare * limit_s), &clock);
+  stage.reference = mission::reference_lengths(stage.loaded.field, kBoundShare * limit_s, &clock);
   settings.planner.euclidean_order = stage.reference.euclidean_order;
   const bool refines = args.refine > 0;
-  const std::vector<mission::Method> methods = methods_of(args.method);
+  // With two methods the baseline first: the coupled search takes what it
+  // leaves, and tours[0], the one to drive, stays the coupled plan.
+  std::vector<mission::Method> methods = methods_of(args.method);
+  std::reverse(methods.begin(), methods.end());
   for (const mission::Method method : methods) {
     settings.planner.progress = [&progress, method](double elapsed_s, double best_m) {
       progress.show(fmt::format("planning ({}): {:.1f} s, best {:.2f} m", mission::to_string(method), elapsed_s, best_m));
@@ -142,8 +150,9 @@ PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, dou
     std::vector<dtsp::PhaseSeconds> phases = stage.tours.back().phases;
     if (methods.size() > 1)  // which plan each phase belongs to
       for (dtsp::PhaseSeconds& p : phases) p.name = std::string(mission::to_string(method)) + ": " + p.name;
-    clock.end_as(phases, std::string(mission::to_string(method)) + " plan");
+    clock.end_as(phases, methods.size() > 1 ? std::string(mission::to_string(method)) + ": planner" : "planner");
   }
+  std::reverse(stage.tours.begin(), stage.tours.end());
   stage.phases = clock.phases();
   progress.show(fmt::format("planned: {}", phase_line(stage.phases)), true);
   progress.done();

@@ -52,7 +52,7 @@ constexpr int kMostPolishPasses = 10;
 // either improves (one pass at least, more while time is left).
 template <class TimeLeft>
 void polish(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t, TimeLeft&& time_left) {
-  for (int pass = 0; pass < kMostPolishPasses; ++pass) {
+  for (int pass = 0; pass < kMostPolishPasses && time_left(); ++pass) {
     const double before = length(c, t);
     detail::reorder_windows(c, t, kWindow);
     local_search(c, near, t, time_left);

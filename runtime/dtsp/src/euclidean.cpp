@@ -125,8 +125,8 @@ struct Cycle {
 
 // Local search driven by a queue of weeds ("don't-look bits"): a weed is
 // tried as an end of 2-opt moves and of Or-opt runs, and a move queues the
-// ends of the edges it changed. A kick of the iterated search below changes
-// eight edges, so only the weeds around them are looked at again, where
+// ends of the edges it changed. A kick of the iterated search below breaks
+// three edges and makes three, so only the weeds around them are looked at again, where
 // sweeps over every weed cost O(n m) per kick (at 10 000 weeds most of the
 // planner's set-up).
 class QueuedSearch {
@@ -279,9 +279,8 @@ EuclideanTour euclidean_tour(const std::vector<Weed>& weeds) {
       kicked.insert(kicked.end(), order.begin() + cut[1], order.begin() + cut[2]);
       kicked.insert(kicked.end(), order.begin() + cut[0], order.begin() + cut[1]);
       kicked.insert(kicked.end(), order.begin() + cut[2], order.end());
-      std::vector<int> ends;  // of the four edges the kick broke and the four it made
+      std::vector<int> ends;  // of the three edges the kick broke, and so of the three it made
       for (int c : cut) ends.insert(ends.end(), {order[c - 1], order[c]});
-      ends.insert(ends.end(), {order.back(), order.front()});
       improve(kicked, ends);
       const double l = closed_length(weeds, kicked);
       if (l < best - 1e-12) best = l, order = std::move(kicked);

@@ -187,20 +187,24 @@ double held_karp_ascent(const std::vector<Weed>& weeds, int iterations, double u
     best = dense_one_tree(weeds, pi, degree, &mst_parent);  // pi = 0: a bound already
     graph = candidate_graph(weeds, mst_parent);
   }
-  std::vector<double> best_pi = pi;
+  std::vector<double> best_pi = pi, last_exact_pi = pi;
   double best_steer = -std::numeric_limits<double>::infinity(), step_scale = 2.0;
   int since_improvement = 0;
   std::vector<int> parent;
   for (int it = 0; it < iterations; ++it) {
-    if (deadline && std::chrono::steady_clock::now() > *deadline) break;
+    // (The first 1-tree always: at pi = 0 it is the minimum spanning tree's bound.)
+    if (it > 0 && deadline && std::chrono::steady_clock::now() > *deadline) break;
     // On candidate edges, the exact 1-tree now and then: a bound at these
     // penalties, its degrees for this step, and the edges it uses that the
     // candidates lack (a weed the ascent made cheap draws edges from afar),
-    // added so the ascent sees them from now on.
+    // added so the ascent sees them from now on. (Step 0's is the one made
+    // above with the graph.)
     const bool exact = !sparse || it % kExactEvery == 0;
-    const double value = exact ? dense_one_tree(weeds, pi, degree, sparse ? &parent : nullptr)
-                               : sparse_one_tree(weeds, graph, pi, degree);
-    if (sparse && exact) {
+    const double value = sparse && it == 0 ? best
+                         : exact           ? dense_one_tree(weeds, pi, degree, sparse ? &parent : nullptr)
+                                           : sparse_one_tree(weeds, graph, pi, degree);
+    if (sparse && exact) last_exact_pi = pi;
+    if (sparse && exact && it > 0) {
       best = std::max(best, value);
       add_tree_edges(parent, graph);
     }
@@ -219,6 +223,9 @@ double held_karp_ascent(const std::vector<Weed>& weeds, int iterations, double u
     for (int v = 0; v < n; ++v) pi[v] += step * (degree[v] - 2.0);
   }
   if (!sparse) return std::max(best_steer, 0.0);
+  // The best penalties' exact 1-tree, unless it was one of those above or
+  // the clock has run out (best is a bound already).
+  if (best_pi == last_exact_pi || (deadline && std::chrono::steady_clock::now() > *deadline)) return best;
   return std::max(best, dense_one_tree(weeds, best_pi, degree));
 }
 

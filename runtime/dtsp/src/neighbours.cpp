@@ -26,6 +26,7 @@ class KdTree {
   // The m weeds nearest to weed `a` (not a itself), nearest first, ties by
   // index: exactly what sorting all others by (distance, index) gives.
   std::vector<int> nearest(int a, int m) const {
+    if (m <= 0) return {};
     Best best;
     search(a, m, 0, static_cast<int>(index_.size()), 0, best);
     std::vector<int> out(best.size());

@@ -53,14 +53,19 @@ class EdgeStretch {
   EdgeStretch(int n, int k, Length length)
       : n_(n), k_(k), length_(std::move(length)), values_(static_cast<std::size_t>(kStretch) * k * k) {}
   bool holds(int i) const { return i >= first_ && i < first_ + kStretch; }
-  void fill_from(int i) {
+  // False if `deadline` came first (the stretch is then incomplete).
+  bool fill_from(int i, const std::optional<Clock::time_point>& deadline) {
     first_ = i;
     const int last = std::min(n_, i + kStretch);
+    std::atomic<bool> late{false};
     detail::on_two_cores([&](int start, int stride) {
-      for (int p = i + start; p < last; p += stride)
+      for (int p = i + start; p < last && !late; p += stride) {
+        if (deadline && Clock::now() >= *deadline) late = true;
         for (int a = 0; a < k_; ++a)
           for (int b = 0; b < k_; ++b) values_[(static_cast<std::size_t>(p - i) * k_ + a) * k_ + b] = length_(p, a, b);
+      }
     });
+    return !late;
   }
   double operator()(int i, int a, int b) const {
     return values_[(static_cast<std::size_t>(i - first_) * k_ + a) * k_ + b];
@@ -90,6 +95,18 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
   Plan kept = plan;
   kept.closed = !open;
   if (deadline && now() >= *deadline) return kept;
+  std::vector<double> clearance(n, kInf);
+  if (free_space)
+    for (int i = 0; i < n; ++i) {
+      const Weed& w = weeds[plan.order[i]];
+      clearance[i] = free_space->space().clearance_m(freespace::Point{w.x_m, w.y_m});
+    }
+  auto pair_length = [&](const dubins::Pose& from, const dubins::Pose& to, double clear_from, double clear_to,
+                         bool both_planned) {
+    if (!free_space) return dubins::shortest_path(from, to, rho).length_m();
+    if (both_planned) return free_space->length_m(from, to, rho);  // the planner's own edge, detour kept
+    return free_or_infinite(*free_space, from, to, clear_from, clear_to, rho);
+  };
   // With a deadline the time left may not allow every fine heading: the
   // pair lengths are the work, n fine^2 of them (timed on the first pairs),
   // and the cycle DP's n fine^3 steps about as much again on small fields.
@@ -105,7 +122,8 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
       for (int h = 0; h < fine; h += std::max(1, fine / 8), ++pairs) {
         const Weed& a = weeds[plan.order[i]];
         const Weed& b = weeds[plan.order[(i + 1) % n]];
-        (void)dubins::shortest_path({a.x_m, a.y_m, 0.0}, {b.x_m, b.y_m, 2.0 * std::numbers::pi * h / fine}, rho);
+        (void)pair_length({a.x_m, a.y_m, 0.0}, {b.x_m, b.y_m, 2.0 * std::numbers::pi * h / fine}, clearance[i],
+                          clearance[(i + 1) % n], false);
       }
     const double per_pair_s = std::chrono::duration<double>(now() - started).count() / pairs;
     const double left_s = std::chrono::duration<double>(*deadline - now()).count();
@@ -129,18 +147,6 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
     const Weed& w = weeds[plan.order[i]];
     return dubins::Pose{w.x_m, w.y_m, heading(i, h)};
   };
-  std::vector<double> clearance(n, kInf);
-  if (free_space)
-    for (int i = 0; i < n; ++i) {
-      const Weed& w = weeds[plan.order[i]];
-      clearance[i] = free_space->space().clearance_m(freespace::Point{w.x_m, w.y_m});
-    }
-  auto pair_length = [&](const dubins::Pose& from, const dubins::Pose& to, double clear_from, double clear_to,
-                         bool both_planned) {
-    if (!free_space) return dubins::shortest_path(from, to, rho).length_m();
-    if (both_planned) return free_space->length_m(from, to, rho);  // the planner's own edge, detour kept
-    return free_or_infinite(*free_space, from, to, clear_from, clear_to, rho);
-  };
   // The pair lengths from the i-th visited weed with heading a to the next
   // with b are most of the work (12.8 M at 2000 weeds and 80 headings): on
   // both cores, a stretch of positions at a time, as the DP walks the tour
@@ -152,21 +158,22 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
   });
   bool cut = false;
   auto edge_cost = [&](int i, int a, int b) {
-    if (!stretch.holds(i)) {
-      if (deadline && now() >= *deadline) cut = true;
-      if (!cut) stretch.fill_from(i);
-    }
+    if (!stretch.holds(i) && !cut) cut = !stretch.fill_from(i, deadline);
     return cut ? 0.0 : stretch(i, a, b);
   };
   Plan refined{plan.order, {}, 0.0, !open};
   if (!open && n <= kExactCycleUpTo && !reduced) {
     // The cycle DP reads every pair k times: all n k^2 kept.
     std::vector<std::vector<double>> edge(n, std::vector<double>(static_cast<std::size_t>(k) * k));
+    std::atomic<bool> late{false};
     detail::on_two_cores([&](int first, int stride) {
-      for (int i = first; i < n; i += stride)
+      for (int i = first; i < n && !late; i += stride) {
+        if (deadline && now() >= *deadline) late = true;
         for (int a = 0; a < k; ++a)
           for (int b = 0; b < k; ++b) edge[i][a * k + b] = stretch.length(i, a, b);
+      }
     });
+    if (late) return kept;
     auto cycle_cost = [&](int i, int a, int b) { return edge[i][a * k + b]; };
     for (int i = 0; const int h : detail::best_cycle_headings(n, k, cycle_cost)) refined.headings_rad.push_back(heading(i++, h));
   } else if (!open) {
@@ -200,9 +207,11 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
   refined.length_m = open ? dubins_path_length(weeds, refined.order, refined.headings_rad, rho, *open, free_space)
                           : dubins_tour_length(weeds, refined.order, refined.headings_rad, rho, free_space);
   refined.fine_headings = fine;
-  // Every candidate blocked on some edge (no plan heading kept, or a plan
-  // whose edge has no detour either): the plan stands as it was.
-  if (keep_own && !(refined.length_m <= plan.length_m)) return kept;
+  // Never longer than the plan: a fine set without the plan's headings
+  // (fewer than its K, or no multiple of it), or every candidate blocked on
+  // some edge (no plan heading kept, or a plan whose edge has no detour
+  // either), leaves the plan as it was.
+  if (!(refined.length_m <= plan.length_m)) return kept;
   return refined;
 }
 

@@ -58,11 +58,14 @@ std::size_t entry_stop(const std::vector<dubins::Pose>& stops, const dubins::Pos
   return best;
 }
 
-FieldReference reference_lengths(const Field& field, std::optional<std::chrono::steady_clock::time_point> bound_deadline,
-                                 dtsp::PhaseClock* phases) {
+FieldReference reference_lengths(const Field& field, std::optional<double> bound_seconds, dtsp::PhaseClock* phases) {
   dtsp::EuclideanTour tour = dtsp::euclidean_tour(field.weeds);
   if (phases) phases->end("Euclidean tour");
-  const double bound = dtsp::held_karp_bound(field.weeds, 300, tour.length_m, bound_deadline);
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  if (bound_seconds)
+    deadline = std::chrono::steady_clock::now() +
+               std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(*bound_seconds));
+  const double bound = dtsp::held_karp_bound(field.weeds, 300, tour.length_m, deadline);
   if (phases) phases->end("lower bound");
   return {tour.length_m, bound, std::move(tour.order)};
 }
@@ -138,7 +141,7 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
                     : method == Method::kDecoupled ? dtsp::plan_decoupled(field.weeds, options)
                     : method == Method::kExact     ? dtsp::plan_exact(field.weeds, options)
                                                    : dtsp::plan_euclidean(field.weeds, options);
-  clock.end_as(plan.phases, std::string(to_string(method)) + " plan");
+  clock.end_as(plan.phases, "planner");
   // Both answer the generalized TSP on K headings; finer ones still shorten it.
   int fine_headings = 0;
   if ((method == Method::kCoupled || method == Method::kExact) && settings.refine_headings > 0) {

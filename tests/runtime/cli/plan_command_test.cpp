@@ -58,7 +58,9 @@ TEST_CASE("rumex plan writes a tour and a plan that agree with each other", "[cl
   std::vector<std::string> phases;
   double total_s = 0.0;
   for (const auto& phase : plan["phase_seconds"]) {
-    phases.push_back(phase["phase"].get<std::string>());
+    // ("planner": what the planner's own phases leave over, listed when a
+    // millisecond or more, which depends on the machine)
+    if (phase["phase"] != "planner") phases.push_back(phase["phase"].get<std::string>());
     CHECK(phase["seconds"].get<double>() >= 0.0);
     total_s += phase["seconds"].get<double>();
   }

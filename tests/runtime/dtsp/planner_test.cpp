@@ -120,6 +120,33 @@ TEST_CASE("a refinement whose deadline has passed keeps the plan; one with time 
   CHECK(early.length_m == free.length_m);
 }
 
+TEST_CASE("refining from fewer headings than the plan's, or from no multiple of them, never lengthens it",
+          "[dtsp][refine]") {
+  const auto w = uniform_field(40, 6.0, 8.0, 5);
+  PlanOptions o;
+  o.rounds = 20;
+  o.time_limit_s = 60;
+  const Plan plan = plan_coupled(w, o);  // K = 10
+  for (int fine : {3, 7, 15}) {
+    INFO(fine << " fine headings");
+    CHECK(refine_headings(w, plan, fine, o.turning_radius_m).length_m <= plan.length_m);
+  }
+}
+
+TEST_CASE("beyond a thousand weeds a closed tour's headings are refined along it from its first weed",
+          "[dtsp][refine]") {
+  const auto w = uniform_field_at_paper_density(1100, 3);
+  Plan start;
+  start.order = euclidean_tour(w).order;
+  start.headings_rad.assign(start.order.size(), 0.0);
+  start.length_m = dubins_tour_length(w, start.order, start.headings_rad, 0.5);
+  const Plan refined = refine_headings(w, start, 8, 0.5);
+  CHECK(refined.fine_headings == 8);
+  CHECK(refined.headings_rad.front() == start.headings_rad.front());  // the cut keeps its heading
+  CHECK(refined.length_m < start.length_m);
+  CHECK(refined.length_m == Approx(dubins_tour_length(w, refined.order, refined.headings_rad, 0.5)).epsilon(1e-12));
+}
+
 TEST_CASE("the coupled plan says where its time went", "[dtsp][phases]") {
   const auto w = uniform_field(30, 5.0, 7.0, 2);
   PlanOptions o;

@@ -76,7 +76,7 @@ struct Plan {
   int fine_headings = 0;
   // Where plan_coupled's time went (neighbour lists, Dubins costs, first
   // local search, search); empty for the other planners.
-  std::vector<PhaseSeconds> phases;
+  std::vector<PhaseSeconds> phases = {};
 };
 
 // Beyond the paper: the best headings for the plan's fixed order from a much
@@ -155,8 +155,9 @@ EuclideanTour euclidean_tour(const std::vector<Weed>& weeds);
 // here unless given as tour_length_m. Beyond 1000 weeds the ascent's 1-trees
 // use candidate edges only (each weed's 10 nearest and the minimum spanning
 // tree's), O(n log n) a step, and the bound is one exact O(n^2) 1-tree at
-// the best penalties found. The ascent stops at `deadline` if given: the
-// bound is then weaker, never invalid.
+// the best penalties found. The ascent stops at `deadline` if given (after
+// its first 1-tree, the minimum spanning tree's): the bound is then weaker,
+// never invalid.
 double held_karp_bound(const std::vector<Weed>& weeds, int iterations = 300,
                        std::optional<double> tour_length_m = std::nullopt,
                        std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);

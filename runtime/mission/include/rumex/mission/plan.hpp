@@ -97,11 +97,10 @@ struct FieldReference {
   std::vector<int> euclidean_order;
 };
 
-// The Euclidean tour and the Held-Karp bound (its ascent ends by
-// bound_deadline if given: a weaker bound, never an invalid one); `phases`,
+// The Euclidean tour and the Held-Karp bound (its ascent ends after
+// bound_seconds if given: a weaker bound, never an invalid one); `phases`,
 // if given, gets their seconds.
-FieldReference reference_lengths(const Field& field,
-                                 std::optional<std::chrono::steady_clock::time_point> bound_deadline = std::nullopt,
+FieldReference reference_lengths(const Field& field, std::optional<double> bound_seconds = std::nullopt,
                                  dtsp::PhaseClock* phases = nullptr);
 
 // Throws std::invalid_argument for an unusable field or settings.
