@@ -92,8 +92,12 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
   if (plan.headings_rad.size() != plan.order.size())
     throw std::invalid_argument("refine_headings: one heading per visited weed, please");
   const auto now = [] { return std::chrono::steady_clock::now(); };
+  // The plan's own length, as the result's is priced (a caller's plan may
+  // leave length_m unset, e.g. an order with headings still to choose).
   Plan kept = plan;
   kept.closed = !open;
+  kept.length_m = open ? dubins_path_length(weeds, plan.order, plan.headings_rad, rho, *open, free_space)
+                       : dubins_tour_length(weeds, plan.order, plan.headings_rad, rho, free_space);
   if (deadline && now() >= *deadline) return kept;
   std::vector<double> clearance(n, kInf);
   if (free_space)
@@ -211,7 +215,7 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
   // (fewer than its K, or no multiple of it), or every candidate blocked on
   // some edge (no plan heading kept, or a plan whose edge has no detour
   // either), leaves the plan as it was.
-  if (!(refined.length_m <= plan.length_m)) return kept;
+  if (!(refined.length_m <= kept.length_m)) return kept;
   return refined;
 }
 

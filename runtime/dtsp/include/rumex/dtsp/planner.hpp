@@ -81,15 +81,15 @@ struct Plan {
 
 // Beyond the paper: the best headings for the plan's fixed order from a much
 // finer set (fine_headings per weed, spaced 2 pi / fine_headings), by dynamic
-// programming around the cycle. With fine_headings a multiple of the plan's K
-// the result is never longer. Returns the refined plan.
+// programming around the cycle. The result is never longer than `plan`
+// through the same poses (its length computed here; plan.length_m is not
+// read): where the fine set does not beat it (fewer headings than the
+// plan's K, or no multiple of them), `plan` itself is returned.
 // For an open plan pass its ends: the DP then runs along the path.
 // With `free_space` (may be null) a fine heading pair whose plain Dubins path
 // is blocked is not a candidate (no detours are searched for the n fine^2
 // pairs), each weed keeps the plan's own heading as one more candidate, and
-// lengths count detours: the result is never longer than `plan` through free
-// space (plan.length_m must be priced that way), and is `plan` itself when
-// no refinement is free of contact.
+// lengths count detours.
 // Closed tours of more than 1000 weeds: the cycle cut at its first weed,
 // which keeps its heading (O(n k^2) instead of O(n k^3)).
 // With a `deadline`, fine_headings shrinks to what the time left allows
