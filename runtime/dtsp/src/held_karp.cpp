@@ -27,6 +27,24 @@ constexpr int kAscentNeighbours = 10;
 // Steps of that ascent between exact 1-trees.
 constexpr int kExactEvery = 10;
 
+// A tree on weeds 1..n-1 of cost `tree` made a 1-tree: weed 0 joined by its
+// two cheapest edges of all. Returns the 1-tree's bound value.
+double with_weed_zero(const std::vector<Weed>& weeds, const std::vector<double>& pi, double tree,
+                      std::vector<int>& degree) {
+  const int n = static_cast<int>(weeds.size());
+  auto cost = [&](int i, int j) { return distance(weeds[i], weeds[j]) + pi[i] + pi[j]; };
+  int first = -1, second = -1;
+  for (int v = 1; v < n; ++v) {
+    if (first < 0 || cost(0, v) < cost(0, first)) second = first, first = v;
+    else if (second < 0 || cost(0, v) < cost(0, second)) second = v;
+  }
+  tree += cost(0, first) + cost(0, second);
+  degree[0] = 2;
+  ++degree[first];
+  ++degree[second];
+  return tree - 2.0 * std::accumulate(pi.begin(), pi.end(), 0.0);
+}
+
 // The cheapest 1-tree over all n^2 edges (Prim on 1..n-1, plus the two
 // cheapest edges at 0); fills degree, and parent when given. O(n^2).
 double dense_one_tree(const std::vector<Weed>& weeds, const std::vector<double>& pi, std::vector<int>& degree,
@@ -69,17 +87,8 @@ double dense_one_tree(const std::vector<Weed>& weeds, const std::vector<double>&
     outside[next] = outside.back();
     outside.pop_back();
   }
-  int first = -1, second = -1;
-  for (int v = 1; v < n; ++v) {
-    if (first < 0 || cost(0, v) < cost(0, first)) second = first, first = v;
-    else if (second < 0 || cost(0, v) < cost(0, second)) second = v;
-  }
-  tree += cost(0, first) + cost(0, second);
-  degree[0] = 2;
-  ++degree[first];
-  ++degree[second];
   if (parent_out) *parent_out = std::move(parent);
-  return tree - 2.0 * std::accumulate(pi.begin(), pi.end(), 0.0);
+  return with_weed_zero(weeds, pi, tree, degree);
 }
 
 // Adds the edges of a tree given by its parents to `graph`, both ways.
@@ -142,16 +151,7 @@ double sparse_one_tree(const std::vector<Weed>& weeds, const std::vector<std::ve
     ++degree[v];
     join(v);
   }
-  int first = -1, second = -1;
-  for (int v = 1; v < n; ++v) {
-    if (first < 0 || cost(0, v) < cost(0, first)) second = first, first = v;
-    else if (second < 0 || cost(0, v) < cost(0, second)) second = v;
-  }
-  tree += cost(0, first) + cost(0, second);
-  degree[0] = 2;
-  ++degree[first];
-  ++degree[second];
-  return tree - 2.0 * std::accumulate(pi.begin(), pi.end(), 0.0);
+  return with_weed_zero(weeds, pi, tree, degree);
 }
 
 }  // namespace
