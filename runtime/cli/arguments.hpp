@@ -20,7 +20,10 @@ struct PlannerArgs {
   std::uint64_t seed = 1;
   int rounds = 200;
   int removal_rounds = -1;
-  double time_limit_s = 5.0;
+  // The whole plan's (every phase bounded, see stages.hpp): enough for a
+  // field of a few hundred weeds among obstacles to finish its search by its
+  // rounds (the bundled paddock's set-up alone, detours included, takes 8 s).
+  double time_limit_s = 20.0;
   int refine = 80;
   std::vector<double> start;  // x, y, heading; empty: none
   bool open = false;          // an open path from start instead of the closed tour

@@ -69,7 +69,7 @@ TEST_CASE("rumex plan writes a tour and a plan that agree with each other", "[cl
                                            "refine headings", "tour and detours", "fence and obstacle checks",
                                            "files and figures"});
   CHECK(total_s > 0.0);
-  CHECK(plan["time_limit_s"].get<double>() == 5.0);  // the default
+  CHECK(plan["time_limit_s"].get<double>() == 20.0);  // the default
   fs::remove_all(dir);
 }
 
