@@ -107,6 +107,9 @@ add_library(rumex_dtsp STATIC
   dtsp/src/field_checks.cpp
   dtsp/src/euclidean.cpp
   dtsp/src/held_karp.cpp
+  dtsp/src/turning_bound.cpp
+  dtsp/src/turning_charges.cpp
+  dtsp/src/split_tree.cpp
   dtsp/src/dubins_costs.cpp
   dtsp/src/coupled.cpp
   dtsp/src/exact.cpp
