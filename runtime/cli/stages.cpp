@@ -93,7 +93,8 @@ void warn_if_over_limit(const PlanStage& stage, double time_limit_s, std::ostrea
   std::string fixed;
   for (const dtsp::PhaseSeconds& p : stage.phases) {
     const std::string& name = p.name;  // (with --method both: "coupled: search", ...)
-    const bool shrinks = name.ends_with("lower bound") || name.ends_with("refine headings") ||
+    const bool shrinks = name.ends_with("lower bound") || name.ends_with("turning bound") ||
+                         name.ends_with("refine headings") ||
                          (name.ends_with("search") && !name.ends_with("first local search"));
     if (shrinks)
       shrinking_s += p.seconds;
@@ -141,10 +142,14 @@ PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, dou
       progress.show(fmt::format("planning ({}): {:.1f} s, best {:.2f} m", mission::to_string(method), elapsed_s, best_m));
     };
     progress.show(fmt::format("planning ({}): {}", mission::to_string(method), phase_line(clock.phases())), true);
-    // The search takes what is left but the refinement's and the outputs'
-    // shares; the refinement then ends where the outputs' share begins.
-    settings.planner.time_limit_s =
-        std::max(0.0, seconds_left(outputs_from) - (refines ? kRefineShare * limit_s : 0.0));
+    // The search takes what is left but the turning bound's, the
+    // refinement's and the outputs' shares; the bound then ends where the
+    // refinement's share begins, the refinement where the outputs' does.
+    const double refine_s = refines ? kRefineShare * limit_s : 0.0;
+    settings.planner.time_limit_s = std::max(0.0, seconds_left(outputs_from) - refine_s - kTurningBoundShare * limit_s);
+    settings.turning_bound = true;
+    settings.held_karp_m = stage.reference.lower_bound_m;
+    settings.turning_bound_deadline = after(outputs_from, -refine_s);
     settings.refine_deadline = outputs_from;
     stage.tours.push_back(mission::plan_field(stage.loaded.field, method, settings, robot_radius_m));
     std::vector<dtsp::PhaseSeconds> phases = stage.tours.back().phases;
@@ -198,6 +203,10 @@ void add_plan_files(PlanStage& stage, const PlannerArgs& args, OutputFolder& out
                     {"euclidean_tour_m", stage.reference.euclidean_tour_m},
                     {"lower_bound_m", stage.reference.lower_bound_m},
                     {"ratio_to_lower_bound", main.tour.length_m / stage.reference.lower_bound_m},
+                    {"turning_bound_m", main.turning_bound_m ? ordered_json(*main.turning_bound_m) : ordered_json()},
+                    {"search_length_m", main.search_length_m},
+                    {"search_ratio_to_turning_bound",
+                     main.turning_bound_m ? ordered_json(main.search_length_m / *main.turning_bound_m) : ordered_json()},
                     {"seconds", main.seconds},
                     {"closed", main.tour.closed()},
                     {"weeds", field.weeds.size()},
@@ -331,12 +340,19 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
   std::string t = fmt::format("field           {}\n", describe_field(plan));
   t += fmt::format("{:<16}{:>10}  {:>13}  {:>8}\n", "", "length m", "x lower bound", "seconds");
   t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}\n", "lower bound", bound, 1.0);
+  const mission::PlannedTour& main = plan.tours.front();
+  if (main.turning_bound_m)
+    t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}\n", "turning bound", *main.turning_bound_m,
+                     *main.turning_bound_m / bound);
   t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}\n", "Euclidean tour", plan.reference.euclidean_tour_m,
                    plan.reference.euclidean_tour_m / bound);
   for (const auto& tour : plan.tours)
     t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}  {:>8.2f}\n", mission::to_string(tour.method), tour.tour.length_m,
                      tour.tour.length_m / bound, tour.seconds);
-  const mission::PlannedTour& main = plan.tours.front();
+  if (main.turning_bound_m)
+    t += fmt::format("                (the search's plan at the K candidate headings: {:.2f} m, {:.3f} x the turning "
+                     "bound, which no tour at those headings beats)\n",
+                     main.search_length_m, main.search_length_m / *main.turning_bound_m);
   if (!main.tour.closed())
     t += "                (an open path from the start pose: the bound is for closed tours and bounds it only "
          "with its closing edge)\n";

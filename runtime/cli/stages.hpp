@@ -30,9 +30,10 @@ struct PlanStage {
   std::vector<dtsp::PhaseSeconds> phases;  // up to the planned tours; add_plan_files adds its own
 };
 
-// Shares of --time-limit kept for what comes after the search: the heading
-// refinement, and the files and figures (PNG rendering included). The bound's
-// ascent stops after its own share.
+// Shares of --time-limit kept for what comes after the search: the turning
+// bound, the heading refinement, and the files and figures (PNG rendering
+// included). The Held-Karp bound's ascent stops after its own share.
+inline constexpr double kTurningBoundShare = 0.05;
 inline constexpr double kRefineShare = 0.15;
 inline constexpr double kOutputShare = 0.10;
 inline constexpr double kBoundShare = 0.10;

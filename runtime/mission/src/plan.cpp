@@ -1,6 +1,7 @@
 #include "rumex/mission/plan.hpp"
 
 #include "rumex/dtsp/free_space_lengths.hpp"
+#include "rumex/dtsp/turning_bound.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -142,9 +143,23 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
                     : method == Method::kExact     ? dtsp::plan_exact(field.weeds, options)
                                                    : dtsp::plan_euclidean(field.weeds, options);
   clock.end_as(plan.phases, "planner");
+  const double search_length_m = plan.length_m;
+  std::optional<double> turning_bound_m;
+  const bool on_candidates = method == Method::kCoupled || method == Method::kExact;
+  if (on_candidates && settings.turning_bound && plan.length_m > 0.0) {
+    dtsp::TurningBoundOptions bound;
+    bound.turning_radius_m = options.turning_radius_m;
+    bound.headings_rad = dtsp::candidate_headings(options.headings);
+    bound.open = options.open;
+    if (!options.open) bound.held_karp_m = settings.held_karp_m;
+    bound.tour_length_m = plan.length_m;
+    bound.deadline = settings.turning_bound_deadline;
+    turning_bound_m = dtsp::turning_bound(field.weeds, bound).length_m;
+    clock.end("turning bound");
+  }
   // Both answer the generalized TSP on K headings; finer ones still shorten it.
   int fine_headings = 0;
-  if ((method == Method::kCoupled || method == Method::kExact) && settings.refine_headings > 0) {
+  if (on_candidates && settings.refine_headings > 0) {
     plan = dtsp::refine_headings(field.weeds, plan, settings.refine_headings, settings.planner.turning_radius_m,
                                  settings.planner.open, options.free_space.get(), settings.refine_deadline);
     fine_headings = plan.fine_headings;
@@ -174,6 +189,8 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
   clock.end("fence and obstacle checks");
   planned.phases = clock.phases();
   planned.fine_headings = fine_headings;
+  planned.search_length_m = on_candidates ? search_length_m : planned.tour.length_m;
+  planned.turning_bound_m = turning_bound_m;
   return planned;
 }
 

@@ -53,6 +53,14 @@ TEST_CASE("rumex plan writes a tour and a plan that agree with each other", "[cl
         Approx(rumex::dtsp::dubins_tour_length(weeds, order, headings, 0.5)).epsilon(1e-12));
   CHECK(plan["lower_bound_m"].get<double>() <= plan["euclidean_tour_m"].get<double>() + 1e-9);
   CHECK(plan["euclidean_tour_m"].get<double>() <= plan["length_m"].get<double>());
+  // The turning bound: of tours at the K headings, which the search's plan
+  // is one of (the refined plan, at finer headings, need not be).
+  const double turning = plan["turning_bound_m"].get<double>(), search = plan["search_length_m"].get<double>();
+  CHECK(turning >= plan["lower_bound_m"].get<double>());
+  CHECK(turning <= search);
+  CHECK(plan["search_ratio_to_turning_bound"].get<double>() == Approx(search / turning));
+  CHECK(plan["length_m"].get<double>() <= search + 1e-9);  // the refinement never lengthens it
+  CHECK_THAT(r.out, Catch::Contains("turning bound"));
   // Where the time went, phase by phase in the order they ran: the limit
   // bounds all of them, not only the search.
   std::vector<std::string> phases;
@@ -66,7 +74,8 @@ TEST_CASE("rumex plan writes a tour and a plan that agree with each other", "[cl
   }
   CHECK(phases == std::vector<std::string>{"read field", "reachability", "Euclidean tour", "lower bound",
                                            "neighbour lists", "Dubins costs", "first local search", "search",
-                                           "refine headings", "tour and detours", "fence and obstacle checks",
+                                           "turning bound", "refine headings", "tour and detours",
+                                           "fence and obstacle checks",
                                            "files and figures"});
   CHECK(total_s > 0.0);
   CHECK(plan["time_limit_s"].get<double>() == 20.0);  // the default
@@ -92,6 +101,9 @@ TEST_CASE("rumex plan --method exact writes the optimum, never longer than the c
   o.headings = 8;
   const std::vector<rumex::dtsp::Weed> weeds{{0, 0}, {1, 2}, {3, 1}, {2, 3}, {0.5, 1.5}, {4, 4}};
   CHECK(exact["length_m"].get<double>() == Approx(rumex::dtsp::plan_exact(weeds, o).length_m).epsilon(1e-12));
+  // Without refinement the plan is the optimum at the K headings: no bound of those tours exceeds it.
+  CHECK(exact["turning_bound_m"].get<double>() <= exact["length_m"].get<double>() + 1e-9);
+  CHECK(exact["search_length_m"].get<double>() == exact["length_m"].get<double>());
 
   // Beyond the exact planner's table: its message, and nothing written.
   std::string many = "x,y\n";

@@ -3,33 +3,40 @@
 //
 // The Held-Karp bound is Euclidean: on dense or clustered fields, where most
 // of a plan's length is turning, it says little (plans are 1.5-2.5 x it).
-// This one prices what every tour must do at every weed: arrive along some
-// heading and leave along the same one. Proof sketch (README, "Lower bounds"):
+// This one prices what every tour must do at every weed: arrive at some
+// heading and leave at the same one. Proof sketch (README, "Lower bounds"):
 //
-//   A tour T is a cycle of edges e = (a, h_a) -> (b, h_b) with Dubins length
-//   D(e) >= E(e), the straight line. For theta in [0, 1], split
-//   L(T) = theta sum_e E(e) + sum_e c(e), c(e) = D(e) - theta E(e) >= 0.
-//   The first sum is at least theta H, H the Held-Karp bound (or, for an open
-//   path, the minimum spanning tree of its weeds and ends). In the second, add
-//   to each edge a penalty lambda of its tail's weed and mu of its head's: the
-//   sum grows by exactly sum(lambda) + sum(mu), for each weed is a tail once
-//   and a head once. Charge half of each edge's priced cost to each end:
-//   every weed i, visited at heading h, holds half its in-edge and half its
-//   out-edge, at least half the cheapest edge into (i, h) plus half the
-//   cheapest edge out of (i, h) from or to any other weed at any heading. So
-//     L(T) >= theta H + sum_i min_h [in_i(h) + out_i(h)] / 2 - sum(lambda + mu)
-//   for every theta and every penalty: no tour is shorter, whatever order
-//   and headings it takes. The penalties are chosen by subgradient ascent
-//   (each weed should be the cheapest predecessor and successor of exactly
-//   one other) and theta from a few values; neither choice can make it wrong.
-//   Edges to weeds beyond each weed's nearest candidates are priced by the
-//   straight line to the nearest weed not among them, which they cannot
-//   undercut.
+//   A tour T is a cycle of edges e = (a, h_a) -> (b, h_b) of Dubins length
+//   D(e). Give every pair of weeds {a, b} a share s_ab (any real number) and
+//   split L(T) = sum_e s(e) + sum_e [D(e) - s(e)].
+//   Tree side: T is a 1-tree of the weeds, so for any degree penalties pi the
+//   first sum is at least the cheapest 1-tree under s_ab + pi_a + pi_b, less
+//   2 sum(pi) (Held and Karp's argument, with s for the straight line).
+//   Charge side: add to each edge a penalty lambda of its tail weed, mu of
+//   its head weed, and u(b, h_b) - u(a, h_a) for potentials u per (weed,
+//   heading): the second sum grows by exactly sum(lambda) + sum(mu), for each
+//   weed is a tail once and a head once and each visited node's potential
+//   comes in once and goes out once. Charge half of each priced edge to each
+//   of its ends: weed i, visited at heading h, holds half its in-edge and half
+//   its out-edge, so at least half the cheapest priced edge into (i, h) plus
+//   half the cheapest out of it, from or to any other weed at any of its
+//   headings. Hence for every s, pi, lambda, mu and u
+//     L(T) >= 1-tree(s + pi) - 2 sum(pi)
+//             + sum_i min_h [in_i(h) + out_i(h)] / 2 - sum(lambda + mu),
+//   whatever order and headings T takes. Subgradient ascent chooses them
+//   (each weed the cheapest neighbour of exactly one other each way, each
+//   share toward the side that uses its pair); no choice can make it wrong.
+//   Pairs beyond each weed's nearest candidates keep the share theta0 E
+//   (E the straight line, theta0 <= 1), so their remainder is at least
+//   (1 - theta0) times the distance to the nearest weed not among them.
+//   Open paths: the same charges with the path's start and end as a tail and
+//   a head of their own, and one theta for every share (s = theta E), the
+//   tree side theta times the minimum spanning tree of the weeds and ends.
 //
 // The bound holds for tours whose headings are among `headings_rad` at
-// every weed: a planner's K candidates, or those with the refined headings
-// added. A tour free to take any heading can be shorter than it (by the
-// discretisation's share); the Held-Karp bound holds for those too.
+// every weed: a planner's K candidates. A tour free to take any heading can
+// be shorter than it (refine_headings's plans can); the Held-Karp bound
+// holds for those too.
 #pragma once
 
 #include <chrono>
@@ -46,15 +53,15 @@ struct TurningBoundOptions {
   std::vector<double> headings_rad;
   // Unset: the closed tour. Set: the open path from start (to end if set).
   std::optional<OpenEnds> open;
-  // The Euclidean part of the split: the Held-Karp bound of these weeds
-  // (closed tours; computed here if unset). Open paths use the minimum
-  // spanning tree of the weeds and the path's ends instead.
+  // The Held-Karp bound of these weeds, if known (closed tours; computed
+  // here if unset): the result is never below it. Open paths use the
+  // minimum spanning tree of the weeds and the path's ends instead.
   std::optional<double> held_karp_m;
   // A tour's length, if known (e.g. the plan's), to aim the ascent's steps
   // at; unset: twice the Euclidean part. It changes how fast the bound
   // rises, never whether it is one.
   std::optional<double> tour_length_m;
-  int iterations = 400;  // ascent steps per theta
+  int iterations = 400;  // ascent steps per theta (closed: per theta0, two of them)
   // Weeds beyond each weed's `candidates` nearest are priced by the
   // straight line (see above): more candidates, a tighter bound, more lengths.
   int candidates = 16;
@@ -65,7 +72,7 @@ struct TurningBoundOptions {
 
 struct TurningBound {
   double length_m = 0.0;  // no tour at those headings is shorter
-  double theta = 0.0;     // the split that gave it (0: turning only)
+  double theta = 0.0;     // the theta (closed: theta0) of the ascent that gave it
   int steps = 0;          // ascent steps taken over all thetas
 };
 

@@ -38,6 +38,13 @@ struct PlanSettings {
   // The refinement ends by then, with fewer headings if need be
   // (dtsp::refine_headings); unset: all refine_headings, however long.
   std::optional<std::chrono::steady_clock::time_point> refine_deadline;
+  // Coupled and exact: the turning bound (dtsp::turning_bound) of tours
+  // through the K candidate headings, after the search and before the
+  // refinement, its ascent ended by the deadline if set. Pass the field's
+  // Held-Karp bound (FieldReference) to start from it.
+  bool turning_bound = false;
+  std::optional<double> held_karp_m;
+  std::optional<std::chrono::steady_clock::time_point> turning_bound_deadline;
 };
 
 // A closed tour: stops[i] is field.weeds[order[i]] with its heading;
@@ -85,6 +92,13 @@ struct PlannedTour {
   double seconds = 0.0;
   std::vector<dtsp::PhaseSeconds> phases;  // of plan_field: the planner's, refinement, detours, checks
   int fine_headings = 0;                   // the refinement's headings per weed (0: none)
+  // The planner's own plan at its K headings, before the refinement (the
+  // tour's length where there is none).
+  double search_length_m = 0.0;
+  // With PlanSettings::turning_bound: no tour through the K candidate
+  // headings is shorter (so search_length_m is at least this); a refined
+  // tour, at finer headings, may be.
+  std::optional<double> turning_bound_m;
   std::vector<Stretch> outside_fence;           // empty without a boundary
   std::vector<ObstacleCrossing> through_obstacles;  // clearance: the robot radius
 };
