@@ -152,12 +152,15 @@ TurningBound turning_bound(const std::vector<Weed>& weeds, const TurningBoundOpt
   } else {
     euclidean_m = options.held_karp_m ? *options.held_karp_m : held_karp_bound(weeds, 300, std::nullopt, options.deadline);
   }
-  const Lengths l = detail::lengths_of(weeds, options);
-  const double aim = options.tour_length_m ? *options.tour_length_m : 2.0 * std::max(euclidean_m, 1e-9);
-
   TurningBound result;
   result.length_m = euclidean_m;  // theta = 1 with nothing charged: the Euclidean part alone
   result.theta = 1.0;
+  const std::optional<Lengths> lengths = detail::lengths_of(weeds, options);
+  if (!lengths) return result;
+  result.charged = true;
+  const Lengths& l = *lengths;
+  const double aim = options.tour_length_m ? *options.tour_length_m : 2.0 * std::max(euclidean_m, 1e-9);
+
 
   if (!open && n <= kSplitUpTo) {
     const detail::Pairs pairs = detail::pairs_of(l);

@@ -3,6 +3,8 @@
 #include "turning_charges.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -14,6 +16,8 @@ namespace rumex::dtsp::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Weeds per core whose lengths time the rest (see lengths_of).
+constexpr int kProbeWeeds = 16;
 
 dubins::Pose pose_of(const Weed& w, double heading_rad) { return {w.x_m, w.y_m, heading_rad}; }
 
@@ -26,7 +30,7 @@ float at_most(double length_m) {
 
 }  // namespace
 
-Lengths lengths_of(const std::vector<Weed>& weeds, const TurningBoundOptions& o) {
+std::optional<Lengths> lengths_of(const std::vector<Weed>& weeds, const TurningBoundOptions& o) {
   Lengths l;
   l.n = static_cast<int>(weeds.size());
   l.k = static_cast<int>(o.headings_rad.size());
@@ -52,23 +56,46 @@ Lengths lengths_of(const std::vector<Weed>& weeds, const TurningBoundOptions& o)
       l.line_m.push_back(distance(weeds[i], weeds[j]));
     }
   }
-  l.into.resize(static_cast<std::size_t>(l.slots()) * l.k * l.k);
-  l.out_of.resize(l.into.size());
+  // Each slot's way back: the slot at its far end pointing here.
+  l.reverse.assign(l.slots(), -1);
+  for (int i = 0; i < l.n; ++i)
+    for (int c = l.first[i]; c < l.first[i + 1]; ++c)
+      for (int d = l.first[l.other[c]]; d < l.first[l.other[c] + 1]; ++d)
+        if (l.other[d] == i) l.reverse[c] = d;
+  l.out_of.resize(static_cast<std::size_t>(l.slots()) * l.k * l.k);
   const double rho = o.turning_radius_m;
+  // On two cores, each checking the clock after every weed and, after its
+  // first kProbeWeeds, whether the rest can be done by the deadline at that
+  // pace: at 10 000 weeds they cannot in a 20 s plan's share, and the
+  // share is better spent elsewhere than on a bound that never comes.
+  std::atomic<bool> abandoned = false;
+  const auto started = std::chrono::steady_clock::now();
   on_two_cores([&](int first, int stride) {
-    for (int i = first; i < l.n; i += stride)
+    int done = 0;
+    for (int i = first; i < l.n && !abandoned.load(std::memory_order_relaxed); i += stride, ++done) {
+      if (o.deadline) {
+        const auto now = std::chrono::steady_clock::now();
+        const double pace_s = std::chrono::duration<double>(now - started).count() / std::max(done, 1);
+        const double left_s = std::chrono::duration<double>(*o.deadline - now).count();
+        if (left_s < 0.0 || (done == kProbeWeeds && pace_s * (l.n - i) / stride > left_s)) abandoned = true;
+      }
       for (int slot = l.first[i]; slot < l.first[i + 1]; ++slot) {
         const int j = l.other[slot];
         for (int h = 0; h < l.k; ++h) {
           const dubins::Pose here = pose_of(weeds[i], o.headings_rad[h]);
-          for (int g = 0; g < l.k; ++g) {
-            const dubins::Pose there = pose_of(weeds[j], o.headings_rad[g]);
-            l.into[l.at(slot, h) + g] = at_most(dubins::shortest_path(there, here, rho).length_m());
-            l.out_of[l.at(slot, h) + g] = at_most(dubins::shortest_path(here, there, rho).length_m());
-          }
+          for (int g = 0; g < l.k; ++g)
+            l.out_of[l.at(slot, h) + g] =
+                at_most(dubins::shortest_path(here, pose_of(weeds[j], o.headings_rad[g]), rho).length_m());
         }
       }
+    }
   });
+  if (abandoned) return {};
+  // Into (i, h) from (j, g) is out of (j, g) to (i, h): the way back's table, transposed.
+  l.into.resize(l.out_of.size());
+  for (int c = 0; c < l.slots(); ++c)
+    for (int h = 0; h < l.k; ++h)
+      for (int g = 0; g < l.k; ++g) l.into[l.at(c, h) + g] = l.out_of[l.at(l.reverse[c], g) + h];
   if (o.open) {
     l.from_start.resize(static_cast<std::size_t>(l.n) * l.k);
     l.to_end.assign(l.from_start.size(), 0.0);

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "rumex/dtsp/turning_bound.hpp"
@@ -22,6 +23,7 @@ struct Lengths {
   int n = 0, k = 0;
   std::vector<int> first;      // [n + 1]: weed i's slots are first[i] .. first[i + 1] - 1
   std::vector<int> other;      // [slots]: the weed at the slot's far end
+  std::vector<int> reverse;    // [slots]: the far end's slot back to this weed
   std::vector<double> line_m;  // [slots]: the straight line to it
   // [n]: no weed outside i's slots is nearer than this (inf if none is outside)
   std::vector<double> far_m;
@@ -36,8 +38,10 @@ struct Lengths {
 };
 
 // The slots and their lengths (on two cores), each length rounded down to a
-// float: a stored length never exceeds the true one.
-Lengths lengths_of(const std::vector<Weed>& weeds, const TurningBoundOptions& options);
+// float: a stored length never exceeds the true one. Nothing when
+// options.deadline comes first, or is seen to come first at the pace of the
+// first weeds.
+std::optional<Lengths> lengths_of(const std::vector<Weed>& weeds, const TurningBoundOptions& options);
 
 // The penalties of the split (see the header): lambda on each edge's tail
 // weed, mu on its head weed, and a potential u per (weed, heading) added at

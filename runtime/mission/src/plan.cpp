@@ -154,7 +154,8 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
     if (!options.open) bound.held_karp_m = settings.held_karp_m;
     bound.tour_length_m = plan.length_m;
     bound.deadline = settings.turning_bound_deadline;
-    turning_bound_m = dtsp::turning_bound(field.weeds, bound).length_m;
+    const dtsp::TurningBound turning = dtsp::turning_bound(field.weeds, bound);
+    if (turning.charged) turning_bound_m = turning.length_m;
     clock.end("turning bound");
   }
   // Both answer the generalized TSP on K headings; finer ones still shorten it.

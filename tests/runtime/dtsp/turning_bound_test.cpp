@@ -101,22 +101,45 @@ TEST_CASE("where turning is most of the tour, the turning bound closes most of t
   CHECK(bound.length_m - held_karp >= 0.5 * (plan.length_m - held_karp));
 }
 
-TEST_CASE("a turning bound stopped by its deadline is weaker, never wrong", "[dtsp][turning_bound]") {
+TEST_CASE("a turning bound whose deadline has passed is the Held-Karp bound, and says it was not charged",
+          "[dtsp][turning_bound]") {
   const std::vector<Weed> weeds = clustered_field(9, 3.0, 3.0, 7);
-  PlanOptions o;
-  o.headings = 6;
-  o.turning_radius_m = 0.8;
-  const double optimum = plan_exact(weeds, o).length_m;
   TurningBoundOptions b;
   b.turning_radius_m = 0.8;
   b.headings_rad = candidate_headings(6);
+  b.held_karp_m = held_karp_bound(weeds);
   const TurningBound full = turning_bound(weeds, b);
+  CHECK(full.charged);
+  CHECK(full.length_m > *b.held_karp_m);
   b.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   const TurningBound cut = turning_bound(weeds, b);
-  CHECK(cut.steps == 1);
-  CHECK(cut.length_m <= full.length_m);
-  CHECK(full.length_m <= optimum + 1e-9);
-  CHECK(cut.length_m > 0.0);
+  CHECK_FALSE(cut.charged);
+  CHECK(cut.steps == 0);
+  CHECK(cut.length_m == *b.held_karp_m);
+}
+
+TEST_CASE("the charges' lengths into a weed are the Dubins lengths from its candidates", "[dtsp][turning_bound]") {
+  // (into is out_of's table at the far end, transposed: one Dubins path per ordered node pair)
+  const std::vector<Weed> weeds = uniform_field(12, 4.0, 4.0, 9);
+  TurningBoundOptions b;
+  b.turning_radius_m = 0.7;
+  b.headings_rad = candidate_headings(5);
+  b.candidates = 3;
+  const detail::Lengths l = detail::lengths_of(weeds, b).value();
+  for (int i = 0; i < l.n; ++i)
+    for (int c = l.first[i]; c < l.first[i + 1]; ++c)
+      for (int h = 0; h < l.k; ++h)
+        for (int g = 0; g < l.k; ++g) {
+          const Weed& from = weeds[l.other[c]];
+          const rumex::dubins::Pose there{from.x_m, from.y_m, b.headings_rad[g]};
+          const rumex::dubins::Pose here{weeds[i].x_m, weeds[i].y_m, b.headings_rad[h]};
+          const double into = rumex::dubins::shortest_path(there, here, 0.7).length_m();
+          const double out_of = rumex::dubins::shortest_path(here, there, 0.7).length_m();
+          CHECK(l.into[l.at(c, h) + g] <= into);
+          CHECK(l.into[l.at(c, h) + g] == Approx(into).epsilon(1e-6));
+          CHECK(l.out_of[l.at(c, h) + g] <= out_of);
+          CHECK(l.out_of[l.at(c, h) + g] == Approx(out_of).epsilon(1e-6));
+        }
 }
 
 TEST_CASE("with every pair's share on the tree side, the split 1-tree is the Euclidean 1-tree", "[dtsp][turning_bound]") {
@@ -124,7 +147,7 @@ TEST_CASE("with every pair's share on the tree side, the split 1-tree is the Euc
   TurningBoundOptions b;
   b.headings_rad = candidate_headings(2);
   b.candidates = 5;
-  const detail::Lengths lengths = detail::lengths_of(weeds, b);
+  const detail::Lengths lengths = detail::lengths_of(weeds, b).value();
   const detail::Pairs pairs = detail::pairs_of(lengths);
   std::vector<int> degree(weeds.size());
   std::vector<char> used(pairs.count);
@@ -141,7 +164,7 @@ TEST_CASE("every pair of candidates is a candidate from both of its weeds", "[dt
   TurningBoundOptions b;
   b.headings_rad = candidate_headings(3);
   b.candidates = 4;
-  const detail::Lengths l = detail::lengths_of(weeds, b);
+  const detail::Lengths l = detail::lengths_of(weeds, b).value();
   const detail::Pairs pairs = detail::pairs_of(l);
   std::vector<int> ends(pairs.count, 0);
   for (int slot = 0; slot < l.slots(); ++slot) {

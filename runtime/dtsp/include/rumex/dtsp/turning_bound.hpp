@@ -66,7 +66,7 @@ struct TurningBoundOptions {
   // straight line (see above): more candidates, a tighter bound, more lengths.
   int candidates = 16;
   // The ascent stops here if given (after its first step): a weaker bound,
-  // never an invalid one.
+  // never an invalid one; so do the lengths before it (see `charged`).
   std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
@@ -74,6 +74,10 @@ struct TurningBound {
   double length_m = 0.0;  // no tour at those headings is shorter
   double theta = 0.0;     // the theta (closed: theta0) of the ascent that gave it
   int steps = 0;          // ascent steps taken over all thetas
+  // False: the deadline came before the charges' lengths were computed
+  // (about n x 20 x K^2 Dubins paths: 10 000 weeds at K = 10 take some 10 s
+  // on two cores), and length_m is the Euclidean part alone.
+  bool charged = false;
 };
 
 // Throws std::invalid_argument as plan_coupled for a bad field or radius, and

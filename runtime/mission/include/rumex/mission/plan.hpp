@@ -97,7 +97,8 @@ struct PlannedTour {
   double search_length_m = 0.0;
   // With PlanSettings::turning_bound: no tour through the K candidate
   // headings is shorter (so search_length_m is at least this); a refined
-  // tour, at finer headings, may be.
+  // tour, at finer headings, may be. Unset where the deadline came before
+  // the bound had its lengths (dtsp::TurningBound::charged).
   std::optional<double> turning_bound_m;
   std::vector<Stretch> outside_fence;           // empty without a boundary
   std::vector<ObstacleCrossing> through_obstacles;  // clearance: the robot radius
