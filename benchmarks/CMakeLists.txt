@@ -33,3 +33,6 @@ target_link_libraries(dtsp_obstacles_bench PRIVATE rumex::dtsp fmt::fmt)
 add_executable(plan_scale_bench plan_scale_bench.cpp)
 target_link_libraries(plan_scale_bench PRIVATE rumex::dtsp fmt::fmt nlohmann_json::nlohmann_json)
 add_dependencies(plan_scale_bench rumex)
+
+add_executable(bound_bench bound_bench.cpp)
+target_link_libraries(bound_bench PRIVATE rumex::dtsp fmt::fmt)

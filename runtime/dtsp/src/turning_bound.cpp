@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "field_checks.hpp"
 #include "split_tree.hpp"
@@ -34,7 +35,13 @@ constexpr double kPotentialStep = 0.3;
 // between the tree and the charges (an O(n^2) 1-tree a step); beyond, and
 // for open paths, one theta for all.
 constexpr int kSplitUpTo = 2000;
-constexpr double kNonCandidateThetas[] = {1.0, 0.9};
+// The split's two ascents: (theta0, the largest gap a step aims at, as a
+// share of the bound so far). The first steps boldly at the tour's length,
+// which suits sparse and clustered fields; on dense fields (10 weeds per
+// square turning radius) such steps threw the bound to -900 m first, and
+// it had not recovered in 400 steps: the second aims at most 25 % above.
+// (theta0 = 0.9 was measured too: no row better by more than 3 %.)
+constexpr std::pair<double, double> kSplitAscents[] = {{1.0, kInf}, {1.0, 0.25}};
 
 // The minimum spanning tree's length over `points` (Prim, O(n^2)): an open
 // path through them all is a spanning tree, so no shorter.
@@ -65,6 +72,9 @@ void check(const std::vector<Weed>& weeds, const TurningBoundOptions& o) {
   for (double h : o.headings_rad)
     if (!std::isfinite(h)) throw std::invalid_argument("turning_bound: headings must be finite");
   if (o.iterations < 1) throw std::invalid_argument("turning_bound: iterations must be >= 1");
+  if (o.candidates < 1) throw std::invalid_argument("turning_bound: candidates must be >= 1");
+  if (!(o.candidate_radii >= 0.0) || !std::isfinite(o.candidate_radii))
+    throw std::invalid_argument("turning_bound: candidate_radii must be a number >= 0");
   if (o.held_karp_m && !(*o.held_karp_m >= 0.0 && std::isfinite(*o.held_karp_m)))
     throw std::invalid_argument("turning_bound: held_karp_m must be a length >= 0");
   if (o.tour_length_m && !(*o.tour_length_m > 0.0 && std::isfinite(*o.tour_length_m)))
@@ -89,11 +99,12 @@ namespace {
 
 // One subgradient ascent: `evaluate_at()` gives the bound at the current
 // penalties and its slope's squared norm, `step_by(t)` moves them t along
-// the slope; steps of Polyak's size toward `aim`, halved after kPatience
-// steps without a better bound. (Going back to the best penalties at each
-// halving was tried: it stalls sooner.) Returns the best value.
+// the slope; steps of Polyak's size toward `aim` (but at most gap_cap times
+// the best bound above it), halved after kPatience steps without a better
+// bound. (Going back to the best penalties at each halving was tried: it
+// stalls sooner.) Returns the best value.
 template <class Evaluate, class Step>
-double ascend(int iterations, double aim, const std::optional<std::chrono::steady_clock::time_point>& deadline,
+double ascend(int iterations, double aim, double gap_cap, const std::optional<std::chrono::steady_clock::time_point>& deadline,
               int& steps, Evaluate&& evaluate_at, Step&& step_by) {
   double best = -kInf, scale = 2.0;
   int since_better = 0;
@@ -109,7 +120,7 @@ double ascend(int iterations, double aim, const std::optional<std::chrono::stead
       since_better = 0;
     }
     if (norm == 0.0) break;  // every weed picked once each way: nothing left to move
-    step_by(scale * std::max(aim - value, 0.01 * aim) / norm);
+    step_by(scale * std::min(std::max(aim - value, 0.01 * aim), gap_cap * std::fabs(best)) / norm);
   }
   return best;
 }
@@ -164,7 +175,7 @@ TurningBound turning_bound(const std::vector<Weed>& weeds, const TurningBoundOpt
 
   if (!open && n <= kSplitUpTo) {
     const detail::Pairs pairs = detail::pairs_of(l);
-    for (const double theta0 : kNonCandidateThetas) {
+    for (const auto& [theta0, gap_cap] : kSplitAscents) {
       Penalties p = zero_penalties(l, false);
       std::vector<double> pi(n, 0.0);
       std::vector<double> share = pairs.line_m;  // all on the tree's side: the Euclidean 1-tree at first
@@ -173,7 +184,7 @@ TurningBound turning_bound(const std::vector<Weed>& weeds, const TurningBoundOpt
       std::vector<double> tree_share(l.slots()), share_slope(pairs.count);
       Evaluation e;
       const double best = ascend(
-          options.iterations, aim, options.deadline, result.steps,
+          options.iterations, aim, gap_cap, options.deadline, result.steps,
           [&] {
             for (int c = 0; c < l.slots(); ++c) tree_share[c] = share[pairs.id[c]];
             const double tree = detail::split_one_tree(weeds, l, pairs, share, theta0, pi, degree, used);
@@ -201,7 +212,7 @@ TurningBound turning_bound(const std::vector<Weed>& weeds, const TurningBoundOpt
     for (int c = 0; c < l.slots(); ++c) tree_share[c] = theta * l.line_m[c];
     Evaluation e;
     const double best = ascend(
-        options.iterations, aim, options.deadline, result.steps,
+        options.iterations, aim, kInf, options.deadline, result.steps,
         [&] {
           e = detail::evaluate_charges(l, tree_share, theta, p, open);
           return std::pair{theta * euclidean_m + e.value, squared_norm(e.slope)};

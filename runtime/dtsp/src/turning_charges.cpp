@@ -18,6 +18,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Weeds per core whose lengths time the rest (see lengths_of).
 constexpr int kProbeWeeds = 16;
+// A weed's candidates at most, however many lie within candidate_radii.
+constexpr int kMostCandidates = 40;
 
 dubins::Pose pose_of(const Weed& w, double heading_rad) { return {w.x_m, w.y_m, heading_rad}; }
 
@@ -34,16 +36,25 @@ std::optional<Lengths> lengths_of(const std::vector<Weed>& weeds, const TurningB
   Lengths l;
   l.n = static_cast<int>(weeds.size());
   l.k = static_cast<int>(o.headings_rad.size());
-  const int m = std::min(l.n - 1, std::max(1, o.candidates));
-  // One more than the candidates: the first weed beyond them is the nearest
-  // any weed outside the slots can be (the reverse slots only add weeds).
-  std::vector<std::vector<int>> near = nearest_weeds(weeds, std::min(l.n - 1, m + 1));
+  // Each weed's `candidates` nearest, and more of the nearest up to
+  // kMostCandidates while they lie within candidate_radii turning radii.
+  // The first weed left out is the nearest any weed outside the slots can
+  // be (the reverse slots only add weeds).
+  const int least = std::min(l.n - 1, std::max(1, o.candidates));
+  const int most = std::min(l.n - 1, std::max(least, kMostCandidates));
+  std::vector<std::vector<int>> near = nearest_weeds(weeds, std::min(l.n - 1, most + 1));
+  const double reach_m = o.candidate_radii * o.turning_radius_m;
   l.far_m.assign(l.n, kInf);
-  for (int i = 0; i < l.n; ++i)
-    if (static_cast<int>(near[i].size()) > m) {
-      l.far_m[i] = distance(weeds[i], weeds[near[i].back()]);
-      near[i].pop_back();
+  for (int i = 0; i < l.n; ++i) {
+    std::size_t keep = least;
+    while (keep < static_cast<std::size_t>(most) && keep < near[i].size() &&
+           distance(weeds[i], weeds[near[i][keep]]) <= reach_m)
+      ++keep;
+    if (keep < near[i].size()) {
+      l.far_m[i] = distance(weeds[i], weeds[near[i][keep]]);
+      near[i].resize(keep);
     }
+  }
   std::vector<std::vector<int>> slots = near;
   for (int i = 0; i < l.n; ++i)
     for (const int j : near[i])

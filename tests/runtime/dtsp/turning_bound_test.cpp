@@ -25,9 +25,9 @@ struct SmallField {
 };
 
 // Seeded fields of 3-9 weeds, 2-8 headings, radii from a fifth of the field
-// to four times it, few candidates (so that the weeds beyond them are
-// priced by the straight line), every third one an open path, half of those
-// with an end pose.
+// to four times it, few candidates and none by radius on every other field
+// (so that weeds beyond them are priced by the straight line), every third
+// one an open path, half of those with an end pose.
 SmallField small_field(std::mt19937_64& rng, int index) {
   const auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   SmallField f;
@@ -40,6 +40,7 @@ SmallField small_field(std::mt19937_64& rng, int index) {
   f.bound.turning_radius_m = f.plan.turning_radius_m;
   f.bound.headings_rad = candidate_headings(k);
   f.bound.candidates = 1 + static_cast<int>(rng() % 6);
+  if (index % 2 == 1) f.bound.candidate_radii = 0.0;
   if (index % 3 == 0) {
     OpenEnds ends{{-1.0, -1.0, uniform(-3.0, 3.0)}, std::nullopt};
     if (index % 2 == 0) ends.end = rumex::dubins::Pose{side + 1.0, side, uniform(-3.0, 3.0)};
@@ -73,10 +74,9 @@ TEST_CASE("no tour at the candidate headings is shorter than the turning bound: 
     }
   }
   // On fields of a few turning radii, turning is much of every tour: the
-  // Held-Karp bound is 40 % of the optimum on average, the turning bound
-  // two thirds.
+  // Held-Karp bound is 37 % of the optimum on average, the turning bound 91 %.
   INFO("of the optimum on average: Held-Karp " << held_karp_share / closed << ", turning " << bound_share / closed);
-  CHECK(bound_share / closed >= held_karp_share / closed + 0.2);
+  CHECK(bound_share / closed >= held_karp_share / closed + 0.4);
 }
 
 TEST_CASE("where turning is most of the tour, the turning bound closes most of the gap between Held-Karp and the plan",

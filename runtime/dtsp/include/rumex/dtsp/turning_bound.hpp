@@ -62,9 +62,13 @@ struct TurningBoundOptions {
   // rises, never whether it is one.
   std::optional<double> tour_length_m;
   int iterations = 400;  // ascent steps per theta (closed: per theta0, two of them)
-  // Weeds beyond each weed's `candidates` nearest are priced by the
-  // straight line (see above): more candidates, a tighter bound, more lengths.
+  // Each weed's candidates: its `candidates` nearest, and more (up to 40)
+  // while they lie within `candidate_radii` turning radii; edges to the
+  // weeds beyond are priced by the straight line (see above). More
+  // candidates, a tighter bound, more lengths: on dense fields (ten weeds
+  // per square turning radius) the bound needs those within 3 rho.
   int candidates = 16;
+  double candidate_radii = 3.0;
   // The ascent stops here if given (after its first step): a weaker bound,
   // never an invalid one; so do the lengths before it (see `charged`).
   std::optional<std::chrono::steady_clock::time_point> deadline;
