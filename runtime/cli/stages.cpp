@@ -342,17 +342,18 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
   t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}\n", "lower bound", bound, 1.0);
   const mission::PlannedTour& main = plan.tours.front();
   if (main.turning_bound_m)
-    t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}\n", "turning bound", *main.turning_bound_m,
-                     *main.turning_bound_m / bound);
+    t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}\n", fmt::format("turning, K={}", main.search_headings),
+                     *main.turning_bound_m, *main.turning_bound_m / bound);
   t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}\n", "Euclidean tour", plan.reference.euclidean_tour_m,
                    plan.reference.euclidean_tour_m / bound);
-  for (const auto& tour : plan.tours)
+  for (const auto& tour : plan.tours) {
     t += fmt::format("{:<16}{:>10.2f}  {:>13.3f}  {:>8.2f}\n", mission::to_string(tour.method), tour.tour.length_m,
                      tour.tour.length_m / bound, tour.seconds);
-  if (main.turning_bound_m)
-    t += fmt::format("                (the search's plan at the K candidate headings: {:.2f} m, {:.3f} x the turning "
-                     "bound, which no tour at those headings beats)\n",
-                     main.search_length_m, main.search_length_m / *main.turning_bound_m);
+    if (tour.turning_bound_m)
+      t += fmt::format("                (its search's plan at K = {} headings: {:.2f} m, {:.3f} x the turning "
+                       "bound, which no tour at those headings beats; finer headings may)\n",
+                       tour.search_headings, tour.search_length_m, tour.search_length_m / *tour.turning_bound_m);
+  }
   if (!main.tour.closed())
     t += "                (an open path from the start pose: the bound is for closed tours and bounds it only "
          "with its closing edge)\n";

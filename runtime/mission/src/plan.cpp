@@ -191,6 +191,7 @@ PlannedTour plan_field(const Field& field, Method method, const PlanSettings& se
   planned.phases = clock.phases();
   planned.fine_headings = fine_headings;
   planned.search_length_m = on_candidates ? search_length_m : planned.tour.length_m;
+  planned.search_headings = options.headings;
   planned.turning_bound_m = turning_bound_m;
   return planned;
 }

@@ -60,7 +60,7 @@ TEST_CASE("rumex plan writes a tour and a plan that agree with each other", "[cl
   CHECK(turning <= search);
   CHECK(plan["search_ratio_to_turning_bound"].get<double>() == Approx(search / turning));
   CHECK(plan["length_m"].get<double>() <= search + 1e-9);  // the refinement never lengthens it
-  CHECK_THAT(r.out, Catch::Contains("turning bound"));
+  CHECK_THAT(r.out, Catch::Contains("turning, K=8"));
   // Where the time went, phase by phase in the order they ran: the limit
   // bounds all of them, not only the search.
   std::vector<std::string> phases;

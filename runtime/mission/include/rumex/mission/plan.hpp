@@ -95,6 +95,7 @@ struct PlannedTour {
   // The planner's own plan at its K headings, before the refinement (the
   // tour's length where there is none).
   double search_length_m = 0.0;
+  int search_headings = 0;  // that K
   // With PlanSettings::turning_bound: no tour through the K candidate
   // headings is shorter (so search_length_m is at least this); a refined
   // tour, at finer headings, may be. Unset where the deadline came before
