@@ -146,7 +146,8 @@ PlanStage plan_stage(const std::string& field_path, const PlannerArgs& args, dou
     // refinement's and the outputs' shares; the bound then ends where the
     // refinement's share begins, the refinement where the outputs' does.
     const double refine_s = refines ? kRefineShare * limit_s : 0.0;
-    settings.planner.time_limit_s = std::max(0.0, seconds_left(outputs_from) - refine_s - kTurningBoundShare * limit_s);
+    const double bound_s = stage.loaded.field.weeds.size() <= kTurningBoundShareUpTo ? kTurningBoundShare * limit_s : 0.0;
+    settings.planner.time_limit_s = std::max(0.0, seconds_left(outputs_from) - refine_s - bound_s);
     settings.turning_bound = true;
     settings.held_karp_m = stage.reference.lower_bound_m;
     settings.turning_bound_deadline = after(outputs_from, -refine_s);

@@ -34,6 +34,10 @@ struct PlanStage {
 // bound, the heading refinement, and the files and figures (PNG rendering
 // included). The Held-Karp bound's ascent stops after its own share.
 inline constexpr double kTurningBoundShare = 0.05;
+// Beyond this many weeds the turning bound's lengths alone outlast its share
+// of the default limit (2000 weeds: 2-3 s), so none is kept for it: it runs
+// in what the search leaves, if anything.
+inline constexpr std::size_t kTurningBoundShareUpTo = 1000;
 inline constexpr double kRefineShare = 0.15;
 inline constexpr double kOutputShare = 0.10;
 inline constexpr double kBoundShare = 0.10;

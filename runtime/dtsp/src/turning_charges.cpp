@@ -16,7 +16,7 @@ namespace rumex::dtsp::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Weeds per core whose lengths time the rest (see lengths_of).
+// Weeds whose lengths time the rest (see lengths_of).
 constexpr int kProbeWeeds = 16;
 // A weed's candidates at most, however many lie within candidate_radii.
 constexpr int kMostCandidates = 40;
@@ -73,32 +73,41 @@ std::optional<Lengths> lengths_of(const std::vector<Weed>& weeds, const TurningB
     for (int c = l.first[i]; c < l.first[i + 1]; ++c)
       for (int d = l.first[l.other[c]]; d < l.first[l.other[c] + 1]; ++d)
         if (l.other[d] == i) l.reverse[c] = d;
-  l.out_of.resize(static_cast<std::size_t>(l.slots()) * l.k * l.k);
   const double rho = o.turning_radius_m;
-  // On two cores, each checking the clock after every weed and, after its
-  // first kProbeWeeds, whether the rest can be done by the deadline at that
-  // pace: at 10 000 weeds they cannot in a 20 s plan's share, and the
-  // share is better spent elsewhere than on a bound that never comes.
-  std::atomic<bool> abandoned = false;
+  // Out of weed i's nodes along each of its slots, into `row` (its slots'
+  // tables, one after the other).
+  const auto fill_weed = [&](int i, float* row) {
+    for (int slot = l.first[i]; slot < l.first[i + 1]; ++slot, row += l.k * l.k) {
+      const int j = l.other[slot];
+      for (int h = 0; h < l.k; ++h) {
+        const dubins::Pose here = pose_of(weeds[i], o.headings_rad[h]);
+        for (int g = 0; g < l.k; ++g)
+          row[h * l.k + g] = at_most(dubins::shortest_path(here, pose_of(weeds[j], o.headings_rad[g]), rho).length_m());
+      }
+    }
+  };
+  // With a deadline, the first kProbeWeeds weeds are timed before anything
+  // is kept: if the rest cannot be done by then at that pace on two cores,
+  // nothing is (at 10 000 weeds the tables alone are 160 MB, and the
+  // share of a 20 s plan is better spent elsewhere than on a bound that
+  // never comes). After that each core reads the clock after every weed.
   const auto started = std::chrono::steady_clock::now();
+  const int probed = o.deadline ? std::min(l.n, kProbeWeeds) : 0;
+  std::vector<float> probe(static_cast<std::size_t>(l.first[probed]) * l.k * l.k);
+  for (int i = 0; i < probed; ++i) fill_weed(i, &probe[static_cast<std::size_t>(l.first[i]) * l.k * l.k]);
+  if (o.deadline) {
+    const auto now = std::chrono::steady_clock::now();
+    const double per_slot_s = std::chrono::duration<double>(now - started).count() / std::max(l.first[probed], 1);
+    const double rest_s = per_slot_s * (l.slots() - l.first[probed]) / 2.0;
+    if (now > *o.deadline || rest_s > std::chrono::duration<double>(*o.deadline - now).count()) return {};
+  }
+  l.out_of.resize(static_cast<std::size_t>(l.slots()) * l.k * l.k);
+  std::copy(probe.begin(), probe.end(), l.out_of.begin());
+  std::atomic<bool> abandoned = false;
   on_two_cores([&](int first, int stride) {
-    int done = 0;
-    for (int i = first; i < l.n && !abandoned.load(std::memory_order_relaxed); i += stride, ++done) {
-      if (o.deadline) {
-        const auto now = std::chrono::steady_clock::now();
-        const double pace_s = std::chrono::duration<double>(now - started).count() / std::max(done, 1);
-        const double left_s = std::chrono::duration<double>(*o.deadline - now).count();
-        if (left_s < 0.0 || (done == kProbeWeeds && pace_s * (l.n - i) / stride > left_s)) abandoned = true;
-      }
-      for (int slot = l.first[i]; slot < l.first[i + 1]; ++slot) {
-        const int j = l.other[slot];
-        for (int h = 0; h < l.k; ++h) {
-          const dubins::Pose here = pose_of(weeds[i], o.headings_rad[h]);
-          for (int g = 0; g < l.k; ++g)
-            l.out_of[l.at(slot, h) + g] =
-                at_most(dubins::shortest_path(here, pose_of(weeds[j], o.headings_rad[g]), rho).length_m());
-        }
-      }
+    for (int i = probed + first; i < l.n && !abandoned.load(std::memory_order_relaxed); i += stride) {
+      if (o.deadline && std::chrono::steady_clock::now() > *o.deadline) abandoned = true;
+      fill_weed(i, &l.out_of[static_cast<std::size_t>(l.first[i]) * l.k * l.k]);
     }
   });
   if (abandoned) return {};
