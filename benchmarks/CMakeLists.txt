@@ -36,3 +36,6 @@ add_dependencies(plan_scale_bench rumex)
 
 add_executable(bound_bench bound_bench.cpp)
 target_link_libraries(bound_bench PRIVATE rumex::dtsp fmt::fmt)
+
+add_executable(dense_search_bench dense_search_bench.cpp)
+target_link_libraries(dense_search_bench PRIVATE rumex::dtsp fmt::fmt)
