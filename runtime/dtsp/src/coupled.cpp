@@ -28,10 +28,6 @@ using detail::length;
 using detail::best_headings;
 using detail::local_search;
 
-// The m nearest weeds of each weed: moves only ever join a weed to one of
-// these, which makes a scan O(n m K) instead of O(n^2 K).
-constexpr int kNeighbours = 12;
-
 // Default remove-and-reinsert rounds (PlanOptions::removal_rounds < 0), and
 // at least kLeastRemovalRounds: small fields cost little per round, and 100
 // per weed left one of 20 clustered 16-weed fields (rho 1, K 10) 4.5 % above
@@ -182,7 +178,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   std::vector<Weed> all = weeds;
   const int anchor = options.open ? static_cast<int>(weeds.size()) : -1;
   if (options.open) all.push_back({options.open->start.x_m, options.open->start.y_m});
-  const auto near = detail::nearest_weeds(all, kNeighbours);
+  const auto near = detail::planning_neighbours(all, options.turning_radius_m);
   clock.end("neighbour lists");
   const DubinsCosts costs(all, options.headings, options.turning_radius_m, near, options.open,
                           options.free_space.get());

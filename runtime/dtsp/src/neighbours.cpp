@@ -1,6 +1,8 @@
 #include "neighbours.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <numeric>
 #include <queue>
 
@@ -87,6 +89,22 @@ std::vector<std::vector<int>> nearest_weeds(const std::vector<Weed>& weeds, int 
   on_two_cores([&](int first, int stride) {
     for (int a = first; a < n; a += stride) near[a] = tree.nearest(a, count);
   });
+  return near;
+}
+
+std::vector<std::vector<int>> planning_neighbours(const std::vector<Weed>& weeds, double turning_radius_m) {
+  if (weeds.size() > kDenseNeighboursUpTo) return nearest_weeds(weeds, kPlanningNeighbours);
+  std::vector<std::vector<int>> near = nearest_weeds(weeds, kMostPlanningNeighbours);
+  const double reach_m = kNeighbourRadii * turning_radius_m;
+  double within = 0.0;
+  for (std::size_t i = 0; i < weeds.size(); ++i)
+    for (const int j : near[i])
+      if (distance(weeds[i], weeds[j]) <= reach_m) ++within;
+  const int m = std::clamp(static_cast<int>(std::ceil(within / static_cast<double>(weeds.size()))),
+                           kPlanningNeighbours, kMostPlanningNeighbours);
+  // (Nearest first, ties by index: the first m of each list are its m-list.)
+  for (auto& list : near)
+    if (static_cast<int>(list.size()) > m) list.resize(m);
   return near;
 }
 

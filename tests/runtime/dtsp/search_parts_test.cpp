@@ -198,3 +198,25 @@ TEST_CASE("the bound's ascent on candidate edges ends where the ascent on all ed
     CHECK(candidates >= 0.998 * all);
   }
 }
+
+TEST_CASE("the search's neighbour lists: the 12 nearest on sparse fields, up to 24 where weeds crowd within 2.5 turning radii",
+          "[dtsp][search]") {
+  // The paper's density at rho = 0.5 m: about one weed within 1.25 m.
+  const auto sparse = uniform_field_at_paper_density(150, 2025);
+  CHECK(planning_neighbours(sparse, 0.5) == nearest_weeds(sparse, kPlanningNeighbours));
+  // Patches of six on 10 m x 15 m at rho = 1 m: some 25 weeds within 2.5 m.
+  const auto dense = clustered_field(150, 10.0, 15.0, 1);
+  const auto lists = planning_neighbours(dense, 1.0);
+  const auto longest = nearest_weeds(dense, kMostPlanningNeighbours);
+  REQUIRE(lists.size() == dense.size());
+  CHECK(lists[0].size() > static_cast<std::size_t>(kPlanningNeighbours));
+  for (std::size_t i = 0; i < lists.size(); ++i) {
+    CHECK(lists[i].size() == lists[0].size());  // one m for every weed
+    CHECK(std::equal(lists[i].begin(), lists[i].end(), longest[i].begin()));  // the nearest, in order
+  }
+  // The same field at rho = 0.5 m: the patches alone, 12 do.
+  CHECK(planning_neighbours(dense, 0.5)[0].size() <= lists[0].size());
+  // Past kDenseNeighboursUpTo weeds, 12 whatever the density: the Dubins costs grow with m.
+  const auto many = clustered_field(static_cast<int>(kDenseNeighboursUpTo) + 1, 40.0, 60.0, 2);
+  CHECK(planning_neighbours(many, 1.0)[0].size() == static_cast<std::size_t>(kPlanningNeighbours));
+}

@@ -50,6 +50,17 @@ SmallField small_field(std::mt19937_64& rng, int index) {
   return f;
 }
 
+// Bound options at K headings with few candidates (none by radius), for the
+// tests of the parts.
+TurningBoundOptions few_candidates(int headings, int candidates, double turning_radius_m = 0.5) {
+  TurningBoundOptions b;
+  b.turning_radius_m = turning_radius_m;
+  b.headings_rad = candidate_headings(headings);
+  b.candidates = candidates;
+  b.candidate_radii = 0.0;
+  return b;
+}
+
 }  // namespace
 
 TEST_CASE("no tour at the candidate headings is shorter than the turning bound: 400 small fields against the exact optimum",
@@ -121,10 +132,7 @@ TEST_CASE("a turning bound whose deadline has passed is the Held-Karp bound, and
 TEST_CASE("the charges' lengths into a weed are the Dubins lengths from its candidates", "[dtsp][turning_bound]") {
   // (into is out_of's table at the far end, transposed: one Dubins path per ordered node pair)
   const std::vector<Weed> weeds = uniform_field(12, 4.0, 4.0, 9);
-  TurningBoundOptions b;
-  b.turning_radius_m = 0.7;
-  b.headings_rad = candidate_headings(5);
-  b.candidates = 3;
+  const TurningBoundOptions b = few_candidates(5, 3, 0.7);
   const detail::Lengths l = detail::lengths_of(weeds, b).value();
   for (int i = 0; i < l.n; ++i)
     for (int c = l.first[i]; c < l.first[i + 1]; ++c)
@@ -144,10 +152,7 @@ TEST_CASE("the charges' lengths into a weed are the Dubins lengths from its cand
 
 TEST_CASE("with every pair's share on the tree side, the split 1-tree is the Euclidean 1-tree", "[dtsp][turning_bound]") {
   const std::vector<Weed> weeds = uniform_field(40, 10.0, 10.0, 3);
-  TurningBoundOptions b;
-  b.headings_rad = candidate_headings(2);
-  b.candidates = 5;
-  const detail::Lengths lengths = detail::lengths_of(weeds, b).value();
+  const detail::Lengths lengths = detail::lengths_of(weeds, few_candidates(2, 5)).value();
   const detail::Pairs pairs = detail::pairs_of(lengths);
   std::vector<int> degree(weeds.size());
   std::vector<char> used(pairs.count);
@@ -161,9 +166,8 @@ TEST_CASE("with every pair's share on the tree side, the split 1-tree is the Euc
 
 TEST_CASE("every pair of candidates is a candidate from both of its weeds", "[dtsp][turning_bound]") {
   const std::vector<Weed> weeds = clustered_field(60, 8.0, 8.0, 5);
-  TurningBoundOptions b;
-  b.headings_rad = candidate_headings(3);
-  b.candidates = 4;
+  TurningBoundOptions b = few_candidates(3, 4);
+  b.candidate_radii = 3.0;  // and those within 1.5 m: lists of many lengths, most pairs one-sided
   const detail::Lengths l = detail::lengths_of(weeds, b).value();
   const detail::Pairs pairs = detail::pairs_of(l);
   std::vector<int> ends(pairs.count, 0);
