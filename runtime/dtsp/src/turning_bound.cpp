@@ -8,7 +8,6 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
-#include <utility>
 
 #include "field_checks.hpp"
 #include "split_tree.hpp"
@@ -22,10 +21,12 @@ using detail::Lengths;
 using detail::Penalties;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// The splits tried: 0 prices turning alone; near 1 the Held-Karp bound
-// carries the length and the charges only what turning adds. Which wins
-// depends on the field (sparse: near 1; dense clusters: lower).
-constexpr double kThetas[] = {0.0, 0.5, 0.75, 0.9, 1.0};
+// One theta for every pair (open paths, and closed tours beyond
+// kSplitUpTo): 0 prices turning alone; near 1 the Euclidean part carries
+// the length and the charges only what turning adds. Which wins depends on
+// the field; sparse ones, the likeliest at scale, first, in case the
+// deadline comes.
+constexpr double kThetas[] = {1.0, 0.9, 0.75, 0.5, 0.0};
 // The ascent's step shrinks after this many steps without a better bound.
 constexpr int kPatience = 20;
 // The potentials' steps against the penalties' (measured on the benchmark
@@ -35,13 +36,15 @@ constexpr double kPotentialStep = 0.3;
 // between the tree and the charges (an O(n^2) 1-tree a step); beyond, and
 // for open paths, one theta for all.
 constexpr int kSplitUpTo = 2000;
-// The split's two ascents: (theta0, the largest gap a step aims at, as a
-// share of the bound so far). The first steps boldly at the tour's length,
-// which suits sparse and clustered fields; on dense fields (10 weeds per
-// square turning radius) such steps threw the bound to -900 m first, and
-// it had not recovered in 400 steps: the second aims at most 25 % above.
-// (theta0 = 0.9 was measured too: no row better by more than 3 %.)
-constexpr std::pair<double, double> kSplitAscents[] = {{1.0, kInf}, {1.0, 0.25}};
+// The split's pairs beyond the candidates: all on the tree's side (theta0;
+// 0.9 was measured too, no row better by more than 3 %).
+constexpr double kBeyondCandidatesTheta = 1.0;
+// The split's two ascents, by the largest gap a step aims at, as a share of
+// the bound so far. The first steps boldly at the tour's length, which
+// suits sparse and clustered fields; on dense fields (10 weeds per square
+// turning radius) such steps threw the bound to -900 m first, and it had
+// not recovered in 400 steps: the second aims at most 25 % above.
+constexpr double kSplitGapCaps[] = {kInf, 0.25};
 
 // The minimum spanning tree's length over `points` (Prim, O(n^2)): an open
 // path through them all is a spanning tree, so no shorter.
@@ -172,10 +175,10 @@ TurningBound turning_bound(const std::vector<Weed>& weeds, const TurningBoundOpt
   const Lengths& l = *lengths;
   const double aim = options.tour_length_m ? *options.tour_length_m : 2.0 * std::max(euclidean_m, 1e-9);
 
-
   if (!open && n <= kSplitUpTo) {
     const detail::Pairs pairs = detail::pairs_of(l);
-    for (const auto& [theta0, gap_cap] : kSplitAscents) {
+    const double theta0 = kBeyondCandidatesTheta;
+    for (const double gap_cap : kSplitGapCaps) {
       Penalties p = zero_penalties(l, false);
       std::vector<double> pi(n, 0.0);
       std::vector<double> share = pairs.line_m;  // all on the tree's side: the Euclidean 1-tree at first

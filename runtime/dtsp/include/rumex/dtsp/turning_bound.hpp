@@ -61,7 +61,7 @@ struct TurningBoundOptions {
   // at; unset: twice the Euclidean part. It changes how fast the bound
   // rises, never whether it is one.
   std::optional<double> tour_length_m;
-  int iterations = 400;  // ascent steps per theta (closed: per theta0, two of them)
+  int iterations = 400;  // steps per ascent (the split: two ascents; one theta: five)
   // Each weed's candidates: its `candidates` nearest, and more (up to 40)
   // while they lie within `candidate_radii` turning radii; edges to the
   // weeds beyond are priced by the straight line (see above). More
@@ -76,7 +76,7 @@ struct TurningBoundOptions {
 
 struct TurningBound {
   double length_m = 0.0;  // no tour at those headings is shorter
-  double theta = 0.0;     // the theta (closed: theta0) of the ascent that gave it
+  double theta = 0.0;     // the theta of the ascent that gave it (the split's: 1)
   int steps = 0;          // ascent steps taken over all thetas
   // False: the deadline came before the charges' lengths were computed
   // (about n x 20 x K^2 Dubins paths: 10 000 weeds at K = 10 take some 10 s
