@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "field_checks.hpp"
 
@@ -28,38 +29,47 @@ Pairs pairs_of(const Lengths& l) {
   return p;
 }
 
-double split_one_tree(const std::vector<Weed>& weeds, const Lengths& l, const Pairs& pairs, const std::vector<double>& share,
-                      double theta0, const std::vector<double>& pi, std::vector<int>& degree,
-                      std::vector<char>& pair_used) {
+namespace {
+
+// Prim's minimum spanning tree over the weeds from `first` on, and with
+// `start` the open path's start as node n too (its edges theta0 E), under
+// c1 + pi_u + pi_v: its cost (penalties included), with degree and
+// pair_used counted. O(n^2): each added weed's slots are stamped, so one
+// pass over the rest prices its candidate pairs by their share and the
+// others by theta0 E.
+double spanning_tree(const std::vector<Weed>& weeds, const Lengths& l, const Pairs& pairs,
+                     const std::vector<double>& share, double theta0, const std::vector<double>& pi,
+                     const std::optional<Weed>& start, int first, std::vector<int>& degree,
+                     std::vector<char>& pair_used) {
   const int n = static_cast<int>(weeds.size());
-  std::fill(degree.begin(), degree.end(), 0);
-  std::fill(pair_used.begin(), pair_used.end(), 0);
-  std::vector<double> key(n, kInf);
-  std::vector<int> parent(n, -1), parent_pair(n, -1), stamp(n, -1);
-  std::vector<char> in_tree(n, 0);
+  const int nodes = start ? n + 1 : n;
+  const auto at = [&](int v) -> const Weed& { return v == n ? *start : weeds[v]; };
+  std::vector<double> key(nodes, kInf);
+  std::vector<int> parent(nodes, -1), parent_pair(nodes, -1), stamp(nodes, -1);
+  std::vector<char> in_tree(nodes, 0);
   double total = 0.0;
-  // Prim over weeds 1..n-1.
-  int u = 1;
-  key[1] = 0.0;
-  for (int added = 0; added < n - 1; ++added) {
+  int u = first;
+  key[u] = 0.0;
+  for (int added = first; added < nodes; ++added) {
     in_tree[u] = 1;
     if (parent[u] >= 0) {
       total += key[u];
       ++degree[u], ++degree[parent[u]];
       if (parent_pair[u] >= 0) pair_used[parent_pair[u]] = 1;
     }
-    for (int slot = l.first[u]; slot < l.first[u + 1]; ++slot) {
-      const int v = l.other[slot], pid = pairs.id[slot];
-      stamp[v] = u;
-      if (v == 0 || in_tree[v]) continue;
-      const double c = share[pid] + pi[u] + pi[v];
-      if (c < key[v]) key[v] = c, parent[v] = u, parent_pair[v] = pid;
-    }
+    if (u < n)
+      for (int slot = l.first[u]; slot < l.first[u + 1]; ++slot) {
+        const int v = l.other[slot], pid = pairs.id[slot];
+        stamp[v] = u;
+        if (v < first || in_tree[v]) continue;
+        const double c = share[pid] + pi[u] + pi[v];
+        if (c < key[v]) key[v] = c, parent[v] = u, parent_pair[v] = pid;
+      }
     int next = -1;
-    for (int v = 1; v < n; ++v) {
+    for (int v = first; v < nodes; ++v) {
       if (in_tree[v]) continue;
       if (stamp[v] != u) {
-        const double c = theta0 * distance(weeds[u], weeds[v]) + pi[u] + pi[v];
+        const double c = theta0 * distance(at(u), at(v)) + pi[u] + pi[v];
         if (c < key[v]) key[v] = c, parent[v] = u, parent_pair[v] = -1;
       }
       if (next < 0 || key[v] < key[next]) next = v;
@@ -67,6 +77,23 @@ double split_one_tree(const std::vector<Weed>& weeds, const Lengths& l, const Pa
     if (next < 0) break;
     u = next;
   }
+  return total;
+}
+
+double less_twice(double total, const std::vector<double>& pi) {
+  for (double p : pi) total -= 2.0 * p;
+  return total;
+}
+
+}  // namespace
+
+double split_one_tree(const std::vector<Weed>& weeds, const Lengths& l, const Pairs& pairs, const std::vector<double>& share,
+                      double theta0, const std::vector<double>& pi, std::vector<int>& degree,
+                      std::vector<char>& pair_used) {
+  const int n = static_cast<int>(weeds.size());
+  std::fill(degree.begin(), degree.end(), 0);
+  std::fill(pair_used.begin(), pair_used.end(), 0);
+  double total = spanning_tree(weeds, l, pairs, share, theta0, pi, std::nullopt, 1, degree, pair_used);
   // Weed 0's two cheapest edges.
   std::vector<double> to_zero(n, kInf);
   std::vector<int> zero_pair(n, -1);
@@ -87,8 +114,29 @@ double split_one_tree(const std::vector<Weed>& weeds, const Lengths& l, const Pa
     if (zero_pair[v] >= 0) pair_used[zero_pair[v]] = 1;
   }
   if (n == 2) total += to_zero[1], ++degree[0], ++degree[1];  // the tour there and back
-  for (double p : pi) total -= 2.0 * p;
-  return total;
+  return less_twice(total, pi);
+}
+
+double split_open_tree(const std::vector<Weed>& weeds, const Lengths& l, const Pairs& pairs,
+                       const std::vector<double>& share, double theta0, const std::vector<double>& pi,
+                       const OpenEnds& ends, std::vector<int>& degree, std::vector<char>& pair_used) {
+  const int n = static_cast<int>(weeds.size());
+  std::fill(degree.begin(), degree.end(), 0);
+  std::fill(pair_used.begin(), pair_used.end(), 0);
+  const Weed start{ends.start.x_m, ends.start.y_m};
+  double total = spanning_tree(weeds, l, pairs, share, theta0, pi, start, 0, degree, pair_used);
+  // The end: its edge back to the start (no length; the start's second
+  // edge), and its cheapest edge from a weed (theta0 E to the end pose, or
+  // nothing without one).
+  int last = 0;
+  double last_cost = kInf;
+  for (int v = 0; v < n; ++v) {
+    const double c = (ends.end ? theta0 * distance(weeds[v], {ends.end->x_m, ends.end->y_m}) : 0.0) + pi[v];
+    if (c < last_cost) last_cost = c, last = v;
+  }
+  total += pi[n] + last_cost;
+  ++degree[n], ++degree[last];
+  return less_twice(total, pi);
 }
 
 }  // namespace rumex::dtsp::detail

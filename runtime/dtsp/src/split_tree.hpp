@@ -31,4 +31,14 @@ double split_one_tree(const std::vector<Weed>& weeds, const Lengths& l, const Pa
                       const std::vector<double>& share, double theta0, const std::vector<double>& pi,
                       std::vector<int>& degree, std::vector<char>& pair_used);
 
+// The same for an open path, seen as a closed tour through two more nodes:
+// the start (node n) and the end, joined by an edge of no length. Its
+// 1-tree: a minimum spanning tree of the weeds and the start (edges to the
+// start theta0 E), the start's edge to the end, and the end's cheapest edge
+// from a weed (theta0 E to the end pose; 0 without one). pi and degree have
+// n + 1 entries, the start's last (the end's penalty is 0, its degree 2).
+double split_open_tree(const std::vector<Weed>& weeds, const Lengths& l, const Pairs& pairs,
+                       const std::vector<double>& share, double theta0, const std::vector<double>& pi,
+                       const OpenEnds& ends, std::vector<int>& degree, std::vector<char>& pair_used);
+
 }  // namespace rumex::dtsp::detail

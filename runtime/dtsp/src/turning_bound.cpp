@@ -21,8 +21,7 @@ using detail::Lengths;
 using detail::Penalties;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// One theta for every pair (open paths, and closed tours beyond
-// kSplitUpTo): 0 prices turning alone; near 1 the Euclidean part carries
+// One theta for every pair (fields beyond kSplitUpTo): 0 prices turning alone; near 1 the Euclidean part carries
 // the length and the charges only what turning adds. Which wins depends on
 // the field; sparse ones, the likeliest at scale, first, in case the
 // deadline comes.
@@ -32,9 +31,8 @@ constexpr int kPatience = 20;
 // The potentials' steps against the penalties' (measured on the benchmark
 // fields: at full size they swamp the ascent).
 constexpr double kPotentialStep = 0.3;
-// Closed tours up to this many weeds split each candidate pair's length
-// between the tree and the charges (an O(n^2) 1-tree a step); beyond, and
-// for open paths, one theta for all.
+// Up to this many weeds each candidate pair's length is split between the
+// tree and the charges (an O(n^2) 1-tree a step); beyond, one theta for all.
 constexpr int kSplitUpTo = 2000;
 // The split's pairs beyond the candidates: all on the tree's side (theta0;
 // 0.9 was measured too, no row better by more than 3 %).
@@ -157,6 +155,15 @@ TurningBound turning_bound(const std::vector<Weed>& weeds, const TurningBoundOpt
   check(weeds, options);
   const int n = static_cast<int>(weeds.size());
   const bool open = options.open.has_value();
+  TurningBound result;
+  result.theta = 1.0;
+  // The lengths first: where the clock stops them, nothing else is spent.
+  const std::optional<Lengths> lengths = detail::lengths_of(weeds, options);
+  if (!lengths) {
+    result.length_m = open ? 0.0 : options.held_karp_m.value_or(0.0);
+    return result;
+  }
+  const Lengths& l = *lengths;
   double euclidean_m = 0.0;
   if (open) {
     std::vector<Weed> points = weeds;
@@ -166,23 +173,19 @@ TurningBound turning_bound(const std::vector<Weed>& weeds, const TurningBoundOpt
   } else {
     euclidean_m = options.held_karp_m ? *options.held_karp_m : held_karp_bound(weeds, 300, std::nullopt, options.deadline);
   }
-  TurningBound result;
   result.length_m = euclidean_m;  // theta = 1 with nothing charged: the Euclidean part alone
-  result.theta = 1.0;
-  const std::optional<Lengths> lengths = detail::lengths_of(weeds, options);
-  if (!lengths) return result;
   result.charged = true;
-  const Lengths& l = *lengths;
   const double aim = options.tour_length_m ? *options.tour_length_m : 2.0 * std::max(euclidean_m, 1e-9);
 
-  if (!open && n <= kSplitUpTo) {
+  if (n <= kSplitUpTo) {
     const detail::Pairs pairs = detail::pairs_of(l);
     const double theta0 = kBeyondCandidatesTheta;
+    const int tree_nodes = open ? n + 1 : n;  // an open path's start is one more node of the tree
     for (const double gap_cap : kSplitGapCaps) {
-      Penalties p = zero_penalties(l, false);
-      std::vector<double> pi(n, 0.0);
+      Penalties p = zero_penalties(l, open);
+      std::vector<double> pi(tree_nodes, 0.0);
       std::vector<double> share = pairs.line_m;  // all on the tree's side: the Euclidean 1-tree at first
-      std::vector<int> degree(n);
+      std::vector<int> degree(tree_nodes);
       std::vector<char> used(pairs.count);
       std::vector<double> tree_share(l.slots()), share_slope(pairs.count);
       Evaluation e;
@@ -190,18 +193,20 @@ TurningBound turning_bound(const std::vector<Weed>& weeds, const TurningBoundOpt
           options.iterations, aim, gap_cap, options.deadline, result.steps,
           [&] {
             for (int c = 0; c < l.slots(); ++c) tree_share[c] = share[pairs.id[c]];
-            const double tree = detail::split_one_tree(weeds, l, pairs, share, theta0, pi, degree, used);
-            e = detail::evaluate_charges(l, tree_share, theta0, p, false);
+            const double tree =
+                open ? detail::split_open_tree(weeds, l, pairs, share, theta0, pi, *options.open, degree, used)
+                     : detail::split_one_tree(weeds, l, pairs, share, theta0, pi, degree, used);
+            e = detail::evaluate_charges(l, tree_share, theta0, p, open);
             for (int q = 0; q < pairs.count; ++q) share_slope[q] = used[q];
             for (int c = 0; c < l.slots(); ++c) share_slope[pairs.id[c]] -= e.picks[c];
             double norm = squared_norm(e.slope);
-            for (int v = 0; v < n; ++v) norm += (degree[v] - 2.0) * (degree[v] - 2.0);
+            for (int v = 0; v < tree_nodes; ++v) norm += (degree[v] - 2.0) * (degree[v] - 2.0);
             for (double g : share_slope) norm += g * g;
             return std::pair{tree + e.value, norm};
           },
           [&](double t) {
             step_penalties(p, e.slope, t);
-            for (int v = 0; v < n; ++v) pi[v] += t * (degree[v] - 2.0);
+            for (int v = 0; v < tree_nodes; ++v) pi[v] += t * (degree[v] - 2.0);
             for (int q = 0; q < pairs.count; ++q) share[q] += t * share_slope[q];
           });
       if (best > result.length_m) result.length_m = best, result.theta = theta0;

@@ -110,6 +110,19 @@ TEST_CASE("where turning is most of the tour, the turning bound closes most of t
   CHECK(plan.length_m > 2.0 * held_karp);
   CHECK(bound.length_m <= plan.length_m);
   CHECK(bound.length_m - held_karp >= 0.5 * (plan.length_m - held_karp));
+
+  // The same field as an open path from beside it: the split with the
+  // start and the end as two more nodes (the straight line's spanning tree
+  // is under half the plan here).
+  o.open = OpenEnds{{-1.0, -1.0, 0.5}, std::nullopt};
+  const Plan path = plan_coupled(weeds, o);
+  b.open = o.open;
+  b.held_karp_m.reset();
+  b.tour_length_m = path.length_m;
+  const TurningBound open_bound = turning_bound(weeds, b);
+  INFO("open: turning bound " << open_bound.length_m << " m, plan " << path.length_m << " m");
+  CHECK(open_bound.length_m <= path.length_m);
+  CHECK(open_bound.length_m >= 0.85 * path.length_m);
 }
 
 TEST_CASE("a turning bound whose deadline has passed is the Held-Karp bound, and says it was not charged",

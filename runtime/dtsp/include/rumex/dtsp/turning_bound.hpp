@@ -29,9 +29,13 @@
 //   Pairs beyond each weed's nearest candidates keep the share theta0 E
 //   (E the straight line, theta0 <= 1), so their remainder is at least
 //   (1 - theta0) times the distance to the nearest weed not among them.
-//   Open paths: the same charges with the path's start and end as a tail and
-//   a head of their own, and one theta for every share (s = theta E), the
-//   tree side theta times the minimum spanning tree of the weeds and ends.
+//   Open paths: a closed tour through two more nodes, the start and the end,
+//   joined by an edge of no length; the same argument with the start a tail
+//   and the end a head of their own in the charges, and in the tree side
+//   the start's edges and the end's at theta0 E (0 to an end with no pose).
+//   Beyond kSplitUpTo weeds (2000) one theta for every share (s = theta E),
+//   the tree side theta times the Held-Karp bound (closed) or the minimum
+//   spanning tree of the weeds and the ends (open).
 //
 // The bound holds for tours whose headings are among `headings_rad` at
 // every weed: a planner's K candidates. A tour free to take any heading can
@@ -79,8 +83,9 @@ struct TurningBound {
   double theta = 0.0;     // the theta of the ascent that gave it (the split's: 1)
   int steps = 0;          // ascent steps taken over all thetas
   // False: the deadline came before the charges' lengths were computed
-  // (about n x 20 x K^2 Dubins paths: 10 000 weeds at K = 10 take some 10 s
-  // on two cores), and length_m is the Euclidean part alone.
+  // (about n x 20-40 x K^2 Dubins paths: 10 000 weeds at K = 10 take some
+  // 10 s on two cores), and length_m is only held_karp_m (0 if not given,
+  // and for open paths).
   bool charged = false;
 };
 
