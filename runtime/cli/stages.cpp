@@ -356,8 +356,8 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
                        tour.search_headings, tour.search_length_m, tour.search_length_m / *tour.turning_bound_m);
   }
   if (!main.tour.closed())
-    t += "                (an open path from the start pose: the bound is for closed tours and bounds it only "
-         "with its closing edge)\n";
+    t += "                (an open path from the start pose: the lower bound is for closed tours and bounds it "
+         "only with its closing edge; the turning bound is the open path's own)\n";
   t += fmt::format("geofence        {}\n", plan.loaded.field.boundary.empty() ? std::string("no boundary given")
                                            : main.outside_fence.empty()
                                                ? std::string("the planned path keeps the robot's radius inside the boundary")
