@@ -113,6 +113,7 @@ rumex_add_test_executable(runtime_sim_tests
 rumex_add_test_executable(runtime_dtsp_tests
   SOURCES runtime/dtsp/planner_test.cpp runtime/dtsp/search_parts_test.cpp runtime/dtsp/exact_test.cpp
     runtime/dtsp/free_space_plan_test.cpp runtime/dtsp/turning_bound_test.cpp
+    runtime/dtsp/live_tour_test.cpp
   THREADS "*"
   LIBRARIES rumex::dtsp
   # The search parts are tested on their own, through the library's internal headers.
