@@ -1,15 +1,17 @@
 // The coupled search where it is weakest: dense clustered fields (patches of
 // six weeds, most of them closer than 2 rho), at the default settings of
 // `rumex plan` against the longest runs we can afford (several seeds, many
-// times the rounds, no time limit) and against the turning bound.
+// times the rounds, a long time limit) and against the turning bound.
 //
 //   dense_search_bench [--json FILE] [--seeds 1,2,3] [--radii 0.5,1] [--headings 10,16]
-//                      [--long-seeds 4] [--long-factor 10] [--time-limit 20]
+//                      [--long-seeds 2] [--long-factor 5] [--long-limit 90] [--time-limit 20]
 //
 // Fields: 150 weeds in patches on 10 m x 15 m (issue 15's dense clustered
 // field), one per seed. "default" is plan_coupled with rumex plan's options
 // (its rounds, --time-limit 20); "longest" the best of --long-seeds searches
-// with --long-factor times the kick and remove-and-reinsert rounds each.
+// with --long-factor times the kick and remove-and-reinsert rounds each,
+// each search given --long-limit seconds (the kicks stop after so many in a
+// row without improvement, which on these fields can take minutes).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -39,8 +41,8 @@ int main(int argc, char** argv) try {
   std::string json_path;
   std::vector<int> seeds{1, 2, 3}, headings{10, 16};
   std::vector<double> radii{0.5, 1.0};
-  int long_seeds = 4, long_factor = 10;
-  double time_limit_s = 20.0;
+  int long_seeds = 2, long_factor = 5;
+  double time_limit_s = 20.0, long_limit_s = 90.0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
@@ -52,6 +54,7 @@ int main(int argc, char** argv) try {
     else if (arg == "--long-seeds") long_seeds = std::stoi(value);
     else if (arg == "--long-factor") long_factor = std::stoi(value);
     else if (arg == "--time-limit") time_limit_s = std::stod(value);
+    else if (arg == "--long-limit") long_limit_s = std::stod(value);
     else throw std::invalid_argument("unknown option " + arg);
   }
   std::cout << "| seed | rho m | K | default m | default s | longest m | longest s (all seeds) | default / longest | "
@@ -72,7 +75,7 @@ int main(int argc, char** argv) try {
         const double default_s = seconds_since(t0);
 
         PlanOptions long_run = o;
-        long_run.time_limit_s = 1e9;
+        long_run.time_limit_s = long_limit_s;
         long_run.rounds = o.rounds * long_factor;
         long_run.removal_rounds = std::max(100 * static_cast<int>(weeds.size()), 10000) * long_factor;  // the default, times the factor
         double longest = plan.length_m;

@@ -36,7 +36,7 @@ double peak_mib() {
 int main(int argc, char** argv) {
   std::string json_path;
   std::vector<int> sizes{50, 150}, headings{4, 8, 10, 16};
-  int rounds = 200, removal_rounds = -1;
+  int rounds = PlanOptions{}.rounds, removal_rounds = -1;
   std::vector<std::string> kinds{"uniform", "clustered"};
   std::vector<double> radii{0.5, 1.0};
   double time_limit_s = 1e9;  // rounds decide, unless a limit is given

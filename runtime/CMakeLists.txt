@@ -133,6 +133,8 @@ add_library(rumex_mission STATIC
   mission/src/plan.cpp
   mission/src/reachability.cpp
   mission/src/drive.cpp
+  mission/src/live_mission.cpp
+  mission/src/live_drive.cpp
   mission/src/half_planes.cpp
   mission/src/throughput.cpp
   mission/src/metrics.cpp)
@@ -180,6 +182,7 @@ add_library(rumex_cli STATIC
   cli/start_pose.cpp
   cli/reachable_weeds.cpp
   cli/stages.cpp
+  cli/live_stage.cpp
   cli/plan_command.cpp
   cli/simulate_command.cpp
   cli/run_command.cpp)

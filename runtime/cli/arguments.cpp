@@ -1,5 +1,7 @@
 #include "arguments.hpp"
 
+#include <numbers>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -20,6 +22,16 @@ std::vector<std::string> drivable_models() {
       return false;  // not an optimal-control module (e.g. hs071)
     }
   });
+}
+
+mission::Discovery discovery(const DiscoveryArgs& a) {
+  mission::Discovery d;
+  d.known_fraction = a.known_fraction.value_or(1.0);
+  d.sensor_range_m = a.sensor_range_m;
+  d.field_of_view_rad = a.field_of_view_deg * std::numbers::pi / 180.0;
+  d.false_detections = a.false_detections;
+  d.seed = a.seed;
+  return d;
 }
 
 mission::PlanSettings plan_settings(const PlannerArgs& a) {

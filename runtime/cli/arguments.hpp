@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rumex/mission/drive.hpp"
+#include "rumex/mission/live_drive.hpp"
 #include "rumex/mission/plan.hpp"
 
 namespace rumex::cli {
@@ -18,7 +19,7 @@ struct PlannerArgs {
   double radius_m = 0.55;
   int headings = 10;
   std::uint64_t seed = 1;
-  int rounds = 200;
+  int rounds = dtsp::PlanOptions{}.rounds;
   int removal_rounds = -1;
   // The whole plan's (every phase bounded, see stages.hpp): enough for a
   // field of a few hundred weeds among obstacles to finish its search by its
@@ -53,6 +54,18 @@ struct DriveArgs {
   double time_budget_s = 0.1;
   std::string linear_solver = "suitesparse";
 };
+
+// `run` on a field the robot knows only in part (mission::Discovery).
+struct DiscoveryArgs {
+  std::optional<double> known_fraction;  // unset and no false detections: the whole field is known
+  double sensor_range_m = 3.0;
+  double field_of_view_deg = 120.0;
+  double false_detections = 0.0;
+  std::uint64_t seed = 1;
+  bool enabled() const { return known_fraction.has_value() || false_detections > 0.0; }
+};
+
+mission::Discovery discovery(const DiscoveryArgs& args);
 
 struct CommonArgs {
   std::string out_dir;

@@ -79,7 +79,7 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
       ->check(kHeadings)
       ->capture_default_str();
   c.add_option("--seed", a.seed, "Seed of the coupled search (same seed, same tour)")->capture_default_str();
-  c.add_option("--rounds", a.rounds, "Double-bridge rounds (kicks of the whole tour) of the coupled search")
+  c.add_option("--rounds", a.rounds, "The coupled search stops after this many double-bridge kicks of the whole tour in a row found nothing shorter")
       ->check(kRounds)
       ->capture_default_str();
   c.add_option("--removal-rounds", a.removal_rounds,
@@ -107,6 +107,25 @@ void add_start_option(CLI::App& c, std::vector<double>& start) {
       ->check(kStartPosition.application_index(0).description(""))
       ->check(kStartPosition.application_index(1).description(""))
       ->check(kHeading.application_index(2).description(""));
+}
+
+void add_discovery_options(CLI::App& c, DiscoveryArgs& a) {
+  c.add_option("--known-fraction", a.known_fraction,
+               "Drive a field known in part: the robot's map holds this seeded fraction of the weeds (the first "
+               "always), and its camera reveals the others as they come into view; the tour is re-planned on the way")
+      ->check(within(0.01, 1.0, ""));
+  c.add_option("--sensor-range", a.sensor_range_m, "Camera range, metres: a weed is seen this close in front")
+      ->check(within(0.0, 100.0, "m"))
+      ->capture_default_str();
+  c.add_option("--field-of-view", a.field_of_view_deg, "Camera field of view, degrees, centred on the heading")
+      ->check(within(1.0, 360.0, "degrees"))
+      ->capture_default_str();
+  c.add_option("--false-detections", a.false_detections,
+               "False weeds on the map per true weed (0.05: one in twenty); found absent when in view")
+      ->check(within(0.0, 10.0, "per weed"))
+      ->capture_default_str();
+  c.add_option("--discovery-seed", a.seed, "Seed of the map: which weeds are known, where the false ones lie")
+      ->capture_default_str();
 }
 
 void add_skip_option(CLI::App& c, PlannerArgs& a) {

@@ -24,5 +24,8 @@ void add_start_option(CLI::App& command, std::vector<double>& start);
 // --skip-unreachable, for the commands that plan (plan and run).
 void add_skip_option(CLI::App& command, PlannerArgs& args);
 void add_common_options(CLI::App& command, CommonArgs& args);
+// --known-fraction, --sensor-range, --field-of-view, --false-detections,
+// --discovery-seed (run only).
+void add_discovery_options(CLI::App& command, DiscoveryArgs& args);
 
 }  // namespace rumex::cli

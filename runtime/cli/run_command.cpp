@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "live_stage.hpp"
 #include "options.hpp"
 #include "stages.hpp"
 
@@ -12,6 +13,7 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     std::string field;
     PlannerArgs planner;
     DriveArgs drive;
+    DiscoveryArgs discovery;
     CommonArgs common;
   };
   auto args = std::make_shared<Args>();
@@ -23,6 +25,7 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
   add_planner_options(*c, args->planner);
   add_skip_option(*c, args->planner);
   add_drive_options(*c, args->drive, false);
+  add_discovery_options(*c, args->discovery);
   add_common_options(*c, args->common);
   return [c, args, &out, &err]() {
     if (!c->parsed()) return -1;
@@ -33,10 +36,21 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     OutputFolder folder(args->common.out_dir);
     folder.check_replaceable();
     Progress progress(err, args->common.quiet);
+    // A field known in part: only the coupled plan of the whole field, as the yardstick.
+    if (args->discovery.enabled() && args->planner.method == "both") args->planner.method = "coupled";
     PlanStage plan = plan_stage(args->field, args->planner, args->drive.robot_radius_m, progress);
     if (!plan.chosen.skipped.empty())
       err << "rumex: skipped " << plan.chosen.skipped.size() << " of " << plan.chosen.input_weeds.size()
           << " weeds the robot cannot visit: " << skipped_list(plan.chosen) << "\n";
+    if (args->discovery.enabled()) {
+      // The whole field's coupled plan above is the yardstick; the robot
+      // drives the map's, re-planned on the way.
+      const LiveStage live = live_stage(plan, args->discovery, args->drive, args->planner, progress);
+      add_live_files(plan, live, folder);
+      out << live_summary(plan, live);
+      out << "wrote\n" << folder.write_all(err);
+      return live_exit_code(live);
+    }
     const DriveStage drive = drive_stage(plan, args->drive, args->planner, progress);
     add_plan_files(plan, args->planner, folder);
     add_drive_files(plan, drive, args->drive, folder);

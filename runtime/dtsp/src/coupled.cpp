@@ -232,8 +232,11 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     detail::remove_and_reinsert(costs, near, tour, removal, rng);
     polish(costs, near, tour, within_limit);
     Search out{tour, length(costs, tour)};
+    // Kicks until options.rounds in a row found nothing (a count, not the
+    // clock, so that the plan depends on the seed; a fixed total of 200 left
+    // dense clustered fields 1-8 % above what 2000 reached).
     bool kicks_improved = false;
-    for (int round = 0; round < options.rounds; ++round) {
+    for (int since_improved = 0; since_improved < options.rounds; ++since_improved) {
       const double elapsed_s = seconds_so_far();
       if (report && options.progress) options.progress(elapsed_s, out.length);
       if (elapsed_s + first_search_s > options.time_limit_s) break;
@@ -246,6 +249,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
         out.best = std::move(candidate);
         out.length = l;
         kicks_improved = true;
+        since_improved = -1;
       }
     }
     // The stretches of an unchanged tour are re-ordered already.

@@ -42,6 +42,36 @@ double time_allowance_s(const std::vector<dubins::Path>& segments, double dwell_
 
 }  // namespace
 
+NearestConstraints::NearestConstraints(const Field& field, nmpc::NmpcController& controller, double robot_radius_m)
+    : field_(field),
+      controller_(controller),
+      fence_and_polygons_(field),
+      slots_(static_cast<std::size_t>(controller.layout().obstacle_slots)),
+      plane_slots_(static_cast<std::size_t>(controller.layout().half_plane_slots)),
+      reach_m_(kHalfPlaneReach_m + robot_radius_m),
+      planes_wanted_(plane_slots_ > 0 && !fence_and_polygons_.empty()) {}
+
+bool NearestConstraints::needed() const { return !field_.obstacles.empty() || planes_wanted_; }
+
+void NearestConstraints::operator()(std::span<const double> state) const {
+  nearest_obstacles(field_, state, slots_, plane_slots_ == 0, circles_);
+  controller_.set_obstacles(circles_);
+  if (!planes_wanted_) return;
+  fence_and_polygons_.nearest({state[0], state[1]}, reach_m_, plane_slots_, planes_);
+  controller_.set_half_planes(planes_);
+}
+
+sim::SimulationSettings loop_settings(const Field& field, const DriveSettings& settings) {
+  sim::SimulationSettings sim_settings = settings.simulation;
+  // The follower's own paths keep a margin beyond the controller's clearance.
+  constexpr double kFollowerMargin_m = 0.2;
+  if (!field.obstacles.empty() || !field.boundary.empty())
+    sim_settings.follower.keep_within =
+        std::make_shared<freespace::FreeSpace>(field_shapes(field), settings.nmpc.robot_radius_m + kFollowerMargin_m);
+  sim_settings.follower.detour_min_radius_m = settings.nmpc.robot_radius_m + kTightMargin_m;
+  return sim_settings;
+}
+
 Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, const DriveSettings& settings) {
   const std::size_t n = tour.stops.size();
   const int first = tour.closed() && settings.start ? static_cast<int>(entry_stop(tour.stops, *settings.start, settings.turning_radius_m)) : 0;
@@ -86,33 +116,12 @@ Drive drive_tour(const rumex_nlp& model, const Field& field, const Tour& tour, c
   std::vector<double> initial(controller.layout().nx, 0.0);
   initial[0] = start.x_m, initial[1] = start.y_m, initial[2] = start.heading_rad;
 
-  sim::SimulationSettings sim_settings = settings.simulation;
-  // The follower's own paths keep a margin beyond the controller's clearance.
-  constexpr double kFollowerMargin_m = 0.2;
-  if (!field.obstacles.empty() || !field.boundary.empty())
-    sim_settings.follower.keep_within =
-        std::make_shared<freespace::FreeSpace>(field_shapes(field), settings.nmpc.robot_radius_m + kFollowerMargin_m);
-  sim_settings.follower.detour_min_radius_m = settings.nmpc.robot_radius_m + kTightMargin_m;
+  sim::SimulationSettings sim_settings = loop_settings(field, settings);
   for (int weed : drive.weed_of_segment) sim_settings.ends_on_weed.push_back(weed >= 0);
   if (sim_settings.max_time_s <= 0.0)
     sim_settings.max_time_s = time_allowance_s(drive.segments, sim_settings.follower.dwell_s);
-  std::vector<nmpc::Circle> circles;
-  std::vector<nmpc::HalfPlane> planes;
-  const auto slots = static_cast<std::size_t>(controller.layout().obstacle_slots);
-  const auto plane_slots = static_cast<std::size_t>(controller.layout().half_plane_slots);
-  const HalfPlaneSource fence_and_polygons(field);
-  // Within the horizon's reach (some metres at walking pace) a feature can bind.
-  const double reach_m = kHalfPlaneReach_m + settings.nmpc.robot_radius_m;
-  const bool planes_wanted = plane_slots > 0 && !fence_and_polygons.empty();
-  if (!field.obstacles.empty() || planes_wanted) {
-    sim_settings.before_step = [&](std::span<const double> state) {
-      nearest_obstacles(field, state, slots, plane_slots == 0, circles);
-      controller.set_obstacles(circles);
-      if (!planes_wanted) return;
-      fence_and_polygons.nearest({state[0], state[1]}, reach_m, plane_slots, planes);
-      controller.set_half_planes(planes);
-    };
-  }
+  const NearestConstraints nearest(field, controller, settings.nmpc.robot_radius_m);
+  if (nearest.needed()) sim_settings.before_step = [&](std::span<const double> state) { nearest(state); };
   double solve_s = 0.0;
   long solves = 0;
   if (settings.progress) {

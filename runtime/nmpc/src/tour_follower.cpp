@@ -107,9 +107,28 @@ void TourFollower::start_chain(std::vector<dubins::Path> chain, double t_s, doub
   phase_ = Phase::kDriving;
 }
 
-void TourFollower::next_segment(std::span<const double> state, double t_s) {
-  const bool from_via_point = !ends_on_weed_[segment_];
-  if (ends_on_weed_[segment_]) {
+void TourFollower::replace_after(int segment, std::vector<dubins::Path> segments, std::vector<bool> ends_on_weed) {
+  if (segment < segment_ || segment >= static_cast<int>(tour_.size()))
+    throw std::invalid_argument("tour follower: segments can only be replaced after the current one");
+  if (ends_on_weed.size() != segments.size())
+    throw std::invalid_argument("tour follower: one ends-on-weed flag per segment, please");
+  tour_.resize(segment + 1);
+  ends_on_weed_.resize(segment + 1);
+  const bool resume = phase_ == Phase::kDone && !segments.empty();
+  tour_.insert(tour_.end(), segments.begin(), segments.end());
+  ends_on_weed_.insert(ends_on_weed_.end(), ends_on_weed.begin(), ends_on_weed.end());
+  if (resume) skip_to_ = segment_ + 1;
+}
+
+void TourFollower::skip_to(int segment) {
+  if (segment <= segment_ || segment >= static_cast<int>(tour_.size()))
+    throw std::invalid_argument("tour follower: can only skip to a segment after the current one");
+  skip_to_ = segment;
+}
+
+void TourFollower::next_segment(std::span<const double> state, double t_s, bool record) {
+  const bool from_via_point = record && !ends_on_weed_[segment_];
+  if (record && ends_on_weed_[segment_]) {
     current_.segment = segment_;
     current_.tries = tries_;
     visits_.push_back(current_);
@@ -262,6 +281,12 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     start_path(tour_[0], t_s, state[2]);
     phase_start_s_ = t_s;
     started_ = true;
+  }
+  if (skip_to_ >= 0) {
+    segment_ = skip_to_ - 1;
+    skip_to_ = -1;
+    pending_.clear();
+    next_segment(state, t_s, false);
   }
   if (phase_ != Phase::kDone && !trusted) {
     // Nothing is decided on a state nobody trusts, and the clocks of the

@@ -107,12 +107,22 @@ std::vector<double> integrate(const rumex_nlp& model, const std::vector<double>&
 
 SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<dubins::Path>& tour,
                           const std::vector<double>& initial_state, const SimulationSettings& settings) {
+  check_settings(settings);
+  nmpc::TourFollower follower(controller, tour, settings.follower, settings.ends_on_weed);
+  SimulationResult result = simulate(controller, follower, initial_state, settings);
+  result.weeds_total = settings.ends_on_weed.empty()
+                           ? static_cast<int>(tour.size())
+                           : static_cast<int>(std::count(settings.ends_on_weed.begin(), settings.ends_on_weed.end(), true));
+  return result;
+}
+
+SimulationResult simulate(nmpc::NmpcController& controller, nmpc::Driver& driver,
+                          const std::vector<double>& initial_state, const SimulationSettings& settings) {
   const rumex_nlp& model = controller.model();
   const double dt = controller.layout().dt_s;
   if (static_cast<int>(initial_state.size()) != controller.layout().nx)
     throw std::invalid_argument("simulation: initial state has the wrong size");
   check_settings(settings);
-  nmpc::TourFollower follower(controller, tour, settings.follower, settings.ends_on_weed);
   estimation::StateEstimator estimator(model, dt, settings.estimator);
   estimator.reset(initial_state);
   SolverFaults solver_faults(controller);
@@ -123,9 +133,6 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
   std::vector<bool> jumped(settings.faults.size(), false);
 
   SimulationResult result;
-  result.weeds_total = settings.ends_on_weed.empty()
-                           ? static_cast<int>(tour.size())
-                           : static_cast<int>(std::count(settings.ends_on_weed.begin(), settings.ends_on_weed.end(), true));
   std::vector<double> state = initial_state, measured(nz);
   std::vector<double> true_final_error;  // per visit, at the end of its dwell
   const auto steps = static_cast<long>(std::ceil(settings.max_time_s / dt));
@@ -158,7 +165,7 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
 
     solver_faults.apply(settings.faults, t);
     if (settings.before_step) settings.before_step(estimate);
-    const auto out = follower.update(estimate, t, trusted,
+    const auto out = driver.update(estimate, t, trusted,
                                      settings.estimator.kind == estimation::EstimatorKind::kKalman
                                          ? estimator.position_std_m()
                                          : 0.0);
@@ -184,13 +191,13 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
     row.measurement = use;
     row.event = out.event;
     result.log.push_back(row);
-    // The follower judged the weed by its estimate; what counts is the truth.
-    while (true_final_error.size() < follower.visits().size()) {
-      const dubins::Pose weed = tour[follower.visits()[true_final_error.size()].segment].end();
+    // The driver judged the weed by its estimate; what counts is the truth.
+    while (true_final_error.size() < driver.visits().size()) {
+      const dubins::Pose weed = driver.visited_weed(true_final_error.size());
       true_final_error.push_back(std::hypot(state[0] - weed.x_m, state[1] - weed.y_m));
     }
-    if (settings.after_step) settings.after_step(result.log.back(), static_cast<int>(follower.visits().size()));
-    if (follower.done()) {
+    if (settings.after_step) settings.after_step(result.log.back(), static_cast<int>(driver.visits().size()));
+    if (driver.done()) {
       result.finished = true;
       break;
     }
@@ -205,10 +212,11 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
     state = std::move(next);
     estimator.predict(out.step.input);
   }
-  result.visits = follower.visits();
-  result.trouble.detours = follower.detours_found();
+  result.visits = driver.visits();
+  result.trouble.detours = driver.detours_found();
   for (std::size_t k = 0; k < result.visits.size(); ++k) result.visits[k].final_error_m = true_final_error[k];
   result.solver_failures = controller.failed_solves();
+  result.weeds_total = static_cast<int>(result.visits.size());
   return result;
 }
 

@@ -38,7 +38,11 @@ struct PlanOptions {
   double turning_radius_m = 0.5;
   int headings = 10;        // K, candidate headings k 2 pi / K per weed
   std::uint64_t seed = 1;   // the perturbations of the coupled search
-  int rounds = 200;         // perturbation rounds of the coupled search
+  // The coupled search's kicks (a double bridge, then the local search) stop
+  // after this many in a row that found nothing shorter: on dense clustered
+  // fields improvements still come after hundreds of failed kicks, on sparse
+  // ones the search ends soon after its last one.
+  int rounds = 1000;
   // Remove-and-reinsert rounds before them (-1: 100 per weed, at least
   // 10 000); they stop at 60 % of what the set-up left of the time limit.
   int removal_rounds = -1;

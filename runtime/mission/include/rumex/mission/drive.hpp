@@ -4,9 +4,11 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "rumex/mission/field.hpp"
+#include "rumex/mission/half_planes.hpp"
 #include "rumex/mission/plan.hpp"
 #include "rumex/nmpc/nmpc_controller.hpp"
 #include "rumex/sim/closed_loop.hpp"
@@ -40,6 +42,30 @@ struct Drive {
   std::vector<int> weed_of_segment;    // field index of the weed each segment ends on; -1: a via point
   sim::SimulationResult result;
 };
+
+// Gives the controller, before each sample, the field's obstacles and fence
+// nearest to the robot: its slots hold only so many, and those within its
+// horizon are the ones that bind. Keeps references to both.
+class NearestConstraints {
+ public:
+  NearestConstraints(const Field& field, nmpc::NmpcController& controller, double robot_radius_m);
+  bool needed() const;  // false: an open field, nothing to give
+  void operator()(std::span<const double> state) const;
+
+ private:
+  const Field& field_;
+  nmpc::NmpcController& controller_;
+  HalfPlaneSource fence_and_polygons_;
+  std::size_t slots_, plane_slots_;
+  double reach_m_;
+  bool planes_wanted_;
+  mutable std::vector<nmpc::Circle> circles_;  // scratch, reused every sample
+  mutable std::vector<nmpc::HalfPlane> planes_;
+};
+
+// settings.simulation with what the field adds: the follower's own paths
+// kept clear of the fence and obstacles.
+sim::SimulationSettings loop_settings(const Field& field, const DriveSettings& settings);
 
 // Throws std::invalid_argument if the start pose lies inside an obstacle's
 // clearance (robot radius), or for a module that is not an OCP of models/ocp.

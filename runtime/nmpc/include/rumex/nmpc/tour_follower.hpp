@@ -22,6 +22,7 @@
 
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/freespace/free_space.hpp"
+#include "rumex/nmpc/driver.hpp"
 #include "rumex/nmpc/nmpc_controller.hpp"
 
 namespace rumex::nmpc {
@@ -92,28 +93,7 @@ struct FollowerSettings {
   std::size_t detour_expansions = 20000;
 };
 
-enum class Phase { kDriving, kStopping, kDwelling, kDone };
-
-// What the follower decided at a sample, beside the input (for logs and counts).
-enum class Event {
-  kNone,
-  kRetry,      // the approach missed: a new path to the same weed
-  kRejoin,     // pushed off the prediction: the path re-planned from the robot
-  kMissed,     // out of tries or time: the weed is given up, on to the next
-  kSafeStop,   // no trusted state (localisation lost): braking, no solve
-};
-const char* to_string(Event event);
-
-struct WeedVisit {
-  int segment = 0;              // the weed ends this segment
-  double reached_at_s = 0.0;    // first within tolerance (of the try that succeeded)
-  double treated_at_s = 0.0;    // end of the dwell
-  double final_error_m = 0.0;   // distance to the weed at the end of the dwell (as the follower saw it)
-  int tries = 1;                // approaches it took
-  bool missed = false;          // given up: never treated
-};
-
-class TourFollower {
+class TourFollower : public Driver {
  public:
   // `tour[i]` ends on weed i, unless ends_on_weed[i] is false (a via point;
   // empty: every segment ends on a weed). Throws std::invalid_argument for an
@@ -121,12 +101,7 @@ class TourFollower {
   TourFollower(NmpcController& controller, std::vector<dubins::Path> tour, const FollowerSettings& settings = {},
                std::vector<bool> ends_on_weed = {});
 
-  struct Output {
-    StepResult step;
-    int segment = 0;
-    Phase phase = Phase::kDriving;
-    Event event = Event::kNone;
-  };
+  using Output = DriverOutput;
 
   // One sample at time t_s with the robot's state as best known (a filtered
   // estimate, or the measurement); returns the input to apply. `trusted`
@@ -134,18 +109,34 @@ class TourFollower {
   // `position_std_m`, the estimate's uncertainty: a weed counts as treated
   // only if the estimate is within the tolerance less
   // treated_confidence_sigmas of that, so that the truth is too.
-  Output update(std::span<const double> state, double t_s, bool trusted = true, double position_std_m = 0.0);
+  Output update(std::span<const double> state, double t_s, bool trusted = true,
+               double position_std_m = 0.0) override;
 
-  bool done() const { return phase_ == Phase::kDone; }
+  bool done() const override { return phase_ == Phase::kDone; }
+
+  // For a tour that changes while it is driven (mission::LiveMission).
+  // Replaces the segments after `segment` (the current one or later) by
+  // these, each ending on a weed or not; the segment being driven stays.
+  // On a follower that is done, new segments start it again at the next
+  // update, from where the robot stands. Throws std::invalid_argument for a
+  // segment before the current one or masks of the wrong size.
+  void replace_after(int segment, std::vector<dubins::Path> segments, std::vector<bool> ends_on_weed);
+  // At the next update the current segment ends with no visit (its weed was
+  // not there) and the follower goes on with `segment`, from where the
+  // robot is (a path from its pose, as after a missed weed). Throws
+  // std::invalid_argument unless the current segment < segment < segments().
+  void skip_to(int segment);
+  int segments() const { return static_cast<int>(tour_.size()); }
   // One entry per weed segment finished so far, treated or missed.
-  const std::vector<WeedVisit>& visits() const { return visits_; }
+  const std::vector<WeedVisit>& visits() const override { return visits_; }
+  dubins::Pose visited_weed(std::size_t visit) const override { return tour_[visits_[visit].segment].end(); }
   int segment() const { return segment_; }
   // The path being driven now: the planned segment, or the follower's own
   // retry or rejoin path to the same end (or a piece of its detour).
   const dubins::Path& current_path() const { return path_; }
   // Detours the follower searched for its own paths, and of those found.
   int detours_searched() const { return detours_searched_; }
-  int detours_found() const { return detours_found_; }
+  int detours_found() const override { return detours_found_; }
 
  private:
   // Drives `chain` (one path, or a detour's pieces joined at via points)
@@ -155,8 +146,9 @@ class TourFollower {
   // Toward the same end from the robot's pose, as a retry (counts a try) or
   // a rejoin; past the bounds, the weed is missed and the robot goes on.
   Event replan(std::span<const double> state, double t_s, bool as_retry);
-  // Finishes the current segment (treated or missed) and starts the next.
-  void next_segment(std::span<const double> state, double t_s);
+  // Finishes the current segment (treated or missed; with record false,
+  // dropped: no visit, and the next starts from the robot) and starts the next.
+  void next_segment(std::span<const double> state, double t_s, bool record = true);
   // The shortest path from the robot to the current segment's end that
   // stays within keep_within: at the planned heading if it can, or at any
   // heading (any_heading: a retry, where only the position matters); where
@@ -184,6 +176,7 @@ class TourFollower {
   FollowerSettings settings_;
   std::vector<bool> ends_on_weed_;
   int segment_ = 0;
+  int skip_to_ = -1;  // skip_to's segment, taken at the next update; -1: none
   dubins::Path path_;
   std::vector<dubins::Path> pending_;  // the rest of the follower's own detour after path_
   Phase phase_ = Phase::kDriving;

@@ -106,6 +106,11 @@ struct SimulationResult {
 SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<dubins::Path>& tour,
                           const std::vector<double>& initial_state, const SimulationSettings& settings = {});
 
+// The same loop around any driver (mission::LiveMission: a tour that
+// changes on the way); weeds_total is then the visits made.
+SimulationResult simulate(nmpc::NmpcController& controller, nmpc::Driver& driver,
+                          const std::vector<double>& initial_state, const SimulationSettings& settings);
+
 // The plant alone: `state` after `dt_s` under the constant `input`.
 std::vector<double> integrate(const rumex_nlp& model, const std::vector<double>& state,
                               const std::vector<double>& input, double dt_s, int substeps);

@@ -1,0 +1,156 @@
+#include "live_stage.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "rumex/io/outputs.hpp"
+#include "rumex/report/figures.hpp"
+
+namespace rumex::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+std::vector<double> latencies_ms(const mission::LiveDrive& live, mission::LiveEventKind kind) {
+  std::vector<double> ms;
+  for (const mission::LiveEvent& e : live.log)
+    if (e.kind == kind) ms.push_back(e.latency_ms);
+  return ms;
+}
+
+}  // namespace
+
+LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args, const DriveArgs& drive_args,
+                     const PlannerArgs& planner_args, Progress& progress) {
+  mission::DriveSettings settings = drive_settings(drive_args, planner_args);
+  mission::PlanSettings plan_settings_ = plan_settings(planner_args);
+  const rumex_nlp& model = model_named(drive_args.model);
+  progress.show("driving a field known in part, re-planning on the way", true);
+  LiveStage stage;
+  stage.live = mission::drive_live(model, plan.loaded.field, discovery(discovery_args), plan_settings_, settings);
+  progress.done();
+  stage.limits = mission::input_limits(model, settings.tuning);
+  // The true field's metrics: a drive whose k-th segment ends on the k-th
+  // true weed visited (the false ones are counted apart).
+  mission::Drive as_driven;
+  as_driven.result = stage.live.result;
+  as_driven.result.visits.clear();
+  for (std::size_t k = 0; k < stage.live.visited_true.size(); ++k) {
+    if (stage.live.visited_true[k] < 0) continue;
+    nmpc::WeedVisit v = stage.live.result.visits[k];
+    v.segment = static_cast<int>(as_driven.weed_of_segment.size());
+    as_driven.weed_of_segment.push_back(stage.live.visited_true[k]);
+    as_driven.result.visits.push_back(v);
+  }
+  stage.metrics = mission::measure(plan.loaded.field, stage.live.first_plan, plan.reference, as_driven, stage.limits,
+                                   drive_args.tolerance_m, drive_args.robot_radius_m);
+  stage.offline_plan_m = plan.tours.front().tour.length_m;
+  return stage;
+}
+
+void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder& out) {
+  const mission::LiveDrive& live = stage.live;
+  const int on_map = static_cast<int>(live.map.weeds.size());
+  // Weeds as the input numbers them; a false one as "false".
+  auto input_weed = [&](int id) {
+    const int index = id < on_map ? live.map.true_index[id] : live.added[id - on_map];
+    return index >= 0 ? std::to_string(plan.chosen.input_index[index]) : std::string("false");
+  };
+  std::ostringstream csv;
+  csv << "t_s,event,weed_id,input_weed,latency_ms,length_before_m,length_after_m\n";
+  for (const mission::LiveEvent& e : live.log)
+    csv << fmt::format("{:.1f},{},{},{},{:.4f},{:.3f},{:.3f}\n", e.t_s, mission::to_string(e.kind), e.weed_id,
+                       input_weed(e.weed_id), e.latency_ms, e.length_before_m, e.length_after_m);
+  out.add("replan.csv", csv.str());
+
+  const mission::Metrics& m = stage.metrics;
+  const std::vector<double> add_ms = latencies_ms(live, mission::LiveEventKind::kAdded);
+  const auto count = [&](mission::LiveEventKind kind) {
+    return std::count_if(live.log.begin(), live.log.end(), [&](const mission::LiveEvent& e) { return e.kind == kind; });
+  };
+  const auto false_on_map = std::count(live.map.true_index.begin(), live.map.true_index.end(), -1);
+  ordered_json json{{"weeds_total", m.weeds_total},
+                    {"weeds_on_map", on_map - false_on_map},
+                    {"false_on_map", false_on_map},
+                    {"weeds_hidden", live.map.hidden.size()},
+                    {"weeds_never_seen", live.never_seen},
+                    {"weeds_reached", m.weeds_reached},
+                    {"false_visited", live.false_visited},
+                    {"weeds_added", count(mission::LiveEventKind::kAdded)},
+                    {"weeds_dropped", count(mission::LiveEventKind::kDropped)},
+                    {"insert_latency_ms", {{"median", percentile(add_ms, 0.5)}, {"p99", percentile(add_ms, 0.99)},
+                                           {"max", add_ms.empty() ? 0.0 : *std::max_element(add_ms.begin(), add_ms.end())}}},
+                    {"first_plan_m", live.first_plan.tour.length_m},
+                    {"offline_plan_m", stage.offline_plan_m},
+                    {"driven_length_m", m.driven_length_m},
+                    {"simulated_time_s", m.sim_time_s},
+                    {"finished", m.finished},
+                    {"max_final_error_m", m.max_final_error_m ? ordered_json(*m.max_final_error_m) : ordered_json()},
+                    {"solve_median_ms", m.solve_median_ms},
+                    {"solve_p99_ms", m.solve_p99_ms},
+                    {"solver_failures", m.solver_failures},
+                    {"constraint_violations", m.constraint_violations},
+                    {"samples_outside_fence", m.samples_outside_fence},
+                    {"samples_in_obstacles", m.samples_in_obstacles}};
+  out.add("metrics.json", json.dump(2) + "\n");
+  out.add("log.csv", io::log_csv(live.result, stage.limits.model));
+  mission::Drive drawn;
+  drawn.result = live.result;
+  out.add("map.svg", report::map_figure(plan.loaded.field, live.first_plan, &drawn,
+                                        fmt::format("first plan of the map {:.2f} m and the drive: {}/{} weeds, {} found "
+                                                    "on the way, {} false dropped",
+                                                    live.first_plan.tour.length_m, m.weeds_reached, m.weeds_total,
+                                                    count(mission::LiveEventKind::kAdded),
+                                                    count(mission::LiveEventKind::kDropped))));
+}
+
+std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
+  const mission::LiveDrive& live = stage.live;
+  const mission::Metrics& m = stage.metrics;
+  const auto false_on_map = std::count(live.map.true_index.begin(), live.map.true_index.end(), -1);
+  const std::vector<double> add_ms = latencies_ms(live, mission::LiveEventKind::kAdded);
+  const auto count = [&](mission::LiveEventKind kind) {
+    return std::count_if(live.log.begin(), live.log.end(), [&](const mission::LiveEvent& e) { return e.kind == kind; });
+  };
+  std::string t = fmt::format("field           {}: {} weeds\n", plan.field_path, m.weeds_total);
+  t += fmt::format("map             {} of them known, {} false; {} to be found\n",
+                   static_cast<long>(live.map.weeds.size()) - false_on_map, false_on_map, live.map.hidden.size());
+  t += fmt::format("plans           the map's first plan {:.2f} m; the whole field's, known from the start, {:.2f} m\n",
+                   live.first_plan.tour.length_m, stage.offline_plan_m);
+  t += fmt::format("re-planned      {} weeds added (insertion median {:.3f} ms, p99 {:.3f} ms), {} false dropped\n",
+                   count(mission::LiveEventKind::kAdded), percentile(add_ms, 0.5), percentile(add_ms, 0.99),
+                   count(mission::LiveEventKind::kDropped));
+  t += fmt::format("closed loop     {}/{} weeds reached{}, {} never seen, {} false visited, driven {:.1f} m in {:.1f} s{}\n",
+                   m.weeds_reached, m.weeds_total,
+                   m.max_final_error_m ? fmt::format(" (max final error {:.3f} m)", *m.max_final_error_m) : std::string(),
+                   live.never_seen, live.false_visited, m.driven_length_m, m.sim_time_s,
+                   m.finished ? "" : " (stopped at the time limit)");
+  if (!plan.loaded.field.boundary.empty() || !plan.loaded.field.obstacles.empty())
+    t += fmt::format("driven path     {} samples across the fence, {} within an obstacle's clearance\n",
+                     m.samples_outside_fence, m.samples_in_obstacles);
+  t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed\n", m.solve_median_ms, m.solve_p99_ms,
+                   m.trouble.solves_failed);
+  t += fmt::format("constraints     {}\n", m.constraint_violations == 0
+                                               ? std::string("violations: none")
+                                               : fmt::format("violated at {} samples", m.constraint_violations));
+  return t;
+}
+
+int live_exit_code(const LiveStage& stage) {
+  const mission::Metrics& m = stage.metrics;
+  const int seen = m.weeds_total - stage.live.never_seen;
+  const bool clean = m.weeds_reached == seen && stage.live.false_visited == 0 && m.constraint_violations == 0 &&
+                     m.samples_outside_fence == 0 && m.samples_in_obstacles == 0 && m.finished;
+  return clean ? 0 : 3;
+}
+
+}  // namespace rumex::cli

@@ -1,0 +1,39 @@
+// `rumex run --known-fraction F ...`: the drive through a field the robot
+// knows only in part (mission::drive_live), its files and its summary.
+#pragma once
+
+#include <string>
+
+#include "arguments.hpp"
+#include "output_folder.hpp"
+#include "progress.hpp"
+#include "rumex/mission/live_drive.hpp"
+#include "rumex/mission/metrics.hpp"
+#include "stages.hpp"
+
+namespace rumex::cli {
+
+struct LiveStage {
+  mission::LiveDrive live;
+  mission::InputLimits limits;
+  // Of the true field: weeds reached among all true weeds, solves, limits,
+  // the driven path against fence and obstacles.
+  mission::Metrics metrics;
+  double offline_plan_m = 0.0;  // the coupled plan of the whole true field (plan.tours[0])
+};
+
+// `plan` is the true field's (plan_stage): its reference and its coupled
+// tour are what the live drive is compared against.
+LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery, const DriveArgs& drive,
+                     const PlannerArgs& planner, Progress& progress);
+
+// replan.csv (the re-planning log), metrics.json, log.csv, map.svg.
+void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder& out);
+
+std::string live_summary(const PlanStage& plan, const LiveStage& stage);
+
+// 0 for a run that treated every true weed that came into view, stopped on
+// no false one, broke no limit and kept inside fence and clearances; else 3.
+int live_exit_code(const LiveStage& stage);
+
+}  // namespace rumex::cli

@@ -1,0 +1,125 @@
+// The robot's loop with a tour that changes on the way (beyond the paper):
+// the mission owns the weeds still to visit (dtsp::LiveTour) and the tour
+// follower that drives them, and keeps the two in step. The follower only
+// ever holds the segment it drives and the one after; a weed the camera
+// finds, or one found absent, changes what comes after at once, and the
+// segment under the controller stays as it is (only a drop of the weed
+// being driven to ends it, and the robot goes on from where it stands).
+//
+//   mission::LiveMission mission(controller, weeds, plan, robot_pose, settings);
+//   while (!mission.done()) {
+//     for (const Weed& w : camera.new_weeds()) mission.add_weed(w, t);
+//     for (int id : camera.absent_weeds()) mission.remove_weed(id, t);
+//     apply(mission.update(localisation.state(), t, true, 0.0).step.input);
+//   }
+//
+// A LiveMission is an nmpc::Driver, so sim::simulate drives it as it drives
+// a fixed tour (mission::drive_live does, with a simulated camera).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "rumex/dtsp/live_tour.hpp"
+#include "rumex/dtsp/planner.hpp"
+#include "rumex/dubins/dubins.hpp"
+#include "rumex/nmpc/driver.hpp"
+#include "rumex/nmpc/nmpc_controller.hpp"
+#include "rumex/nmpc/tour_follower.hpp"
+
+namespace rumex::mission {
+
+struct LiveMissionSettings {
+  // The tour's: radius, candidate headings, insertion places, and the free
+  // space, which also gives the segments their detours.
+  dtsp::LiveTourOptions tour;
+  // The follower's, as for a fixed tour; its turning_radius_m is set to the
+  // tour's.
+  nmpc::FollowerSettings follower;
+};
+
+enum class LiveEventKind {
+  kAdded,    // a weed found on the way, inserted
+  kDropped,  // a weed of the map found not there, taken out
+  kTreated,  // stood on within the tolerance for the dwell
+  kMissed,   // given up by the follower after its tries
+};
+const char* to_string(LiveEventKind kind);
+
+// A line of the re-planning log.
+struct LiveEvent {
+  double t_s = 0.0;
+  LiveEventKind kind = LiveEventKind::kAdded;
+  int weed_id = 0;
+  double latency_ms = 0.0;  // wall time of the tour's change (added, dropped), 0 for the others
+  // The rest of the tour, from the stop driven to, before and after.
+  double length_before_m = 0.0;
+  double length_after_m = 0.0;
+};
+
+class LiveMission : public nmpc::Driver {
+ public:
+  // The robot stands at `robot` and drives the plan's weeds in its order
+  // (weeds[i] has id i) from there. The controller is the caller's, set up
+  // (tuning, obstacles) and kept for the whole mission. Throws
+  // std::invalid_argument for a plan that is not a tour of the weeds, or
+  // settings out of range.
+  LiveMission(nmpc::NmpcController& controller, const std::vector<dtsp::Weed>& weeds, const dtsp::Plan& plan,
+              const dubins::Pose& robot, LiveMissionSettings settings);
+
+  // A weed found on the way: inserted into the tour after the stop driven
+  // to (dtsp::LiveTour::add_weed, whose errors it throws). Returns its id.
+  int add_weed(const dtsp::Weed& weed, double t_s);
+  // A weed of the tour that is not there: taken out; if it is the one
+  // driven to, the robot goes on to the next from where it is. Throws
+  // std::invalid_argument for an id not in the tour.
+  void remove_weed(int id, double t_s);
+
+  // One sample (nmpc::Driver): the follower's input for the segment driven.
+  nmpc::DriverOutput update(std::span<const double> state, double t_s, bool trusted = true,
+                            double position_std_m = 0.0) override;
+  // Every weed of the tour treated or missed.
+  bool done() const override;
+  // One per weed finished, treated or missed, in the order driven;
+  // visit_ids()[k] is the id of visits()[k]'s weed.
+  const std::vector<nmpc::WeedVisit>& visits() const override { return visits_; }
+  const std::vector<int>& visit_ids() const { return visit_ids_; }
+  dubins::Pose visited_weed(std::size_t visit) const override { return visit_poses_[visit]; }
+  int detours_found() const override;
+
+  const dtsp::LiveTour& tour() const { return tour_; }
+  const std::vector<LiveEvent>& log() const { return log_; }
+
+ private:
+  // What the robot drives from one pose to the next: the Dubins path, or
+  // the detour chain round what blocks it.
+  std::vector<dubins::Path> leg(const dubins::Pose& from, const dubins::Pose& to) const;
+  // Gives the follower, after the segment that ends on the stop driven to,
+  // the leg to the stop after it (or to the tour's end), if that changed.
+  void refresh_upcoming();
+  // Books the visits the follower finished and follows it onto the next leg.
+  void follow_up();
+  // A follower that starts from the robot's pose to the tour's first stop.
+  void restart(const dubins::Pose& robot);
+
+  nmpc::NmpcController& controller_;
+  LiveMissionSettings settings_;
+  dtsp::LiveTour tour_;
+  std::unique_ptr<nmpc::TourFollower> follower_;
+  std::vector<int> weed_of_segment_;  // per follower segment: the weed id it ends on, -1 a via point or the end
+  int target_last_ = 0;               // the follower segment that ends on the stop driven to
+  int upcoming_id_ = -2;              // the weed whose leg follows it (-1: the end, -2: none)
+  double upcoming_heading_ = 0.0;
+  std::size_t visits_booked_ = 0;     // of the current follower's
+  bool front_dropped_ = false;        // the stop driven to was removed: skip at the next update
+  bool idle_ = false;                 // nothing left to drive; a weed added starts a new follower
+  int past_detours_ = 0;              // of followers replaced
+  std::vector<nmpc::WeedVisit> visits_;
+  std::vector<int> visit_ids_;
+  std::vector<dubins::Pose> visit_poses_;
+  std::vector<LiveEvent> log_;
+};
+
+}  // namespace rumex::mission

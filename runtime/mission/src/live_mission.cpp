@@ -1,0 +1,164 @@
+#include "rumex/mission/live_mission.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace rumex::mission {
+namespace {
+
+constexpr int kNoLeg = -2;  // upcoming_id_: no leg after the stop driven to
+
+double milliseconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+const char* to_string(LiveEventKind kind) {
+  switch (kind) {
+    case LiveEventKind::kAdded: return "added";
+    case LiveEventKind::kDropped: return "dropped";
+    case LiveEventKind::kTreated: return "treated";
+    case LiveEventKind::kMissed: return "missed";
+  }
+  return "";
+}
+
+LiveMission::LiveMission(nmpc::NmpcController& controller, const std::vector<dtsp::Weed>& weeds, const dtsp::Plan& plan,
+                         const dubins::Pose& robot, LiveMissionSettings settings)
+    : controller_(controller), settings_(std::move(settings)), tour_(weeds, plan, settings_.tour) {
+  // The follower's job ends on the last weed: a tour that must drive on to
+  // an end pose is not one it can keep in step.
+  if (settings_.tour.end) throw std::invalid_argument("live mission: the tour ends on its last weed (no end pose)");
+  settings_.follower.turning_radius_m = settings_.tour.turning_radius_m;
+  if (tour_.empty())
+    idle_ = true;
+  else
+    restart(robot);
+}
+
+std::vector<dubins::Path> LiveMission::leg(const dubins::Pose& from, const dubins::Pose& to) const {
+  const double rho = settings_.tour.turning_radius_m;
+  if (settings_.tour.free_space) {
+    detour::Detour around = settings_.tour.free_space->chain(from, to, rho);
+    if (around.found()) return std::move(around.paths);
+  }
+  // Free, or no detour found: the plain path, and the controller's
+  // constraints keep the robot clear.
+  return {dubins::shortest_path(from, to, rho)};
+}
+
+void LiveMission::restart(const dubins::Pose& robot) {
+  const dtsp::LiveStop& front = tour_.stops().front();
+  std::vector<dubins::Path> first = leg(robot, front.pose());
+  std::vector<bool> ends(first.size(), false);
+  ends.back() = true;
+  weed_of_segment_.assign(first.size(), -1);
+  weed_of_segment_.back() = front.id;
+  if (follower_) past_detours_ += follower_->detours_found();
+  follower_ = std::make_unique<nmpc::TourFollower>(controller_, std::move(first), settings_.follower, std::move(ends));
+  target_last_ = static_cast<int>(weed_of_segment_.size()) - 1;
+  visits_booked_ = 0;
+  upcoming_id_ = kNoLeg;
+  idle_ = false;
+  refresh_upcoming();
+}
+
+void LiveMission::refresh_upcoming() {
+  const auto& stops = tour_.stops();
+  const int id = stops.size() >= 2 ? stops[1].id : kNoLeg;
+  if (id == upcoming_id_ && (id == kNoLeg || stops[1].heading_rad == upcoming_heading_)) return;
+  std::vector<dubins::Path> next;
+  if (id != kNoLeg) next = leg(stops[0].pose(), stops[1].pose());
+  std::vector<bool> ends(next.size(), false);
+  if (!ends.empty()) ends.back() = true;
+  weed_of_segment_.resize(static_cast<std::size_t>(target_last_) + 1);
+  weed_of_segment_.insert(weed_of_segment_.end(), next.size(), -1);
+  if (id != kNoLeg) weed_of_segment_.back() = id;
+  follower_->replace_after(target_last_, std::move(next), std::move(ends));
+  upcoming_id_ = id;
+  upcoming_heading_ = id == kNoLeg ? 0.0 : stops[1].heading_rad;
+}
+
+void LiveMission::follow_up() {
+  const std::vector<nmpc::WeedVisit>& finished = follower_->visits();
+  for (; visits_booked_ < finished.size(); ++visits_booked_) {
+    const nmpc::WeedVisit& v = finished[visits_booked_];
+    const int id = weed_of_segment_[v.segment];
+    const double before = tour_.length_m();
+    if (tour_.contains(id)) tour_.weed_done(id);
+    visits_.push_back(v);
+    visit_ids_.push_back(id);
+    visit_poses_.push_back(follower_->visited_weed(visits_booked_));
+    log_.push_back({v.treated_at_s, v.missed ? LiveEventKind::kMissed : LiveEventKind::kTreated, id, 0.0, before,
+                    tour_.length_m()});
+  }
+  if (follower_->done()) {
+    idle_ = true;  // a weed added later starts a follower from where the robot then is
+    return;
+  }
+  if (follower_->segment() > target_last_) {  // on the leg to the stop after: it is the one driven to now
+    target_last_ = follower_->segments() - 1;
+    upcoming_id_ = kNoLeg;
+    refresh_upcoming();
+  }
+}
+
+nmpc::DriverOutput LiveMission::update(std::span<const double> state, double t_s, bool trusted,
+                                       double position_std_m) {
+  if (idle_ && !tour_.empty()) restart({state[0], state[1], state[2]});
+  if (idle_) {
+    nmpc::DriverOutput out;
+    out.step = controller_.brake(state);
+    out.phase = nmpc::Phase::kDone;
+    return out;
+  }
+  nmpc::DriverOutput out = follower_->update(state, t_s, trusted, position_std_m);
+  follow_up();
+  return out;
+}
+
+bool LiveMission::done() const { return idle_ && tour_.empty(); }
+
+int LiveMission::detours_found() const { return past_detours_ + (follower_ ? follower_->detours_found() : 0); }
+
+int LiveMission::add_weed(const dtsp::Weed& weed, double t_s) {
+  const double before = tour_.length_m();
+  const auto t0 = std::chrono::steady_clock::now();
+  const int id = tour_.add_weed(weed);
+  const double latency_ms = milliseconds_since(t0);
+  if (!idle_) refresh_upcoming();
+  log_.push_back({t_s, LiveEventKind::kAdded, id, latency_ms, before, tour_.length_m()});
+  return id;
+}
+
+void LiveMission::remove_weed(int id, double t_s) {
+  const double before = tour_.length_m();
+  const bool driven_to = !idle_ && tour_.contains(id) && tour_.stops().front().id == id;
+  const dubins::Pose left = driven_to ? tour_.stops().front().pose() : dubins::Pose{};
+  const auto t0 = std::chrono::steady_clock::now();
+  tour_.remove_weed(id);
+  const double latency_ms = milliseconds_since(t0);
+  if (driven_to && tour_.empty()) {
+    idle_ = true;  // nothing left: brake where it is
+  } else if (driven_to) {
+    // The leg under the controller leads nowhere now: the follower leaves
+    // it for the leg to the next stop, which it enters from the robot's pose.
+    std::vector<dubins::Path> next = leg(left, tour_.stops().front().pose());
+    std::vector<bool> ends(next.size(), false);
+    ends.back() = true;
+    weed_of_segment_.resize(static_cast<std::size_t>(target_last_) + 1);
+    weed_of_segment_.insert(weed_of_segment_.end(), next.size(), -1);
+    weed_of_segment_.back() = tour_.stops().front().id;
+    follower_->replace_after(target_last_, std::move(next), std::move(ends));
+    follower_->skip_to(target_last_ + 1);
+    target_last_ = follower_->segments() - 1;
+    upcoming_id_ = kNoLeg;
+    refresh_upcoming();
+  } else if (!idle_) {
+    refresh_upcoming();
+  }
+  log_.push_back({t_s, LiveEventKind::kDropped, id, latency_ms, before, tour_.length_m()});
+}
+
+}  // namespace rumex::mission

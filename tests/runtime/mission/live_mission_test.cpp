@@ -1,0 +1,127 @@
+// The live mission: weeds found on the way are driven to and treated, weeds
+// found absent are never stopped on, and each weed is visited once.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "rumex/dtsp/synthetic_fields.hpp"
+#include "rumex/mission/live_drive.hpp"
+#include "rumex/mission/live_mission.hpp"
+#include "rumex/sim/closed_loop.hpp"
+#include "unicycle_nlp.h"
+
+using namespace rumex;
+
+namespace {
+
+// Controllers in tests solve to convergence: no wall-time budget decides.
+nmpc::NmpcSettings untimed() {
+  nmpc::NmpcSettings s;
+  s.time_budget_s = 0.0;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a robot loop on a live mission: a weed dropped while driven to is skipped, one added is treated",
+          "[mission][live][closed-loop]") {
+  const std::vector<dtsp::Weed> weeds{{2.0, 0.0}, {4.0, 0.5}, {6.0, 0.0}};
+  const dtsp::Plan plan{{0, 1, 2}, {0.0, 0.0, 0.0}, 0.0, false};
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  mission::LiveMission live(controller, weeds, plan, {0.0, 0.0, 0.0}, {});
+  std::vector<double> state(controller.layout().nx, 0.0);
+  const double dt = controller.layout().dt_s;
+  int added = -1;
+  for (int k = 0; k < 3000 && !live.done(); ++k) {
+    const double t = k * dt;
+    if (k == 10) live.remove_weed(0, t);  // driving to it: not there after all
+    if (k == 40) added = live.add_weed({5.0, 2.0}, t);
+    const nmpc::DriverOutput out = live.update(state, t);
+    state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
+  }
+  REQUIRE(live.done());
+  CHECK(controller.failed_solves() == 0);
+  const std::vector<int>& ids = live.visit_ids();
+  CHECK(std::count(ids.begin(), ids.end(), 0) == 0);
+  CHECK(std::set<int>(ids.begin(), ids.end()) == std::set<int>{1, 2, added});
+  CHECK(ids.size() == 3);
+  const std::map<int, dtsp::Weed> where{{1, weeds[1]}, {2, weeds[2]}, {added, {5.0, 2.0}}};
+  for (std::size_t k = 0; k < live.visits().size(); ++k) {
+    const dubins::Pose weed = live.visited_weed(k);
+    CHECK(std::hypot(weed.x_m - where.at(ids[k]).x_m, weed.y_m - where.at(ids[k]).y_m) < 1e-9);
+    CHECK_FALSE(live.visits()[k].missed);
+    CHECK(live.visits()[k].final_error_m <= 0.05);
+  }
+  // The log: the drop, the addition and three treatments, in time order.
+  const auto& log = live.log();
+  REQUIRE(log.size() == 5);
+  CHECK(log[0].kind == mission::LiveEventKind::kDropped);
+  CHECK(log[0].weed_id == 0);
+  CHECK(log[1].kind == mission::LiveEventKind::kAdded);
+  CHECK(std::is_sorted(log.begin(), log.end(), [](const auto& a, const auto& b) { return a.t_s < b.t_s; }));
+}
+
+TEST_CASE("a field known in part: every weed that comes into view is treated, no false one is stopped on",
+          "[mission][live][closed-loop]") {
+  mission::Field field;
+  field.weeds = dtsp::uniform_field(14, 8.0, 8.0, 4);
+  mission::Discovery discovery;
+  discovery.known_fraction = 0.5;
+  discovery.false_detections = 0.3;
+  discovery.sensor_range_m = 3.0;
+  discovery.seed = 2;
+  mission::PlanSettings plan;
+  plan.planner.turning_radius_m = 0.55;
+  plan.planner.rounds = 20;
+  plan.planner.time_limit_s = 1e6;  // ended by its rounds
+  plan.refine_headings = 0;
+  mission::DriveSettings drive;
+  drive.nmpc = untimed();
+  drive.start = dubins::Pose{-1.0, -1.0, 0.0};
+  const mission::LiveDrive live = mission::drive_live(unicycle_nlp, field, discovery, plan, drive);
+
+  REQUIRE(live.map.hidden.size() == 7);
+  const auto false_on_map = std::count(live.map.true_index.begin(), live.map.true_index.end(), -1);
+  CHECK(false_on_map == 4);
+  const auto count = [&](mission::LiveEventKind kind) {
+    return std::count_if(live.log.begin(), live.log.end(), [&](const auto& e) { return e.kind == kind; });
+  };
+  CHECK(count(mission::LiveEventKind::kAdded) == 7 - live.never_seen);
+  CHECK(count(mission::LiveEventKind::kAdded) > 0);
+  CHECK(count(mission::LiveEventKind::kDropped) == false_on_map);  // each found absent before the robot got there
+  CHECK(live.false_visited == 0);
+  CHECK(live.true_treated == 14 - live.never_seen);
+  CHECK(live.result.solver_failures == 0);
+  std::vector<int> visited = live.visited_true;
+  std::sort(visited.begin(), visited.end());
+  CHECK(std::adjacent_find(visited.begin(), visited.end()) == visited.end());  // none twice
+}
+
+TEST_CASE("a live mission refuses what it cannot drive", "[mission][live]") {
+  const std::vector<dtsp::Weed> weeds{{2.0, 0.0}, {4.0, 0.5}};
+  const dtsp::Plan plan{{0, 1}, {0.0, 0.0}, 0.0, false};
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  mission::LiveMissionSettings with_end;
+  with_end.tour.end = dubins::Pose{0.0, 0.0, 0.0};
+  CHECK_THROWS_WITH(mission::LiveMission(controller, weeds, plan, {0.0, 0.0, 0.0}, with_end),
+                    Catch::Contains("no end pose"));
+  mission::LiveMission live(controller, weeds, plan, {0.0, 0.0, 0.0}, {});
+  CHECK_THROWS_WITH(live.remove_weed(7, 0.0), Catch::Contains("no weed with id 7"));
+  CHECK_THROWS_WITH(live.add_weed({NAN, 1.0}, 0.0), Catch::Contains("finite"));
+  mission::Field field;
+  field.weeds = weeds;
+  mission::Discovery bad;
+  bad.known_fraction = 0.0;
+  CHECK_THROWS_WITH(mission::weed_map(field, bad, 0.3), Catch::Contains("known fraction"));
+  bad.known_fraction = 1.0;
+  bad.sensor_range_m = -1.0;
+  CHECK_THROWS_WITH(mission::weed_map(field, bad, 0.3), Catch::Contains("sensor range"));
+  bad.sensor_range_m = 3.0;
+  bad.false_detections = NAN;
+  CHECK_THROWS_WITH(mission::weed_map(field, bad, 0.3), Catch::Contains("false detections"));
+  mission::Field empty;
+  CHECK_THROWS_WITH(mission::weed_map(empty, {}, 0.3), Catch::Contains("no weeds"));
+}
