@@ -39,3 +39,7 @@ target_link_libraries(bound_bench PRIVATE rumex::dtsp fmt::fmt)
 
 add_executable(dense_search_bench dense_search_bench.cpp)
 target_link_libraries(dense_search_bench PRIVATE rumex::dtsp fmt::fmt)
+
+# What a weed found on the way costs: LiveTour insertions and removals (issue 16).
+add_executable(live_tour_bench live_tour_bench.cpp)
+target_link_libraries(live_tour_bench PRIVATE rumex::dtsp fmt::fmt)

@@ -160,7 +160,7 @@ add_test(NAME "bundled data: data/ equals what scripts/make_bundled_fields write
 
 # Embedding: install, find_package(rumex) from a separate project, run its robot loop.
 list(JOIN RUMEX_SANITIZER_FLAGS " " embedding_flags)
-add_test(NAME "embedding: a separate CMake project finds the installed rumex and drives a robot loop"
+add_test(NAME "embedding: a separate CMake project finds the installed rumex and drives a robot loop, also with weeds found on the way"
   COMMAND ${RUMEX_SANITIZER_LAUNCHER} ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/embedding/robot_loop
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/embedding "-DFLAGS=${embedding_flags}"
           -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DC_COMPILER=${CMAKE_C_COMPILER}

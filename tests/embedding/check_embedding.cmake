@@ -1,5 +1,5 @@
-# Installs rumex into WORK/prefix, builds the robot_loop example against the
-# installed package as a separate project, and runs it. FLAGS: the sanitizer
+# Installs rumex into WORK/prefix, builds the robot_loop and live_loop examples against the
+# installed package as a separate project, and runs them. FLAGS: the sanitizer
 # flags of a sanitizer build, which the installed static libraries need at
 # compile and link time (empty otherwise); CXX_COMPILER, C_COMPILER: the
 # build's, whose sanitizer runtime those libraries were made for.
@@ -17,3 +17,4 @@ run(${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -DCMAKE_PREFIX_PATH=${WORK}/p
     "-DCMAKE_CXX_FLAGS=${FLAGS}" "-DCMAKE_C_FLAGS=${FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK}/build)
 run(${WORK}/build/robot_loop)
+run(${WORK}/build/live_loop)

@@ -9,3 +9,7 @@ find_package(rumex 0.1 REQUIRED)
 
 add_executable(robot_loop robot_loop.cpp)
 target_link_libraries(robot_loop PRIVATE rumex::dtsp rumex::nmpc rumex::generated_unicycle)
+
+# The same loop with a map that is incomplete: weeds found on the way.
+add_executable(live_loop live_loop.cpp)
+target_link_libraries(live_loop PRIVATE rumex::dtsp rumex::mission rumex::generated_unicycle)
