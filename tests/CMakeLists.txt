@@ -139,7 +139,7 @@ rumex_add_test_executable(runtime_io_tests
   DEFINITIONS "RUMEX_BUNDLED_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\"")
 
 rumex_add_test_executable(runtime_cli_tests
-  SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp runtime/cli/bad_input_test.cpp
+  SOURCES runtime/cli/plan_command_test.cpp runtime/cli/run_command_test.cpp runtime/cli/run_discovery_test.cpp runtime/cli/bad_input_test.cpp
     runtime/cli/output_folder_test.cpp runtime/cli/skip_unreachable_test.cpp runtime/cli/drive_settings_test.cpp
   THREADS "*"
   LIBRARIES rumex_cli rumex::geo

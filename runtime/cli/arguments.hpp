@@ -62,6 +62,9 @@ struct DiscoveryArgs {
   double field_of_view_deg = 120.0;
   double false_detections = 0.0;
   std::uint64_t seed = 1;
+  // Kick rounds of the background search that improves the rest of the tour
+  // at every weed (0: none); its remove-and-reinsert rounds are 20 per weed.
+  int improve_rounds = 0;
   bool enabled() const { return known_fraction.has_value() || false_detections > 0.0; }
 };
 

@@ -36,7 +36,15 @@ LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args,
   const rumex_nlp& model = model_named(drive_args.model);
   progress.show("driving a field known in part, re-planning on the way", true);
   LiveStage stage;
-  stage.live = mission::drive_live(model, plan.loaded.field, discovery(discovery_args), plan_settings_, settings);
+  std::optional<dtsp::PlanOptions> improve;
+  if (discovery_args.improve_rounds > 0) {
+    improve = plan_settings_.planner;
+    improve->rounds = discovery_args.improve_rounds;
+    improve->removal_rounds = 20 * static_cast<int>(plan.loaded.field.weeds.size());
+    improve->time_limit_s = 1e6;  // ended by its rounds: waited for at each weed, the run stays seeded
+    improve->progress = nullptr;
+  }
+  stage.live = mission::drive_live(model, plan.loaded.field, discovery(discovery_args), plan_settings_, settings, improve);
   progress.done();
   stage.limits = mission::input_limits(model, settings.tuning);
   // The true field's metrics: a drive whose k-th segment ends on the k-th
@@ -87,6 +95,7 @@ void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder&
                     {"false_visited", live.false_visited},
                     {"weeds_added", count(mission::LiveEventKind::kAdded)},
                     {"weeds_dropped", count(mission::LiveEventKind::kDropped)},
+                    {"plans_improved", count(mission::LiveEventKind::kImproved)},
                     {"insert_latency_ms", {{"median", percentile(add_ms, 0.5)}, {"p99", percentile(add_ms, 0.99)},
                                            {"max", add_ms.empty() ? 0.0 : *std::max_element(add_ms.begin(), add_ms.end())}}},
                     {"first_plan_m", live.first_plan.tour.length_m},
@@ -126,9 +135,10 @@ std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
                    static_cast<long>(live.map.weeds.size()) - false_on_map, false_on_map, live.map.hidden.size());
   t += fmt::format("plans           the map's first plan {:.2f} m; the whole field's, known from the start, {:.2f} m\n",
                    live.first_plan.tour.length_m, stage.offline_plan_m);
-  t += fmt::format("re-planned      {} weeds added (insertion median {:.3f} ms, p99 {:.3f} ms), {} false dropped\n",
+  t += fmt::format("re-planned      {} weeds added (insertion median {:.3f} ms, p99 {:.3f} ms), {} false dropped, {} "
+                   "better plans of the rest taken from the background search\n",
                    count(mission::LiveEventKind::kAdded), percentile(add_ms, 0.5), percentile(add_ms, 0.99),
-                   count(mission::LiveEventKind::kDropped));
+                   count(mission::LiveEventKind::kDropped), count(mission::LiveEventKind::kImproved));
   t += fmt::format("closed loop     {}/{} weeds reached{}, {} never seen, {} false visited, driven {:.1f} m in {:.1f} s{}\n",
                    m.weeds_reached, m.weeds_total,
                    m.max_final_error_m ? fmt::format(" (max final error {:.3f} m)", *m.max_final_error_m) : std::string(),

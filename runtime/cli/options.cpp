@@ -126,6 +126,11 @@ void add_discovery_options(CLI::App& c, DiscoveryArgs& a) {
       ->capture_default_str();
   c.add_option("--discovery-seed", a.seed, "Seed of the map: which weeds are known, where the false ones lie")
       ->capture_default_str();
+  c.add_option("--improve-rounds", a.improve_rounds,
+               "With a field known in part: kick rounds of a coupled search on the second core that improves the rest "
+               "of the tour at every weed (0: none)")
+      ->check(kRounds)
+      ->capture_default_str();
 }
 
 void add_skip_option(CLI::App& c, PlannerArgs& a) {

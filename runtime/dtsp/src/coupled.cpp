@@ -17,6 +17,7 @@
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/dtsp/planner.hpp"
 #include "tour.hpp"
+#include "two_cores.hpp"
 #include "window_reorder.hpp"
 
 namespace rumex::dtsp {
@@ -170,6 +171,7 @@ double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>
 Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   detail::check_field(weeds);
   detail::check_options(options);
+  const detail::OneCore on_this_thread(options.threads == 1);
   const auto start = std::chrono::steady_clock::now();
   PhaseClock clock;
   // An open path is a closed tour through one more node, the anchor: from it
@@ -257,10 +259,11 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     out.length = length(costs, out.best);
     return out;
   };
-  Search second;
-  std::thread other([&] { second = search(options.seed + 1, false); });
+  Search second{{}, std::numeric_limits<double>::infinity()};  // with one thread, no second search
+  std::thread other;
+  if (options.threads != 1) other = std::thread([&] { second = search(options.seed + 1, false); });
   Search first = search(options.seed, true);
-  other.join();
+  if (other.joinable()) other.join();
   const Tour& best = second.length < first.length - 1e-9 ? second.best : first.best;
   Plan plan = detail::to_plan(weeds, costs, best, options.turning_radius_m, options.open);
   clock.end("search");

@@ -72,11 +72,13 @@ std::size_t LiveTour::position_of(int id) const {
   return static_cast<std::size_t>(it - stops_.begin());
 }
 
-double LiveTour::length_m(const std::optional<dubins::Pose>& robot) const {
-  if (stops_.empty()) return robot && options_.end ? edge_m(*robot, *options_.end) : 0.0;
-  double total = robot ? edge_m(*robot, stops_.front().pose()) : 0.0;
-  for (std::size_t i = 0; i + 1 < stops_.size(); ++i) total += edge_m(stops_[i].pose(), stops_[i + 1].pose());
-  if (options_.end) total += edge_m(stops_.back().pose(), *options_.end);
+double LiveTour::length_m(const std::optional<dubins::Pose>& robot) const { return length_of(stops_, robot); }
+
+double LiveTour::length_of(const std::vector<LiveStop>& stops, const std::optional<dubins::Pose>& robot) const {
+  if (stops.empty()) return robot && options_.end ? edge_m(*robot, *options_.end) : 0.0;
+  double total = robot ? edge_m(*robot, stops.front().pose()) : 0.0;
+  for (std::size_t i = 0; i + 1 < stops.size(); ++i) total += edge_m(stops[i].pose(), stops[i + 1].pose());
+  if (options_.end) total += edge_m(stops.back().pose(), *options_.end);
   return total;
 }
 
@@ -203,7 +205,7 @@ void LiveTour::remove_weed(int id) {
 
 void LiveTour::weed_done(int id) { stops_.erase(stops_.begin() + static_cast<std::ptrdiff_t>(position_of(id))); }
 
-void LiveTour::adopt(std::vector<LiveStop> better) {
+bool LiveTour::adopt(std::vector<LiveStop> better) {
   if (better.size() != stops_.size()) throw std::invalid_argument("live tour: a plan to adopt must hold the tour's weeds");
   if (!stops_.empty() && (better.front().id != stops_.front().id ||
                           better.front().heading_rad != stops_.front().heading_rad))
@@ -218,7 +220,9 @@ void LiveTour::adopt(std::vector<LiveStop> better) {
   std::sort(theirs.begin(), theirs.end());
   if (ids != theirs) throw std::invalid_argument("live tour: a plan to adopt must hold exactly the tour's weeds");
   for (LiveStop& s : better) s.weed = stops_[position_of(s.id)].weed;  // positions are the tour's, not the caller's copy
+  if (length_of(better, std::nullopt) >= length_of(stops_, std::nullopt)) return false;
   stops_ = std::move(better);
+  return true;
 }
 
 }  // namespace rumex::dtsp

@@ -85,7 +85,7 @@ WeedMap weed_map(const Field& field, const Discovery& d, double robot_radius_m) 
 }
 
 LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery& discovery, const PlanSettings& plan,
-                     const DriveSettings& drive_settings) {
+                     const DriveSettings& drive_settings, const std::optional<dtsp::PlanOptions>& improve) {
   const dubins::Pose start = drive_settings.start.value_or(dubins::Pose{field.weeds.at(0).x_m, field.weeds.at(0).y_m, 0.0});
   const double robot_radius_m = drive_settings.nmpc.robot_radius_m;
   LiveDrive live;
@@ -104,6 +104,8 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
   if (!field.obstacles.empty() || !field.boundary.empty())
     mission_settings.tour.free_space = std::make_shared<dtsp::FreeSpaceLengths>(planning_space(field, robot_radius_m));
   mission_settings.follower = sim_settings.follower;
+  mission_settings.improve = improve;
+  mission_settings.wait_for_improvement = true;
 
   nmpc::NmpcController controller(model, drive_settings.nmpc);
   controller.set_tuning(drive_settings.tuning);

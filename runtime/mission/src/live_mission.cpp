@@ -20,6 +20,7 @@ const char* to_string(LiveEventKind kind) {
     case LiveEventKind::kDropped: return "dropped";
     case LiveEventKind::kTreated: return "treated";
     case LiveEventKind::kMissed: return "missed";
+    case LiveEventKind::kImproved: return "improved";
   }
   return "";
 }
@@ -59,6 +60,7 @@ void LiveMission::restart(const dubins::Pose& robot) {
   follower_ = std::make_unique<nmpc::TourFollower>(controller_, std::move(first), settings_.follower, std::move(ends));
   target_last_ = static_cast<int>(weed_of_segment_.size()) - 1;
   visits_booked_ = 0;
+  arrived_on_ = -1;
   upcoming_id_ = kNoLeg;
   idle_ = false;
   refresh_upcoming();
@@ -114,8 +116,56 @@ nmpc::DriverOutput LiveMission::update(std::span<const double> state, double t_s
     return out;
   }
   nmpc::DriverOutput out = follower_->update(state, t_s, trusted, position_std_m);
+  if (settings_.improve && out.phase == nmpc::Phase::kDwelling && follower_->segment() == target_last_ &&
+      arrived_on_ != target_last_) {
+    arrived_on_ = target_last_;
+    on_arrival(t_s);
+  }
   follow_up();
   return out;
+}
+
+void LiveMission::on_arrival(double t_s) {
+  if (improvement_.valid() &&
+      (settings_.wait_for_improvement ||
+       improvement_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
+    Improvement found = improvement_.get();
+    const auto& stops = tour_.stops();
+    if (found.version == version_ && !stops.empty() && found.stops.front().id == stops.front().id &&
+        found.stops.front().heading_rad == stops.front().heading_rad) {
+      const double before = tour_.length_m();
+      if (tour_.adopt(std::move(found.stops))) {
+        refresh_upcoming();
+        log_.push_back({t_s, LiveEventKind::kImproved, tour_.stops().front().id, 1e3 * found.seconds, before,
+                        tour_.length_m()});
+      }
+    }
+  }
+  // The next search: the rest after the stop that comes next, which is
+  // fixed once the robot leaves this weed.
+  const auto& stops = tour_.stops();
+  if (improvement_.valid() || stops.size() < 4) return;
+  std::vector<dtsp::LiveStop> rest(stops.begin() + 1, stops.end());
+  dtsp::PlanOptions options = *settings_.improve;
+  options.threads = 1;
+  options.turning_radius_m = settings_.tour.turning_radius_m;
+  options.headings = settings_.tour.headings;
+  options.free_space = settings_.tour.free_space;
+  options.open = dtsp::OpenEnds{rest.front().pose(), std::nullopt};
+  improvement_ = std::async(std::launch::async, [rest = std::move(rest), options, version = version_] {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<dtsp::Weed> weeds;
+    for (std::size_t i = 1; i < rest.size(); ++i) weeds.push_back(rest[i].weed);
+    const dtsp::Plan plan = dtsp::plan_coupled(weeds, options);
+    Improvement found{{rest.front()}, version, 0.0};
+    for (std::size_t i = 0; i < plan.order.size(); ++i) {
+      dtsp::LiveStop stop = rest[static_cast<std::size_t>(plan.order[i]) + 1];
+      stop.heading_rad = plan.headings_rad[i];
+      found.stops.push_back(stop);
+    }
+    found.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return found;
+  });
 }
 
 bool LiveMission::done() const { return idle_ && tour_.empty(); }
@@ -127,6 +177,7 @@ int LiveMission::add_weed(const dtsp::Weed& weed, double t_s) {
   const auto t0 = std::chrono::steady_clock::now();
   const int id = tour_.add_weed(weed);
   const double latency_ms = milliseconds_since(t0);
+  ++version_;
   if (!idle_) refresh_upcoming();
   log_.push_back({t_s, LiveEventKind::kAdded, id, latency_ms, before, tour_.length_m()});
   return id;
@@ -139,6 +190,7 @@ void LiveMission::remove_weed(int id, double t_s) {
   const auto t0 = std::chrono::steady_clock::now();
   tour_.remove_weed(id);
   const double latency_ms = milliseconds_since(t0);
+  ++version_;
   if (driven_to && tour_.empty()) {
     idle_ = true;  // nothing left: brake where it is
   } else if (driven_to) {

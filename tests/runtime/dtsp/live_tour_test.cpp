@@ -188,12 +188,25 @@ TEST_CASE("the live tour names what is wrong with a weed, an id or a plan to ado
   other = live.stops();
   other.back().id = 99;
   CHECK_THROWS_WITH(live.adopt(other), Catch::Contains("exactly the tour's weeds"));
-  const std::multiset<int> before = ids_of(live);
-  other = live.stops();
-  std::reverse(other.begin() + 1, other.end());  // any order of the rest is a plan to adopt
-  live.adopt(other);
-  CHECK(ids_of(live) == before);
-  CHECK(live.stops()[1].id == other[1].id);
+  // Another order of the same weeds is taken only if it is shorter.
+  const std::vector<LiveStop> planned = live.stops();
+  const double planned_m = live.length_m();
+  other = planned;
+  std::reverse(other.begin() + 1, other.end());
+  CHECK_FALSE(live.adopt(other));  // the plan's reversed: longer
+  CHECK(live.length_m() == planned_m);
+  CHECK_FALSE(live.adopt(planned));  // the same: not shorter
+  // A zigzag through the same weeds, all facing east, takes the plan's
+  // order (its first stop kept as the zigzag has it).
+  const std::vector<int>& o = plan.order;
+  LiveTour zigzag(weeds, Plan{{o[0], o[9], o[1], o[8], o[2], o[7], o[3], o[6], o[4], o[5]}, std::vector<double>(10, 0.0), 0.0});
+  const double zigzag_m = zigzag.length_m();
+  std::vector<LiveStop> in_plan_order;
+  for (std::size_t i = 0; i < o.size(); ++i) in_plan_order.push_back({o[i], weeds[o[i]], plan.headings_rad[i]});
+  in_plan_order.front().heading_rad = 0.0;
+  CHECK(zigzag.adopt(in_plan_order));
+  CHECK(zigzag.length_m() < zigzag_m);
+  CHECK(zigzag.stops()[1].id == o[1]);
 
   Plan short_plan = plan;
   short_plan.order.pop_back();

@@ -75,11 +75,11 @@ class LiveTour {
   // The weed was treated (or given up): it leaves the tour. The same as
   // remove_weed, kept apart so that a log can tell them apart.
   void weed_done(int id);
-  // Adopts a better order of the same weeds (a search in the background):
-  // `better` must hold exactly the tour's ids with the same first stop at
-  // the same heading. Throws std::invalid_argument otherwise, and then the
-  // tour is left as it was.
-  void adopt(std::vector<LiveStop> better);
+  // Adopts another order of the same weeds (a search in the background) if
+  // it is shorter, and says whether it did. `better` must hold exactly the
+  // tour's ids with the same first stop at the same heading; throws
+  // std::invalid_argument otherwise, and the tour is left as it was.
+  bool adopt(std::vector<LiveStop> better);
 
   // The weeds still to visit, in order; front() is the one driven to now.
   const std::vector<LiveStop>& stops() const { return stops_; }
@@ -92,6 +92,7 @@ class LiveTour {
 
  private:
   double edge_m(const dubins::Pose& from, const dubins::Pose& to) const;
+  double length_of(const std::vector<LiveStop>& stops, const std::optional<dubins::Pose>& robot) const;
   // The plain Dubins length: never more than edge_m, so a bound for it.
   double plain_m(const dubins::Pose& from, const dubins::Pose& to) const;
   // Best headings for stops [first, last] between the fixed poses around them.

@@ -47,6 +47,11 @@ struct PlanOptions {
   // 10 000); they stop at 60 % of what the set-up left of the time limit.
   int removal_rounds = -1;
   double time_limit_s = 5;  // stops the rounds early (then results depend on speed)
+  // 2: the coupled search's set-up on both cores and two searches, seeds
+  // seed and seed + 1, one per core. 1: everything on the calling thread,
+  // one search (a search in the background while the controller has the
+  // other core: mission::LiveMission).
+  int threads = 2;
   // Unset: the closed tour (the paper's). Set: the open path from start.
   std::optional<OpenEnds> open;
   // The Euclidean tour's order of these weeds, if already computed (it is

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "rumex/mission/drive.hpp"
@@ -61,7 +62,10 @@ struct LiveDrive {
 // Plans the map as an open path from drive.start (default: on the field's
 // first weed, facing +x) with `plan` (the coupled method), then drives it
 // with a LiveMission and the camera above, the truth being `field`.
+// With `improve`, the mission improves the rest of the tour in the
+// background (LiveMissionSettings::improve), waiting for each search where
+// its result is due, so that the run depends on the seeds only.
 LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery& discovery, const PlanSettings& plan,
-                     const DriveSettings& drive);
+                     const DriveSettings& drive, const std::optional<dtsp::PlanOptions>& improve = std::nullopt);
 
 }  // namespace rumex::mission

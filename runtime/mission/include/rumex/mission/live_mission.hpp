@@ -17,6 +17,7 @@
 // a fixed tour (mission::drive_live does, with a simulated camera).
 #pragma once
 
+#include <future>
 #include <memory>
 #include <optional>
 #include <span>
@@ -38,6 +39,20 @@ struct LiveMissionSettings {
   // The follower's, as for a fixed tour; its turning_radius_m is set to the
   // tour's.
   nmpc::FollowerSettings follower;
+  // Set: improvement in the background. Each time the robot arrives on a
+  // weed, the coupled search starts on a thread of its own (one core:
+  // threads is set to 1) on the rest of the tour after the next stop, an
+  // open path from that stop, and the next arrival takes its plan if it is
+  // shorter and the tour has not changed since (weeds added or dropped);
+  // the leg being driven is never touched. Its turning radius and headings
+  // are the tour's.
+  std::optional<dtsp::PlanOptions> improve;
+  // With improve: wait at the arrival for the search started at the one
+  // before, so that a run depends on its seeds and the discovery sequence
+  // only (simulation). False: take it only if done by then (a robot's
+  // real-time loop, where a search that takes longer than a leg waits for
+  // the next arrival).
+  bool wait_for_improvement = false;
 };
 
 enum class LiveEventKind {
@@ -45,6 +60,7 @@ enum class LiveEventKind {
   kDropped,  // a weed of the map found not there, taken out
   kTreated,  // stood on within the tolerance for the dwell
   kMissed,   // given up by the follower after its tries
+  kImproved, // the background search's plan of the rest, shorter, taken in
 };
 const char* to_string(LiveEventKind kind);
 
@@ -53,7 +69,7 @@ struct LiveEvent {
   double t_s = 0.0;
   LiveEventKind kind = LiveEventKind::kAdded;
   int weed_id = 0;
-  double latency_ms = 0.0;  // wall time of the tour's change (added, dropped), 0 for the others
+  double latency_ms = 0.0;  // wall time of the tour's change (added, dropped; improved: the search), 0 for the others
   // The rest of the tour, from the stop driven to, before and after.
   double length_before_m = 0.0;
   double length_after_m = 0.0;
@@ -103,6 +119,15 @@ class LiveMission : public nmpc::Driver {
   void follow_up();
   // A follower that starts from the robot's pose to the tour's first stop.
   void restart(const dubins::Pose& robot);
+  // On a weed (the follower dwelling at the end of the leg to the stop
+  // driven to): take the background search's plan, start the next one.
+  void on_arrival(double t_s);
+
+  struct Improvement {
+    std::vector<dtsp::LiveStop> stops;  // the anchor (the stop it is for) first
+    long version = 0;                   // of the tour it was planned from
+    double seconds = 0.0;
+  };
 
   nmpc::NmpcController& controller_;
   LiveMissionSettings settings_;
@@ -120,6 +145,9 @@ class LiveMission : public nmpc::Driver {
   std::vector<int> visit_ids_;
   std::vector<dubins::Pose> visit_poses_;
   std::vector<LiveEvent> log_;
+  long version_ = 0;            // counts additions and drops: a search of an older tour is stale
+  int arrived_on_ = -1;         // the follower segment whose arrival was handled
+  std::future<Improvement> improvement_;
 };
 
 }  // namespace rumex::mission

@@ -1,0 +1,98 @@
+// `rumex run --known-fraction`: a field known in part, driven with weeds
+// found on the way; its re-planning log agrees with its metrics, and bad
+// discovery options are refused before anything is written.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "../../support/cli_runner.hpp"
+
+namespace fs = std::filesystem;
+using namespace rumex::test;
+using nlohmann::json;
+
+namespace {
+
+const fs::path kSmallField = fs::path(RUMEX_SOURCE_DIR) / "data" / "small_field.csv";
+
+}  // namespace
+
+TEST_CASE("rumex run on a field known in part: weeds found on the way treated, false ones dropped, a log of both",
+          "[cli][run][live]") {
+  const fs::path dir = fresh_folder();
+  const fs::path out = dir / "out";
+  const CommandRun r = run_rumex_command({"run", kSmallField.string(), "--out", out.string(), "--quiet",
+                                          "--known-fraction", "0.6", "--false-detections", "0.2", "--sensor-range",
+                                          "3", "--discovery-seed", "4", "--time-budget", "0"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("violations: none"));
+  for (const char* name : {"replan.csv", "metrics.json", "log.csv", "map.svg"}) {
+    INFO(name);
+    CHECK(fs::exists(out / name));
+  }
+  const json m = json::parse(read(out / "metrics.json"));
+  CHECK(m["weeds_total"] == 12);
+  CHECK(m["weeds_on_map"] == 7);
+  CHECK(m["false_on_map"] == 2);
+  CHECK(m["weeds_hidden"] == 5);
+  CHECK(m["false_visited"] == 0);
+  CHECK(m["weeds_reached"].get<int>() == 12 - m["weeds_never_seen"].get<int>());
+  CHECK(m["solver_failures"] == 0);
+  CHECK(m["constraint_violations"] == 0);
+
+  // The log: one line per event; the additions are the hidden weeds seen,
+  // each treated afterwards, and each false weed dropped, never treated.
+  std::istringstream log(read(out / "replan.csv"));
+  std::string line;
+  std::getline(log, line);
+  CHECK(line == "t_s,event,weed_id,input_weed,latency_ms,length_before_m,length_after_m");
+  std::set<std::string> added, treated, dropped;
+  while (std::getline(log, line)) {
+    std::stringstream cells(line);
+    std::string t, event, id, weed;
+    std::getline(cells, t, ','), std::getline(cells, event, ','), std::getline(cells, id, ','), std::getline(cells, weed, ',');
+    if (event == "added") added.insert(weed);
+    if (event == "treated") treated.insert(weed);
+    if (event == "dropped") {
+      CHECK(weed == "false");
+      dropped.insert(id);
+    }
+  }
+  CHECK(static_cast<int>(added.size()) == m["weeds_added"].get<int>());
+  CHECK(static_cast<int>(added.size()) == 5 - m["weeds_never_seen"].get<int>());
+  for (const std::string& w : added) CHECK(treated.count(w) == 1);
+  CHECK(treated.count("false") == 0);
+  CHECK(dropped.size() == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("bad discovery options: one line naming the option, non-zero exit, no output", "[cli][errors][live]") {
+  const fs::path dir = fresh_folder();
+  const std::string out = (dir / "out").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--known-fraction", "0"}, "--known-fraction: must be within [0.01, 1]"},
+      {{"--known-fraction", "nan"}, "--known-fraction: must be finite"},
+      {{"--known-fraction", "1.5"}, "--known-fraction"},
+      {{"--sensor-range", "-3"}, "--sensor-range"},
+      {{"--field-of-view", "0"}, "--field-of-view"},
+      {{"--false-detections", "inf"}, "--false-detections"},
+      {{"--improve-rounds", "-1"}, "--improve-rounds"},
+  };
+  for (const auto& [extra, message] : cases) {
+    SECTION(extra.front() + " " + extra.back()) {
+      std::vector<std::string> args{"run", kSmallField.string(), "--out", out, "--quiet"};
+      args.insert(args.end(), extra.begin(), extra.end());
+      const CommandRun r = run_rumex_command(args);
+      INFO("stderr: " << r.err);
+      CHECK(r.code != 0);
+      CHECK_THAT(r.err, Catch::Contains(message));
+      CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+      CHECK_FALSE(fs::exists(out));
+    }
+  }
+  fs::remove_all(dir);
+}
