@@ -287,3 +287,22 @@ TEST_CASE("tiny fields and few headings: every phase of the coupled search copes
     }
   }
 }
+
+TEST_CASE("a coupled search on one thread: one search, seeded, a tour of every weed", "[dtsp][coupled]") {
+  const std::vector<Weed> weeds = clustered_field(40, 8.0, 8.0, 6);
+  PlanOptions o;
+  o.rounds = 30;
+  o.time_limit_s = 1e6;  // ended by its rounds
+  o.threads = 1;
+  const Plan one = plan_coupled(weeds, o);
+  CHECK(plan_coupled(weeds, o).order == one.order);
+  std::vector<int> sorted = one.order;
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < 40; ++i) CHECK(sorted[i] == i);
+  CHECK(one.length_m == Approx(dubins_tour_length(weeds, one.order, one.headings_rad, o.turning_radius_m)));
+  // Two threads run that search and a second with seed + 1: never longer.
+  o.threads = 2;
+  CHECK(plan_coupled(weeds, o).length_m <= one.length_m + 1e-9);
+  o.threads = 3;
+  CHECK_THROWS_WITH(plan_coupled(weeds, o), Catch::Contains("threads must be 1 or 2"));
+}

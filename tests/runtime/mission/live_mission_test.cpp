@@ -125,3 +125,56 @@ TEST_CASE("a live mission refuses what it cannot drive", "[mission][live]") {
   mission::Field empty;
   CHECK_THROWS_WITH(mission::weed_map(empty, {}, 0.3), Catch::Contains("no weeds"));
 }
+
+TEST_CASE("the background search's shorter plan of the rest is taken at a weed, the same on every run",
+          "[mission][live][closed-loop]") {
+  // Ten weeds in two rows, planned in a zigzag that crosses the field each time.
+  std::vector<dtsp::Weed> weeds;
+  for (int i = 0; i < 5; ++i) weeds.push_back({1.5 * i, 0.0}), weeds.push_back({1.5 * i, 3.0});
+  const dtsp::Plan zigzag{{0, 9, 2, 7, 4, 5, 6, 3, 8, 1}, std::vector<double>(10, 0.0), 0.0, false};
+  mission::LiveMissionSettings settings;
+  dtsp::PlanOptions search;
+  search.rounds = 20;
+  search.time_limit_s = 1e6;  // ended by its rounds
+  settings.improve = search;
+  settings.wait_for_improvement = true;
+  auto drive = [&] {
+    nmpc::NmpcController controller(unicycle_nlp, untimed());
+    mission::LiveMission live(controller, weeds, zigzag, {-1.0, 0.0, 0.0}, settings);
+    std::vector<double> state(controller.layout().nx, 0.0);
+    state[0] = -1.0;
+    const double dt = controller.layout().dt_s;
+    for (int k = 0; k < 6000 && !live.done(); ++k) {
+      const nmpc::DriverOutput out = live.update(state, k * dt);
+      state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
+    }
+    REQUIRE(live.done());
+    CHECK(controller.failed_solves() == 0);
+    return std::make_pair(live.visit_ids(), live.log());
+  };
+  const auto [ids, log] = drive();
+  CHECK(std::set<int>(ids.begin(), ids.end()).size() == 10);  // each weed once
+  CHECK(ids.size() == 10);
+  const auto improved = std::count_if(log.begin(), log.end(),
+                                      [](const auto& e) { return e.kind == mission::LiveEventKind::kImproved; });
+  CHECK(improved >= 1);
+  for (const auto& e : log)
+    if (e.kind == mission::LiveEventKind::kImproved) CHECK(e.length_after_m < e.length_before_m);
+  // The zigzag's order is not what was driven.
+  CHECK(ids != std::vector<int>(zigzag.order.begin(), zigzag.order.end()));
+  // Seeded and waited for: the same visits on a second run.
+  CHECK(drive().first == ids);
+}
+
+TEST_CASE("the follower's tour can be changed only after the segment it drives", "[mission][live]") {
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  const dubins::Path first = dubins::shortest_path({0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, 0.55);
+  const dubins::Path second = dubins::shortest_path({2.0, 0.0, 0.0}, {4.0, 1.0, 0.0}, 0.55);
+  nmpc::TourFollower follower(controller, {first, second});
+  CHECK_THROWS_WITH(follower.replace_after(-1, {second}, {true}), Catch::Contains("after the current one"));
+  CHECK_THROWS_WITH(follower.replace_after(0, {second}, {}), Catch::Contains("one ends-on-weed flag per segment"));
+  CHECK_THROWS_WITH(follower.skip_to(0), Catch::Contains("after the current one"));
+  CHECK_THROWS_WITH(follower.skip_to(2), Catch::Contains("after the current one"));
+  follower.replace_after(0, {second, second}, {false, true});
+  CHECK(follower.segments() == 3);
+}
