@@ -70,16 +70,18 @@ void LiveMission::refresh_upcoming() {
   const auto& stops = tour_.stops();
   const int id = stops.size() >= 2 ? stops[1].id : kNoLeg;
   if (id == upcoming_id_ && (id == kNoLeg || stops[1].heading_rad == upcoming_heading_)) return;
-  std::vector<dubins::Path> next;
-  if (id != kNoLeg) next = leg(stops[0].pose(), stops[1].pose());
-  std::vector<bool> ends(next.size(), false);
+  replace_upcoming(id == kNoLeg ? std::vector<dubins::Path>{} : leg(stops[0].pose(), stops[1].pose()), id);
+  upcoming_id_ = id;
+  upcoming_heading_ = id == kNoLeg ? 0.0 : stops[1].heading_rad;
+}
+
+void LiveMission::replace_upcoming(std::vector<dubins::Path> next, int weed_id) {
+  std::vector<bool> ends(next.size(), false);  // via points, but the last: it ends on the weed
   if (!ends.empty()) ends.back() = true;
   weed_of_segment_.resize(static_cast<std::size_t>(target_last_) + 1);
   weed_of_segment_.insert(weed_of_segment_.end(), next.size(), -1);
-  if (id != kNoLeg) weed_of_segment_.back() = id;
+  if (!next.empty()) weed_of_segment_.back() = weed_id;
   follower_->replace_after(target_last_, std::move(next), std::move(ends));
-  upcoming_id_ = id;
-  upcoming_heading_ = id == kNoLeg ? 0.0 : stops[1].heading_rad;
 }
 
 void LiveMission::follow_up() {
@@ -196,13 +198,7 @@ void LiveMission::remove_weed(int id, double t_s) {
   } else if (driven_to) {
     // The leg under the controller leads nowhere now: the follower leaves
     // it for the leg to the next stop, which it enters from the robot's pose.
-    std::vector<dubins::Path> next = leg(left, tour_.stops().front().pose());
-    std::vector<bool> ends(next.size(), false);
-    ends.back() = true;
-    weed_of_segment_.resize(static_cast<std::size_t>(target_last_) + 1);
-    weed_of_segment_.insert(weed_of_segment_.end(), next.size(), -1);
-    weed_of_segment_.back() = tour_.stops().front().id;
-    follower_->replace_after(target_last_, std::move(next), std::move(ends));
+    replace_upcoming(leg(left, tour_.stops().front().pose()), tour_.stops().front().id);
     follower_->skip_to(target_last_ + 1);
     target_last_ = follower_->segments() - 1;
     upcoming_id_ = kNoLeg;

@@ -2,9 +2,9 @@
 // then drive with rumex::mission::LiveMission, which takes the weeds the
 // robot's camera finds on the way (add_weed) and drops the mapped ones that
 // are not there (remove_weed) while the controller drives, switching legs
-// only at a weed. Here the "robot" is a unicycle integrated in this file and
-// the "camera" a range check against the true weeds; on a real robot they
-// are the localisation, the motors and the detector.
+// only at a weed. Here the "robot" is toy_robot.hpp's unicycle and the
+// "camera" a range check against the true weeds; on a real robot they are
+// the localisation, the motors and the detector.
 //
 // Exit code 0 when every true weed was stood on within 5 cm and the false
 // one never.
@@ -16,24 +16,13 @@
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/mission/live_mission.hpp"
 #include "rumex/nmpc/nmpc_controller.hpp"
+#include "toy_robot.hpp"
 #include "unicycle_nlp.h"  // the generated solver of the paper's model
 
 namespace {
 
-struct Robot {
-  double x = 0.0, y = 0.0, heading = 0.0;
-  std::vector<double> read_pose() const { return {x, y, heading}; }
-  void apply(double v, double omega, double dt) {  // one sample, fine Euler steps
-    for (int i = 0; i < 100; ++i) {
-      x += v * std::cos(heading) * dt / 100;
-      y += v * std::sin(heading) * dt / 100;
-      heading += omega * dt / 100;
-    }
-  }
-};
-
 // A forward camera: 3 m, 120 degrees.
-bool in_view(const Robot& r, const rumex::dtsp::Weed& w) {
+bool in_view(const ToyRobot& r, const rumex::dtsp::Weed& w) {
   const double dx = w.x_m - r.x, dy = w.y_m - r.y;
   const double bearing = std::remainder(std::atan2(dy, dx) - r.heading, 2.0 * M_PI);
   return dx * dx + dy * dy <= 9.0 && std::abs(bearing) <= M_PI / 3.0;
@@ -64,7 +53,7 @@ int main() {
   mission::LiveMission live(controller, mapped, plan, start, settings);
 
   // 3. The loop: camera, then pose in, (v, omega) out, every 0.1 s.
-  Robot robot{start.x_m, start.y_m, start.heading_rad};
+  ToyRobot robot{start.x_m, start.y_m, start.heading_rad};
   const double dt = controller.layout().dt_s;
   std::set<int> true_ids{0, 1, 2, 3, 4};
   for (int k = 0; k < 20000 && !live.done(); ++k) {

@@ -2,8 +2,8 @@
 // order and the headings (rumex::dtsp), join the stops by Dubins segments,
 // and drive them at 10 Hz with the tour follower, which stops on each weed,
 // dwells, retries a missed approach and never waits for ever. Here the
-// "robot" is a unicycle integrated in this file; on a real robot,
-// read_pose() and apply() talk to the localisation and the motors.
+// "robot" is toy_robot.hpp's unicycle; on a real robot, read_pose() and
+// apply() talk to the localisation and the motors.
 //
 // Exit code 0 when every weed was stood on within 5 cm.
 #include <cmath>
@@ -14,23 +14,8 @@
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/nmpc/nmpc_controller.hpp"
 #include "rumex/nmpc/tour_follower.hpp"
+#include "toy_robot.hpp"
 #include "unicycle_nlp.h"  // the generated solver of the paper's model
-
-namespace {
-
-struct Robot {
-  double x = 0.0, y = 0.0, heading = 0.0;
-  std::vector<double> read_pose() const { return {x, y, heading}; }
-  void apply(double v, double omega, double dt) {  // one sample, fine Euler steps
-    for (int i = 0; i < 100; ++i) {
-      x += v * std::cos(heading) * dt / 100;
-      y += v * std::sin(heading) * dt / 100;
-      heading += omega * dt / 100;
-    }
-  }
-};
-
-}  // namespace
 
 int main() {
   using namespace rumex;
@@ -60,7 +45,7 @@ int main() {
   nmpc::TourFollower follower(controller, tour, follow);
 
   // 4. The loop: pose in, (v, omega) out, every 0.1 s.
-  Robot robot{stops[0].x_m, stops[0].y_m, stops[0].heading_rad};
+  ToyRobot robot{stops[0].x_m, stops[0].y_m, stops[0].heading_rad};
   const double dt = controller.layout().dt_s;
   for (int k = 0; k < 20000 && !follower.done(); ++k) {
     const nmpc::TourFollower::Output out = follower.update(robot.read_pose(), k * dt);

@@ -113,8 +113,11 @@ class LiveMission : public nmpc::Driver {
   // the detour chain round what blocks it.
   std::vector<dubins::Path> leg(const dubins::Pose& from, const dubins::Pose& to) const;
   // Gives the follower, after the segment that ends on the stop driven to,
-  // the leg to the stop after it (or to the tour's end), if that changed.
+  // the leg to the stop after it, if that changed.
   void refresh_upcoming();
+  // Puts `next` (a leg ending on weed_id; empty: nothing) after the segment
+  // that ends on the stop driven to, in place of what came after it.
+  void replace_upcoming(std::vector<dubins::Path> next, int weed_id);
   // Books the visits the follower finished and follows it onto the next leg.
   void follow_up();
   // A follower that starts from the robot's pose to the tour's first stop.
