@@ -14,6 +14,10 @@ namespace {
 
 using nlohmann::ordered_json;
 
+// Of one background search: a leg at walking pace takes some seconds, and
+// at 10 000 rounds a search of the meadow's rest takes about one.
+constexpr double kImproveLimit_s = 10.0;
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -32,19 +36,21 @@ std::vector<double> latencies_ms(const mission::LiveDrive& live, mission::LiveEv
 LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args, const DriveArgs& drive_args,
                      const PlannerArgs& planner_args, Progress& progress) {
   mission::DriveSettings settings = drive_settings(drive_args, planner_args);
-  mission::PlanSettings plan_settings_ = plan_settings(planner_args);
+  mission::PlanSettings planning = plan_settings(planner_args);
   const rumex_nlp& model = model_named(drive_args.model);
   progress.show("driving a field known in part, re-planning on the way", true);
   LiveStage stage;
   std::optional<dtsp::PlanOptions> improve;
   if (discovery_args.improve_rounds > 0) {
-    improve = plan_settings_.planner;
+    improve = planning.planner;
     improve->rounds = discovery_args.improve_rounds;
     improve->removal_rounds = 20 * static_cast<int>(plan.loaded.field.weeds.size());
-    improve->time_limit_s = 1e6;  // ended by its rounds: waited for at each weed, the run stays seeded
+    // Ended by its rounds, so that the run stays seeded (each search is
+    // waited for at a weed); the limit only keeps a slow machine moving.
+    improve->time_limit_s = kImproveLimit_s;
     improve->progress = nullptr;
   }
-  stage.live = mission::drive_live(model, plan.loaded.field, discovery(discovery_args), plan_settings_, settings, improve);
+  stage.live = mission::drive_live(model, plan.loaded.field, discovery(discovery_args), planning, settings, improve);
   progress.done();
   stage.limits = mission::input_limits(model, settings.tuning);
   // The true field's metrics: a drive whose k-th segment ends on the k-th
@@ -87,6 +93,7 @@ void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder&
   };
   const auto false_on_map = std::count(live.map.true_index.begin(), live.map.true_index.end(), -1);
   ordered_json json{{"weeds_total", m.weeds_total},
+                    {"weeds_skipped", plan.chosen.skipped.size()},
                     {"weeds_on_map", on_map - false_on_map},
                     {"false_on_map", false_on_map},
                     {"weeds_hidden", live.map.hidden.size()},
@@ -133,7 +140,8 @@ std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
   std::string t = fmt::format("field           {}: {} weeds\n", plan.field_path, m.weeds_total);
   t += fmt::format("map             {} of them known, {} false; {} to be found\n",
                    static_cast<long>(live.map.weeds.size()) - false_on_map, false_on_map, live.map.hidden.size());
-  t += fmt::format("plans           the map's first plan {:.2f} m; the whole field's, known from the start, {:.2f} m\n",
+  t += fmt::format("plans           the map's, an open path from the start: {:.2f} m; the whole field's closed tour, "
+                   "known from the start: {:.2f} m\n",
                    live.first_plan.tour.length_m, stage.offline_plan_m);
   t += fmt::format("re-planned      {} weeds added (insertion median {:.3f} ms, p99 {:.3f} ms), {} false dropped, {} "
                    "better plans of the rest taken from the background search\n",

@@ -129,7 +129,7 @@ void add_discovery_options(CLI::App& c, DiscoveryArgs& a) {
   c.add_option("--improve-rounds", a.improve_rounds,
                "With a field known in part: kick rounds of a coupled search on the second core that improves the rest "
                "of the tour at every weed (0: none)")
-      ->check(kRounds)
+      ->check(within(0, 10000, "rounds"))
       ->capture_default_str();
 }
 

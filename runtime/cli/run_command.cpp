@@ -36,8 +36,20 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     OutputFolder folder(args->common.out_dir);
     folder.check_replaceable();
     Progress progress(err, args->common.quiet);
-    // A field known in part: only the coupled plan of the whole field, as the yardstick.
-    if (args->discovery.enabled() && args->planner.method == "both") args->planner.method = "coupled";
+    if (args->discovery.enabled()) {
+      // A field known in part is planned and re-planned by the coupled
+      // search and ends on its last weed; the whole field's coupled plan is
+      // the yardstick.
+      if (args->planner.method != "both" && args->planner.method != "coupled")
+        throw std::invalid_argument("--method " + args->planner.method +
+                                    ": a field known in part (--known-fraction, --false-detections) is planned coupled");
+      if (args->drive.closed)
+        throw std::invalid_argument("--closed: a field known in part (--known-fraction, --false-detections) ends on its "
+                                    "last weed");
+      args->planner.method = "coupled";
+    } else if (args->discovery.improve_rounds > 0) {
+      throw std::invalid_argument("--improve-rounds: only with a field known in part (--known-fraction, --false-detections)");
+    }
     PlanStage plan = plan_stage(args->field, args->planner, args->drive.robot_radius_m, progress);
     if (!plan.chosen.skipped.empty())
       err << "rumex: skipped " << plan.chosen.skipped.size() << " of " << plan.chosen.input_weeds.size()

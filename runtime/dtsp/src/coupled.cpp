@@ -171,7 +171,8 @@ double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>
 Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   detail::check_field(weeds);
   detail::check_options(options);
-  const detail::OneCore on_this_thread(options.threads == 1);
+  const bool one_thread = options.threads == 1 || detail::one_core_only;  // asked, or inside a one-core planner call
+  const detail::OneCore on_this_thread(one_thread);
   const auto start = std::chrono::steady_clock::now();
   PhaseClock clock;
   // An open path is a closed tour through one more node, the anchor: from it
@@ -234,9 +235,10 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     detail::remove_and_reinsert(costs, near, tour, removal, rng);
     polish(costs, near, tour, within_limit);
     Search out{tour, length(costs, tour)};
-    // Kicks until options.rounds in a row found nothing (a count, not the
-    // clock, so that the plan depends on the seed; a fixed total of 200 left
-    // dense clustered fields 1-8 % above what 2000 reached).
+    // Kicks until options.rounds in a row found nothing: a count, not the
+    // clock, so that the plan depends on the seed, and a run of failures
+    // rather than a total, since on dense clustered fields improvements
+    // still come after hundreds of failed kicks.
     bool kicks_improved = false;
     for (int since_improved = 0; since_improved < options.rounds; ++since_improved) {
       const double elapsed_s = seconds_so_far();
@@ -261,7 +263,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   };
   Search second{{}, std::numeric_limits<double>::infinity()};  // with one thread, no second search
   std::thread other;
-  if (options.threads != 1) other = std::thread([&] { second = search(options.seed + 1, false); });
+  if (!one_thread) other = std::thread([&] { second = search(options.seed + 1, false); });
   Search first = search(options.seed, true);
   if (other.joinable()) other.join();
   const Tour& best = second.length < first.length - 1e-9 ? second.best : first.best;

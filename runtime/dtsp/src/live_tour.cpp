@@ -13,7 +13,7 @@ namespace rumex::dtsp {
 namespace {
 
 // Two weeds closer than this are one weed seen twice (a camera's repeated
-// detection): the tour already holds it.
+// detection): the tour holds it already, or it was treated.
 constexpr double kSameWeed_m = 1e-3;
 
 void check_options(const LiveTourOptions& o) {
@@ -91,6 +91,10 @@ int LiveTour::add_weed(const Weed& weed) {
     if (detail::distance(s.weed, weed) < kSameWeed_m)
       throw std::invalid_argument("live tour: the weed is within 1 mm of weed " + std::to_string(s.id) +
                                   ", already in the tour");
+  for (const LiveStop& s : done_)
+    if (detail::distance(s.weed, weed) < kSameWeed_m)
+      throw std::invalid_argument("live tour: the weed is within 1 mm of weed " + std::to_string(s.id) +
+                                  ", treated already");
   const int id = next_id_++;
   const int k = options_.headings;
   auto candidate = [&](int h) { return dubins::Pose{weed.x_m, weed.y_m, grid_heading(h, k)}; };
@@ -130,8 +134,8 @@ int LiveTour::add_weed(const Weed& weed) {
     double bound_m;
     int after, heading;
   };
-  std::vector<Option> options;
-  options.reserve(after.size() * k);
+  std::vector<Option> priced;
+  priced.reserve(after.size() * k);
   std::vector<double> removed_m(n, 0.0);  // what the edge out of stop p costs now
   for (int p : after) {
     const dubins::Pose a = stops_[p].pose();
@@ -139,22 +143,22 @@ int LiveTour::add_weed(const Weed& weed) {
     removed_m[p] = b ? edge_m(a, *b) : 0.0;
     for (int h = 0; h < k; ++h) {
       const dubins::Pose w = candidate(h);
-      options.push_back({plain_m(a, w) + (b ? plain_m(w, *b) : 0.0) - removed_m[p], p, h});
+      priced.push_back({plain_m(a, w) + (b ? plain_m(w, *b) : 0.0) - removed_m[p], p, h});
     }
   }
-  Option best = options.front();
+  Option best = priced.front();
   if (options_.free_space) {
-    std::sort(options.begin(), options.end(), [](const Option& x, const Option& y) { return x.bound_m < y.bound_m; });
+    std::sort(priced.begin(), priced.end(), [](const Option& x, const Option& y) { return x.bound_m < y.bound_m; });
     double best_m = std::numeric_limits<double>::infinity();
-    for (const Option& o : options) {
+    for (const Option& o : priced) {
       if (o.bound_m >= best_m) break;
       const dubins::Pose w = candidate(o.heading);
       const std::optional<dubins::Pose> b = o.after + 1 < n ? std::optional(stops_[o.after + 1].pose()) : options_.end;
       const double added = edge_m(stops_[o.after].pose(), w) + (b ? edge_m(w, *b) : 0.0) - removed_m[o.after];
       if (added < best_m) best_m = added, best = o;
     }
-  } else {
-    for (const Option& o : options)
+  } else {  // plain lengths: the bound is the price
+    for (const Option& o : priced)
       if (o.bound_m < best.bound_m) best = o;
   }
   const int at = best.after + 1;
@@ -203,7 +207,11 @@ void LiveTour::remove_weed(int id) {
                   std::min(static_cast<int>(stops_.size()) - 1, at + options_.repair_reach - 1));
 }
 
-void LiveTour::weed_done(int id) { stops_.erase(stops_.begin() + static_cast<std::ptrdiff_t>(position_of(id))); }
+void LiveTour::weed_done(int id) {
+  const auto at = stops_.begin() + static_cast<std::ptrdiff_t>(position_of(id));
+  done_.push_back(*at);
+  stops_.erase(at);
+}
 
 bool LiveTour::adopt(std::vector<LiveStop> better) {
   if (better.size() != stops_.size()) throw std::invalid_argument("live tour: a plan to adopt must hold the tour's weeds");

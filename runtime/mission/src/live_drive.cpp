@@ -95,7 +95,17 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
   map_field.weeds = live.map.weeds;
   PlanSettings map_plan = plan;
   map_plan.planner.open = dtsp::OpenEnds{start, std::nullopt};
-  live.first_plan = plan_field(map_field, Method::kCoupled, map_plan, robot_radius_m);
+  if (map_field.weeds.size() >= 2) {
+    live.first_plan = plan_field(map_field, Method::kCoupled, map_plan, robot_radius_m);
+  } else {  // the first weed alone: nothing to order
+    const dtsp::Weed& only = map_field.weeds.front();
+    Tour& tour = live.first_plan.tour;
+    tour.order = {0};
+    tour.stops = {{only.x_m, only.y_m, start.heading_rad}};
+    tour.segments = {dubins::shortest_path(start, tour.stops.front(), plan.planner.turning_radius_m)};
+    tour.length_m = tour.segments.front().length_m();
+    tour.start = start;
+  }
 
   sim::SimulationSettings sim_settings = loop_settings(field, drive_settings);
   LiveMissionSettings mission_settings;

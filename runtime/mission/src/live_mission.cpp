@@ -110,7 +110,18 @@ void LiveMission::follow_up() {
 
 nmpc::DriverOutput LiveMission::update(std::span<const double> state, double t_s, bool trusted,
                                        double position_std_m) {
-  if (idle_ && !tour_.empty()) restart({state[0], state[1], state[2]});
+  const dubins::Pose robot{state[0], state[1], state[2]};
+  if (idle_ && !tour_.empty()) restart(robot);
+  if (front_dropped_ && !idle_) {
+    // The leg under the controller leads nowhere now: the follower leaves
+    // it for a leg from where the robot is to the next stop.
+    front_dropped_ = false;
+    replace_upcoming(leg(robot, tour_.stops().front().pose()), tour_.stops().front().id);
+    follower_->skip_to(target_last_ + 1);
+    target_last_ = follower_->segments() - 1;
+    upcoming_id_ = kNoLeg;
+    refresh_upcoming();
+  }
   if (idle_) {
     nmpc::DriverOutput out;
     out.step = controller_.brake(state);
@@ -131,7 +142,12 @@ void LiveMission::on_arrival(double t_s) {
   if (improvement_.valid() &&
       (settings_.wait_for_improvement ||
        improvement_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
-    Improvement found = improvement_.get();
+    Improvement found;
+    try {
+      found = improvement_.get();
+    } catch (const std::exception&) {
+      found.version = -1;  // a search that failed improves nothing; the drive goes on
+    }
     const auto& stops = tour_.stops();
     if (found.version == version_ && !stops.empty() && found.stops.front().id == stops.front().id &&
         found.stops.front().heading_rad == stops.front().heading_rad) {
@@ -154,6 +170,8 @@ void LiveMission::on_arrival(double t_s) {
   options.headings = settings_.tour.headings;
   options.free_space = settings_.tour.free_space;
   options.open = dtsp::OpenEnds{rest.front().pose(), std::nullopt};
+  options.euclidean_order.clear();  // of other weeds
+  options.progress = nullptr;       // not from another thread
   improvement_ = std::async(std::launch::async, [rest = std::move(rest), options, version = version_] {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<dtsp::Weed> weeds;
@@ -178,9 +196,9 @@ int LiveMission::add_weed(const dtsp::Weed& weed, double t_s) {
   const double before = tour_.length_m();
   const auto t0 = std::chrono::steady_clock::now();
   const int id = tour_.add_weed(weed);
-  const double latency_ms = milliseconds_since(t0);
   ++version_;
-  if (!idle_) refresh_upcoming();
+  if (!idle_ && !front_dropped_) refresh_upcoming();
+  const double latency_ms = milliseconds_since(t0);  // the insertion and the follower's next leg, as the loop pays them
   log_.push_back({t_s, LiveEventKind::kAdded, id, latency_ms, before, tour_.length_m()});
   return id;
 }
@@ -188,24 +206,16 @@ int LiveMission::add_weed(const dtsp::Weed& weed, double t_s) {
 void LiveMission::remove_weed(int id, double t_s) {
   const double before = tour_.length_m();
   const bool driven_to = !idle_ && tour_.contains(id) && tour_.stops().front().id == id;
-  const dubins::Pose left = driven_to ? tour_.stops().front().pose() : dubins::Pose{};
   const auto t0 = std::chrono::steady_clock::now();
   tour_.remove_weed(id);
-  const double latency_ms = milliseconds_since(t0);
   ++version_;
-  if (driven_to && tour_.empty()) {
+  if (driven_to && tour_.empty())
     idle_ = true;  // nothing left: brake where it is
-  } else if (driven_to) {
-    // The leg under the controller leads nowhere now: the follower leaves
-    // it for the leg to the next stop, which it enters from the robot's pose.
-    replace_upcoming(leg(left, tour_.stops().front().pose()), tour_.stops().front().id);
-    follower_->skip_to(target_last_ + 1);
-    target_last_ = follower_->segments() - 1;
-    upcoming_id_ = kNoLeg;
+  else if (driven_to)
+    front_dropped_ = true;  // the next update leaves the leg, from the robot's pose
+  else if (!idle_ && !front_dropped_)
     refresh_upcoming();
-  } else if (!idle_) {
-    refresh_upcoming();
-  }
+  const double latency_ms = milliseconds_since(t0);
   log_.push_back({t_s, LiveEventKind::kDropped, id, latency_ms, before, tour_.length_m()});
 }
 

@@ -115,6 +115,9 @@ void TourFollower::replace_after(int segment, std::vector<dubins::Path> segments
   tour_.resize(segment + 1);
   ends_on_weed_.resize(segment + 1);
   const bool resume = phase_ == Phase::kDone && !segments.empty();
+  // A skip still to come went to a segment that is replaced now: it goes to
+  // the first new one (none: the current segment is the last).
+  if (skip_to_ > segment) skip_to_ = segments.empty() ? -1 : segment + 1;
   tour_.insert(tour_.end(), segments.begin(), segments.end());
   ends_on_weed_.insert(ends_on_weed_.end(), ends_on_weed.begin(), ends_on_weed.end());
   if (resume) skip_to_ = segment_ + 1;
@@ -282,7 +285,7 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
     phase_start_s_ = t_s;
     started_ = true;
   }
-  if (skip_to_ >= 0) {
+  if (skip_to_ >= 0 && trusted) {  // a path from the robot's pose needs a pose to trust
     segment_ = skip_to_ - 1;
     skip_to_ = -1;
     pending_.clear();

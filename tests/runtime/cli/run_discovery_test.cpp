@@ -70,6 +70,20 @@ TEST_CASE("rumex run on a field known in part: weeds found on the way treated, f
   fs::remove_all(dir);
 }
 
+TEST_CASE("a map of the first weed alone: the rest found on the way", "[cli][run][live]") {
+  const fs::path dir = fresh_folder();
+  const fs::path out = dir / "out";
+  const CommandRun r = run_rumex_command({"run", kSmallField.string(), "--out", out.string(), "--quiet",
+                                          "--known-fraction", "0.01", "--time-budget", "0"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const json m = json::parse(read(out / "metrics.json"));
+  CHECK(m["weeds_on_map"] == 1);
+  CHECK(m["weeds_added"].get<int>() == 11 - m["weeds_never_seen"].get<int>());
+  CHECK(m["weeds_reached"].get<int>() == 12 - m["weeds_never_seen"].get<int>());
+  fs::remove_all(dir);
+}
+
 TEST_CASE("bad discovery options: one line naming the option, non-zero exit, no output", "[cli][errors][live]") {
   const fs::path dir = fresh_folder();
   const std::string out = (dir / "out").string();
@@ -81,9 +95,15 @@ TEST_CASE("bad discovery options: one line naming the option, non-zero exit, no 
       {{"--field-of-view", "0"}, "--field-of-view"},
       {{"--false-detections", "inf"}, "--false-detections"},
       {{"--improve-rounds", "-1"}, "--improve-rounds"},
+      {{"--known-fraction", "0.5", "--improve-rounds", "20000"}, "--improve-rounds: must be within [0, 10000]"},
+      {{"--improve-rounds", "5"}, "--improve-rounds: only with a field known in part"},
+      {{"--known-fraction", "0.5", "--closed"}, "--closed: a field known in part"},
+      {{"--known-fraction", "0.5", "--method", "decoupled"}, "--method decoupled: a field known in part"},
   };
   for (const auto& [extra, message] : cases) {
-    SECTION(extra.front() + " " + extra.back()) {
+    std::string name;
+    for (const std::string& word : extra) name += word + " ";
+    SECTION(name) {
       std::vector<std::string> args{"run", kSmallField.string(), "--out", out, "--quiet"};
       args.insert(args.end(), extra.begin(), extra.end());
       const CommandRun r = run_rumex_command(args);

@@ -69,7 +69,7 @@ TEST_CASE("a weed found on the way goes where it adds least, at its best heading
     const double before = live.length_m();
     const double expected = cheapest_insertion_m(live, w);
     const int id = live.add_weed(w);
-    CHECK(live.length_m() == Approx(before + expected).margin(1e-9));
+    CHECK(live.length_m() == Approx(before + expected).epsilon(1e-12).margin(1e-9));
     CHECK(live.contains(id));
     CHECK(live.stops().front().id == front.id);
     CHECK(live.stops().front().heading_rad == front.heading_rad);
@@ -111,6 +111,7 @@ TEST_CASE("every weed stays in the live tour exactly once, through additions, dr
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> coordinate(0.0, 8.0);
   std::set<int> done;
+  std::vector<Weed> treated_at;
   for (int step = 0; step < 200 && !live.empty(); ++step) {
     switch (rng() % 3) {
       case 0: expected.insert(live.add_weed({coordinate(rng), coordinate(rng)})); break;
@@ -121,10 +122,11 @@ TEST_CASE("every weed stays in the live tour exactly once, through additions, dr
         break;
       }
       default: {  // the robot treats the stop it drove to
-        const int id = live.stops().front().id;
-        live.weed_done(id);
-        expected.erase(id);
-        done.insert(id);
+        const LiveStop front = live.stops().front();
+        live.weed_done(front.id);
+        expected.erase(front.id);
+        done.insert(front.id);
+        treated_at.push_back(front.weed);
       }
     }
     const std::multiset<int> ids = ids_of(live);
@@ -137,6 +139,9 @@ TEST_CASE("every weed stays in the live tour exactly once, through additions, dr
   const int last = live.add_weed({2.0, 2.0});
   REQUIRE(live.stops().size() == 1);
   CHECK(live.stops().front().id == last);
+  // A treated weed seen again is not driven to again.
+  REQUIRE_FALSE(treated_at.empty());
+  CHECK_THROWS_WITH(live.add_weed(treated_at.front()), Catch::Contains("treated already"));
 }
 
 TEST_CASE("a live tour among obstacles prices edges by their detours and refuses a weed the robot cannot stand on",

@@ -178,3 +178,33 @@ TEST_CASE("the follower's tour can be changed only after the segment it drives",
   follower.replace_after(0, {second, second}, {false, true});
   CHECK(follower.segments() == 3);
 }
+
+TEST_CASE("a live mission drops the stop after the one driven to, and starts again for a weed found after the last",
+          "[mission][live][closed-loop]") {
+  const std::vector<dtsp::Weed> weeds{{2.0, 0.0}, {4.0, 0.5}, {6.0, 0.0}};
+  const dtsp::Plan plan{{0, 1, 2}, {0.0, 0.0, 0.0}, 0.0, false};
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  mission::LiveMission live(controller, weeds, plan, {0.0, 0.0, 0.0}, {});
+  std::vector<double> state(controller.layout().nx, 0.0);
+  const double dt = controller.layout().dt_s;
+  int k = 0;
+  auto drive_until_done = [&] {
+    for (const int last = k + 3000; k < last && !live.done(); ++k) {
+      if (k == 5) live.remove_weed(1, k * dt);  // the next stop, not the one driven to
+      const nmpc::DriverOutput out = live.update(state, k * dt);
+      state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
+    }
+  };
+  drive_until_done();
+  REQUIRE(live.done());
+  CHECK(live.visit_ids() == std::vector<int>{0, 2});
+  // Standing on the last weed, the camera finds one more: the mission starts again from there.
+  const int late = live.add_weed({7.0, 2.5}, k * dt);
+  CHECK_FALSE(live.done());
+  drive_until_done();
+  REQUIRE(live.done());
+  CHECK(live.visit_ids() == std::vector<int>{0, 2, late});
+  CHECK(std::hypot(live.visited_weed(2).x_m - 7.0, live.visited_weed(2).y_m - 2.5) < 1e-12);
+  CHECK(live.visits().back().final_error_m <= 0.05);
+  CHECK(controller.failed_solves() == 0);
+}

@@ -14,8 +14,9 @@
 //
 // Costs, for the robot's loop: an insertion reads the Dubins lengths of the
 // edges at the new weed's `places` nearest stops at K headings and a path DP
-// over 2 repair_reach + 1 stops, independent of the tour's length but for an
-// O(n) scan for those stops (live_tour_bench).
+// over 2 repair_reach + 1 stops, plus O(n) scans (the nearest stops, the
+// weeds within 1 mm); among obstacles the edges it prices exactly may each
+// search a detour the first time (live_tour_bench).
 #pragma once
 
 #include <memory>
@@ -65,20 +66,22 @@ class LiveTour {
   // never lengthens the path). Into an empty tour it becomes the only stop.
   // Returns the new weed's id. Throws std::invalid_argument for a
   // non-finite position, one beyond kMaxCoordinate_m, within 1 mm of a weed
-  // still in the tour, or (with free_space) where the robot cannot stand.
+  // still in the tour or treated (weed_done), or (with free_space) where
+  // the robot cannot stand.
   int add_weed(const Weed& weed);
   // Takes a weed out of the tour (not there after all): its neighbours are
   // joined directly. Removing the first stop changes the segment being
   // driven: the caller re-enters from the robot's pose. Throws
   // std::invalid_argument for an id not in the tour.
   void remove_weed(int id);
-  // The weed was treated (or given up): it leaves the tour. The same as
-  // remove_weed, kept apart so that a log can tell them apart.
+  // The weed was treated (or given up): it leaves the tour, and a weed
+  // seen again where it stood is refused by add_weed.
   void weed_done(int id);
   // Adopts another order of the same weeds (a search in the background) if
   // it is shorter, and says whether it did. `better` must hold exactly the
   // tour's ids with the same first stop at the same heading; throws
-  // std::invalid_argument otherwise, and the tour is left as it was.
+  // std::invalid_argument otherwise, and the tour is left as it was. The
+  // weeds' positions are the tour's (better's are not read).
   bool adopt(std::vector<LiveStop> better);
 
   // The weeds still to visit, in order; front() is the one driven to now.
@@ -101,6 +104,7 @@ class LiveTour {
 
   LiveTourOptions options_;
   std::vector<LiveStop> stops_;
+  std::vector<LiveStop> done_;  // treated or given up, in that order
   int next_id_ = 0;
 };
 

@@ -44,8 +44,9 @@ struct LiveMissionSettings {
   // threads is set to 1) on the rest of the tour after the next stop, an
   // open path from that stop, and the next arrival takes its plan if it is
   // shorter and the tour has not changed since (weeds added or dropped);
-  // the leg being driven is never touched. Its turning radius and headings
-  // are the tour's.
+  // the leg being driven is never touched. Its turning radius, headings and
+  // free space are the tour's; its progress callback is not called. A
+  // mission destroyed while a search runs waits for it to end.
   std::optional<dtsp::PlanOptions> improve;
   // With improve: wait at the arrival for the search started at the one
   // before, so that a run depends on its seeds and the discovery sequence
@@ -69,8 +70,12 @@ struct LiveEvent {
   double t_s = 0.0;
   LiveEventKind kind = LiveEventKind::kAdded;
   int weed_id = 0;
-  double latency_ms = 0.0;  // wall time of the tour's change (added, dropped; improved: the search), 0 for the others
-  // The rest of the tour, from the stop driven to, before and after.
+  // Wall time of the change as the robot's loop pays it: the tour's and the
+  // follower's next leg (added, dropped; improved: the search, on its own
+  // thread); 0 for the others.
+  double latency_ms = 0.0;
+  // The rest of the tour, from the stop driven to, before and after (each
+  // an O(n) sum of Dubins lengths, outside latency_ms).
   double length_before_m = 0.0;
   double length_after_m = 0.0;
 };
@@ -89,8 +94,9 @@ class LiveMission : public nmpc::Driver {
   // to (dtsp::LiveTour::add_weed, whose errors it throws). Returns its id.
   int add_weed(const dtsp::Weed& weed, double t_s);
   // A weed of the tour that is not there: taken out; if it is the one
-  // driven to, the robot goes on to the next from where it is. Throws
-  // std::invalid_argument for an id not in the tour.
+  // driven to, the next update leaves that leg for one from the robot's
+  // pose to the next stop. Throws std::invalid_argument for an id not in
+  // the tour.
   void remove_weed(int id, double t_s);
 
   // One sample (nmpc::Driver): the follower's input for the segment driven.
@@ -138,10 +144,10 @@ class LiveMission : public nmpc::Driver {
   std::unique_ptr<nmpc::TourFollower> follower_;
   std::vector<int> weed_of_segment_;  // per follower segment: the weed id it ends on, -1 a via point or the end
   int target_last_ = 0;               // the follower segment that ends on the stop driven to
-  int upcoming_id_ = -2;              // the weed whose leg follows it (-1: the end, -2: none)
+  int upcoming_id_ = -2;              // the weed whose leg follows it (-2: none)
   double upcoming_heading_ = 0.0;
   std::size_t visits_booked_ = 0;     // of the current follower's
-  bool front_dropped_ = false;        // the stop driven to was removed: skip at the next update
+  bool front_dropped_ = false;        // the stop driven to was removed: the next update leaves its leg
   bool idle_ = false;                 // nothing left to drive; a weed added starts a new follower
   int past_detours_ = 0;              // of followers replaced
   std::vector<nmpc::WeedVisit> visits_;

@@ -107,7 +107,10 @@ SimulationResult simulate(nmpc::NmpcController& controller, const std::vector<du
                           const std::vector<double>& initial_state, const SimulationSettings& settings = {});
 
 // The same loop around any driver (mission::LiveMission: a tour that
-// changes on the way); weeds_total is then the visits made.
+// changes on the way), which must drive `controller`. settings.follower and
+// settings.ends_on_weed are the driver's business and not read here;
+// weeds_total is the visits made (a caller that knows the field's count
+// sets it, as mission::drive_live does).
 SimulationResult simulate(nmpc::NmpcController& controller, nmpc::Driver& driver,
                           const std::vector<double>& initial_state, const SimulationSettings& settings);
 
