@@ -61,6 +61,7 @@ void LiveMission::restart(const dubins::Pose& robot) {
   target_last_ = static_cast<int>(weed_of_segment_.size()) - 1;
   visits_booked_ = 0;
   arrived_on_ = -1;
+  front_dropped_ = false;  // the new follower starts from the robot's pose already
   upcoming_id_ = kNoLeg;
   idle_ = false;
   refresh_upcoming();
