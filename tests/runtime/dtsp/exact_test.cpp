@@ -50,6 +50,9 @@ void check_coupled_reaches_optimum(int k) {
     o.headings = k;
     o.time_limit_s = 60;
     const double optimum = plan_exact(w, o).length_m;
+    // 200 kicks in a row without improvement (the default's 1000 cost the
+    // sanitizer builds minutes here; 200 in all already reached these optima).
+    o.rounds = 200;
     const double coupled = plan_coupled(w, o).length_m;
     INFO("K " << k << ", seed " << seed << ": coupled " << coupled << ", optimum " << optimum);
     CHECK(coupled >= optimum - 1e-9);  // the exact plan is never beaten

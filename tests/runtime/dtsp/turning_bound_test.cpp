@@ -98,9 +98,9 @@ TEST_CASE("where turning is most of the tour, the turning bound closes most of t
   PlanOptions o;
   o.turning_radius_m = 1.0;
   o.time_limit_s = 1e6;  // ended by its rounds: the same plan on any machine
-  // A fifth of the default kicks, which cost 20 s here: a longer plan only
-  // widens the gap the bound has to close.
-  o.rounds = 200;
+  // Few kicks: the default's cost 20 s here (minutes under the sanitizers),
+  // and a longer plan only widens the gap the bound has to close.
+  o.rounds = 20;
   const Plan plan = plan_coupled(weeds, o);
   const double held_karp = held_karp_bound(weeds);
   TurningBoundOptions b;
