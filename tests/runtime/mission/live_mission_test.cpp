@@ -24,14 +24,17 @@ nmpc::NmpcSettings untimed() {
   return s;
 }
 
+// Three weeds ahead of a robot at the origin facing them, in that order.
+const std::vector<dtsp::Weed> kRow{{2.0, 0.0}, {4.0, 0.5}, {6.0, 0.0}};
+const dtsp::Plan kRowPlan{{0, 1, 2}, {0.0, 0.0, 0.0}, 0.0, false};
+
 }  // namespace
 
 TEST_CASE("a robot loop on a live mission: a weed dropped while driven to is skipped, one added is treated",
           "[mission][live][closed-loop]") {
-  const std::vector<dtsp::Weed> weeds{{2.0, 0.0}, {4.0, 0.5}, {6.0, 0.0}};
-  const dtsp::Plan plan{{0, 1, 2}, {0.0, 0.0, 0.0}, 0.0, false};
+  const std::vector<dtsp::Weed>& weeds = kRow;
   nmpc::NmpcController controller(unicycle_nlp, untimed());
-  mission::LiveMission live(controller, weeds, plan, {0.0, 0.0, 0.0}, {});
+  mission::LiveMission live(controller, weeds, kRowPlan, {0.0, 0.0, 0.0}, {});
   std::vector<double> state(controller.layout().nx, 0.0);
   const double dt = controller.layout().dt_s;
   int added = -1;
@@ -181,10 +184,9 @@ TEST_CASE("the follower's tour can be changed only after the segment it drives",
 
 TEST_CASE("a live mission drops the stop after the one driven to, and starts again for a weed found after the last",
           "[mission][live][closed-loop]") {
-  const std::vector<dtsp::Weed> weeds{{2.0, 0.0}, {4.0, 0.5}, {6.0, 0.0}};
-  const dtsp::Plan plan{{0, 1, 2}, {0.0, 0.0, 0.0}, 0.0, false};
+  const std::vector<dtsp::Weed>& weeds = kRow;
   nmpc::NmpcController controller(unicycle_nlp, untimed());
-  mission::LiveMission live(controller, weeds, plan, {0.0, 0.0, 0.0}, {});
+  mission::LiveMission live(controller, weeds, kRowPlan, {0.0, 0.0, 0.0}, {});
   std::vector<double> state(controller.layout().nx, 0.0);
   const double dt = controller.layout().dt_s;
   int k = 0;
