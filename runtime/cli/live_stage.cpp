@@ -14,8 +14,9 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// Of one background search: a leg at walking pace takes some seconds, and
-// at 10 000 rounds a search of the meadow's rest takes about one.
+// Of one background search, which its rounds end (so that runs stay seeded):
+// this only keeps a slow machine moving; a leg at walking pace takes some
+// seconds.
 constexpr double kImproveLimit_s = 10.0;
 
 double percentile(std::vector<double> v, double q) {

@@ -44,6 +44,15 @@ constexpr double kStartThresholdEdges = 0.1;
 // nothing more on the benchmark fields.
 constexpr int kWindow = 6;
 constexpr int kMostPolishPasses = 10;
+// A round of the kicks is one kick per five weeds (30 at 150 weeds): a kick
+// searched only where it cut costs 0.1-0.2 ms there, a local search of the
+// whole tour 3-10 ms, so a round is less work than one kick was before.
+constexpr int kWeedsPerKick = 5;
+long kicks_per_round(int weeds) { return std::max(1, (weeds + kWeedsPerKick - 1) / kWeedsPerKick); }
+// The progress line is told every so many kicks; the kicks stop once the
+// limit is less than this many of them away.
+constexpr long kKicksPerProgress = 64;
+constexpr double kKicksOfMargin = 2.0;
 
 // Exact re-ordering of short stretches, then the local search again, while
 // either improves (one pass at least, more while time is left).
@@ -57,18 +66,20 @@ void polish(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tou
   }
 }
 
-// Double bridge: cut the tour in four and reconnect A C B D.
-void double_bridge(Tour& t, std::mt19937_64& rng) {
+// Double bridge: cut the tour in four and reconnect A C B D. Returns the
+// weeds at the ends of the three new edges (none for a swap kick on a tiny
+// tour or a kick that did nothing).
+std::vector<int> double_bridge(Tour& t, std::mt19937_64& rng) {
   const int n = static_cast<int>(t.order.size());
   if (n < 8) {
     std::uniform_int_distribution<int> pick(t.anchor < 0 ? 0 : 1, n - 1);  // an anchor stays at 0
     std::swap(t.order[pick(rng)], t.order[pick(rng)]);
-    return;
+    return {};
   }
   std::uniform_int_distribution<int> pick(1, n - 1);
   std::array<int, 3> cut{pick(rng), pick(rng), pick(rng)};
   std::sort(cut.begin(), cut.end());
-  if (cut[0] == cut[1] || cut[1] == cut[2]) return;
+  if (cut[0] == cut[1] || cut[1] == cut[2]) return {};
   Tour next;
   next.anchor = t.anchor;
   for (auto [from, to] : {std::pair{0, cut[0]}, {cut[1], cut[2]}, {cut[0], cut[1]}, {cut[2], n}}) {
@@ -76,6 +87,10 @@ void double_bridge(Tour& t, std::mt19937_64& rng) {
     next.heading.insert(next.heading.end(), t.heading.begin() + from, t.heading.begin() + to);
   }
   t = next;
+  const int c_end = cut[0] + cut[2] - cut[1];  // where B starts now
+  std::vector<int> ends;
+  for (int p : {cut[0], c_end, cut[2]}) ends.insert(ends.end(), {t.order[p - 1], t.order[p % n]});
+  return ends;
 }
 
 // The starting order: the Euclidean tour; for an open path, with the anchor
@@ -194,10 +209,8 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <= 0.5 * options.time_limit_s;
   });
   clock.end("first local search");
-  // The search's phases share what the set-up left of the limit; a kick
-  // round, a local search of the whole tour, costs about what the first did.
+  // The search's phases share what the set-up left of the limit.
   const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double first_search_s = clock.phases().back().seconds;
   const double removal_until_s = setup_s + 0.6 * std::max(0.0, options.time_limit_s - setup_s);
 
   // Two independent searches from the same local optimum, one per core, with
@@ -212,12 +225,13 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   auto search = [&](std::uint64_t seed, bool report) {
     std::mt19937_64 rng(seed);
     // Phases, cheapest per weed first: remove-and-reinsert rounds (up to
-    // 60 % of the time the set-up left), exact stretch re-ordering, then kicks of the
-    // whole tour with full local searches, which polish but cost O(n K^3)
-    // each, and a last re-ordering. Each phase stops at its share of the
-    // limit or after its rounds. (Kicks inside short stretches were tried as
-    // a phase between: 580 us a round at 150 weeds for 0.3 % on one field of
-    // eight, so dropped.)
+    // 60 % of the time the set-up left), exact stretch re-ordering, then
+    // double-bridge kicks of the whole tour, each searched where it cut, and
+    // a last re-ordering with full local searches. Each phase stops at its
+    // share of the limit or after its rounds. (Kicks inside short stretches
+    // were tried: 580 us a round at 150 weeds for 0.3 % on one field of
+    // eight; kicks cut close together in the tour, 10 or 30 positions, found
+    // longer plans than cuts anywhere on the dense fields.)
     Tour tour = start_tour;
     detail::RemovalSettings removal;
     removal.rounds = options.removal_rounds >= 0
@@ -235,19 +249,31 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     detail::remove_and_reinsert(costs, near, tour, removal, rng);
     polish(costs, near, tour, within_limit);
     Search out{tour, length(costs, tour)};
-    // Kicks until options.rounds in a row found nothing: a count, not the
-    // clock, so that the plan depends on the seed, and a run of failures
+    // Kicks until options.rounds rounds in a row found nothing: a count, not
+    // the clock, so that the plan depends on the seed, and a run of failures
     // rather than a total, since on dense clustered fields improvements
-    // still come after hundreds of failed kicks.
+    // still come after thousands of failed kicks. Each kick is searched only
+    // where it cut; a round is as many kicks as cost about one local search
+    // of the whole tour, which is what a kick was searched with until
+    // session 14: at the same time limit those found 0.5-2 % longer plans on
+    // the dense clustered fields (benchmarks/RESULTS.md).
+    const long kicks_in_a_row = static_cast<long>(options.rounds) * kicks_per_round(static_cast<int>(all.size()));
+    const double kicks_from_s = seconds_so_far();
     bool kicks_improved = false;
-    for (int since_improved = 0; since_improved < options.rounds; ++since_improved) {
+    long kicks = 0;
+    for (long since_improved = 0; since_improved < kicks_in_a_row; ++since_improved, ++kicks) {
       const double elapsed_s = seconds_so_far();
-      if (report && options.progress) options.progress(elapsed_s, out.length);
-      if (elapsed_s + first_search_s > options.time_limit_s) break;
+      if (report && options.progress && kicks % kKicksPerProgress == 0) options.progress(elapsed_s, out.length);
+      const double per_kick_s = kicks > 0 ? (elapsed_s - kicks_from_s) / static_cast<double>(kicks) : 0.0;
+      if (elapsed_s + kKicksOfMargin * per_kick_s > options.time_limit_s) break;
       Tour candidate = out.best;
-      double_bridge(candidate, rng);
-      best_headings(costs, candidate);
-      local_search(costs, near, candidate, within_limit);
+      const std::vector<int> cut_ends = double_bridge(candidate, rng);
+      if (cut_ends.empty()) {  // a tiny tour's swap, or a kick that cut nothing
+        best_headings(costs, candidate);
+        local_search(costs, near, candidate, within_limit);
+      } else {
+        detail::local_search_around(costs, near, candidate, cut_ends);
+      }
       const double l = length(costs, candidate);
       if (l < out.length - 1e-9) {
         out.best = std::move(candidate);

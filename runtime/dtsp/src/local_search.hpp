@@ -17,6 +17,13 @@ bool relocate(const DubinsCosts& c, const std::vector<std::vector<int>>& near, T
 // One sweep of 2-opt moves with the reversed stretch's headings turned by pi
 // (K even only); true if any applied.
 bool reverse_stretch(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t);
+// The local search where a kick cut, and nowhere else (don't-look bits: the
+// rest of the tour was a local optimum before the kick): headings re-chosen
+// around the weeds `around`, relocation and 2-opt tried from them and from
+// every weed an applied move touches, then the headings around every weed
+// touched. A tenth of a full local search's cost or less at 150 weeds.
+void local_search_around(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tour& t,
+                         std::vector<int> around);
 // Best headings for positions a..b (0 <= a <= b < n, b - a < n - 2, no
 // wrap) with the headings before and after them fixed, by the path DP;
 // returns the change of the tour's length (never > 0).

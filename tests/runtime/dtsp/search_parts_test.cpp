@@ -8,6 +8,7 @@
 
 #include "dubins_costs.hpp"
 #include "held_karp.hpp"
+#include "local_search.hpp"
 #include "neighbours.hpp"
 #include "remove_reinsert.hpp"
 #include "rumex/dubins/dubins.hpp"
@@ -103,6 +104,69 @@ TEST_CASE("remove and reinsert: a shorter tour of the same weeds, its length exa
     CHECK(after < 0.6 * before);  // from a random order, most of the waste goes
     if (open) CHECK(t.order[0] == t.anchor);
   }
+}
+
+namespace {
+
+// A double bridge at fixed cuts (A B C D -> A C B D); returns the weeds at
+// the ends of its three new edges.
+std::vector<int> bridge_at(Tour& t, int c0, int c1, int c2) {
+  Tour kicked;
+  kicked.anchor = t.anchor;
+  for (auto [from, to] : {std::pair{0, c0}, {c1, c2}, {c0, c1}, {c2, t.size()}}) {
+    kicked.order.insert(kicked.order.end(), t.order.begin() + from, t.order.begin() + to);
+    kicked.heading.insert(kicked.heading.end(), t.heading.begin() + from, t.heading.begin() + to);
+  }
+  t = kicked;
+  std::vector<int> ends;
+  for (int p : {c0, c0 + c2 - c1, c2}) ends.insert(ends.end(), {t.order[p - 1], t.order[p % t.size()]});
+  return ends;
+}
+
+}  // namespace
+
+TEST_CASE("the search where a kick cut: never longer, every weed once, most of the kick's cost taken back",
+          "[dtsp][search]") {
+  const auto weeds = clustered_field(90, 8.0, 10.0, 3);
+  const auto near = nearest_weeds(weeds, 12);
+  const DubinsCosts c(weeds, 10, 0.5, near);
+  for (bool open : {false, true}) {
+    Tour t = scrambled_tour(90, 10, 4);
+    if (open) t.anchor = t.order[0];
+    local_search(c, near, t);
+    const double optimum = length(c, t);
+    int repaired = 0;
+    for (int kick = 0; kick < 20; ++kick) {
+      Tour kicked = t;
+      const std::vector<int> ends = bridge_at(kicked, 5 + kick, 30 + kick, 60 + kick);
+      const double after_kick = length(c, kicked);
+      local_search_around(c, near, kicked, ends);
+      INFO((open ? "open" : "closed") << ", kick " << kick);
+      CHECK(visits_each_once(kicked, 90));
+      CHECK(length(c, kicked) <= after_kick + 1e-9);
+      if (open) CHECK(kicked.order[0] == t.anchor);
+      // A kick adds three long edges; the search near them removes most of
+      // what they cost (the rest of the tour was a local optimum already).
+      repaired += length(c, kicked) - optimum < 0.5 * (after_kick - optimum);
+    }
+    CHECK(repaired >= 15);
+  }
+}
+
+TEST_CASE("the search where a kick cut, given every weed, does what a whole local search does", "[dtsp][search]") {
+  const auto weeds = uniform_field(60, 15.0, 15.0, 6);
+  const auto near = nearest_weeds(weeds, 12);
+  const DubinsCosts c(weeds, 8, 0.5, near);
+  Tour t = scrambled_tour(60, 8, 2), whole = t;
+  std::vector<int> every(60);
+  std::iota(every.begin(), every.end(), 0);
+  local_search_around(c, near, t, every);
+  local_search(c, near, whole);
+  CHECK(visits_each_once(t, 60));
+  // From a random order both take out most of the waste, to within a few
+  // per cent of each other (different move orders, different local optima).
+  CHECK(length(c, t) < 1.05 * length(c, whole));
+  CHECK(length(c, whole) < 1.05 * length(c, t));
 }
 
 TEST_CASE("remove and reinsert with the same seed gives the same tour", "[dtsp][search][determinism]") {
