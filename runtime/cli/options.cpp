@@ -37,6 +37,24 @@ CLI::Validator within(double lo, double hi, const std::string& unit) {
 
 constexpr double kTwoPi = 6.283185307179586;
 
+// A seed's text: decimal digits only, within 64 bits. CLI11 alone takes ''
+// as 0 and -1 as 2^64 - 1, silently a seed the user did not mean.
+CLI::Validator seed_text() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::string shown = text.size() > 40 ? text.substr(0, 40) + "..." : text;
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits) return "must be a whole number in [0, 2^64 - 1], got '" + shown + "'";
+        try {
+          (void)std::stoull(text);
+        } catch (const std::out_of_range&) {
+          return "must be a whole number in [0, 2^64 - 1], got " + shown;
+        }
+        return {};
+      },
+      "in [0, 2^64 - 1]");
+}
+
 }  // namespace
 
 // The sane range of every numeric option: what a field robot could need, with
@@ -44,6 +62,7 @@ constexpr double kTwoPi = 6.283185307179586;
 // radians, millimetres for metres), and some would overflow a conversion or
 // make a run that never ends.
 const CLI::Validator kRadius = within(0.01, 100.0, "m");
+const CLI::Validator kSeed = seed_text();
 const CLI::Validator kHeadings = within(1, 360, "headings");
 const CLI::Validator kRounds = within(0, 1e7, "rounds");
 const CLI::Validator kRemovalRounds = within(-1, 1e9, "rounds");
@@ -78,7 +97,7 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
   c.add_option("--headings", a.headings, "Candidate headings per weed (K) of the coupled search")
       ->check(kHeadings)
       ->capture_default_str();
-  c.add_option("--seed", a.seed, "Seed of the coupled search (same seed, same tour)")->capture_default_str();
+  c.add_option("--seed", a.seed, "Seed of the coupled search (same seed, same tour)")->check(kSeed)->capture_default_str();
   c.add_option("--rounds", a.rounds, "The coupled search stops after this many double-bridge kicks of the whole tour in a row found nothing shorter")
       ->check(kRounds)
       ->capture_default_str();
@@ -125,6 +144,7 @@ void add_discovery_options(CLI::App& c, DiscoveryArgs& a) {
       ->check(within(0.0, 10.0, "per weed"))
       ->capture_default_str();
   c.add_option("--discovery-seed", a.seed, "Seed of the map: which weeds are known, where the false ones lie")
+      ->check(kSeed)
       ->capture_default_str();
   c.add_option("--improve-rounds", a.improve_rounds,
                "With a field known in part: kick rounds of a coupled search on the second core that improves the rest "
@@ -217,7 +237,7 @@ void add_drive_options(CLI::App& c, DriveArgs& a, bool with_start) {
                "A fault to drive through, KIND:FROM_S[:DURATION_S[:JUMP_M]] (dropout, non_finite, measurement_jump, "
                "pose_jump, solver_failure, solver_overrun; default 1 s, 0.5 m), or slow_solver:FROM_S[:DURATION_S"
                "[:ITERATIONS]] (every solve cut after ITERATIONS, default 4), repeatable");
-  c.add_option("--noise-seed", a.noise_seed, "Seed of the noise")->capture_default_str();
+  c.add_option("--noise-seed", a.noise_seed, "Seed of the noise")->check(kSeed)->capture_default_str();
   c.add_option("--max-time", a.max_time_s, "Stop the simulation after this, seconds (0: enough for the tour)")
       ->check(kMaxTime)
       ->capture_default_str();

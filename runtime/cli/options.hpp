@@ -15,7 +15,7 @@ namespace rumex::cli {
 // bounds, the option named in the message) and shown in --help.
 extern const CLI::Validator kRadius, kHeadings, kRounds, kRemovalRounds, kTimeLimit, kRefine, kStartPosition,
     kHeading, kWeight, kOffsetWeight, kInputChange, kTerminalTolerance, kRobotRadius, kDwell, kReachTolerance, kNoise,
-    kMaxTime, kTimeBudget, kTries;
+    kMaxTime, kTimeBudget, kTries, kSeed;
 
 void add_planner_options(CLI::App& command, PlannerArgs& args);
 // with_start: also register --start (simulate; plan and run have the planner's).

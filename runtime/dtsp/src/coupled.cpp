@@ -268,7 +268,9 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
       if (elapsed_s + kKicksOfMargin * per_kick_s > options.time_limit_s) break;
       Tour candidate = out.best;
       const std::vector<int> cut_ends = double_bridge(candidate, rng);
-      if (cut_ends.empty()) {  // a tiny tour's swap, or a kick that cut nothing
+      // A tiny tour's swap, or two cuts at one place (one kick in 50 at 150
+      // weeds): the local search of the whole tour, now and then a polish.
+      if (cut_ends.empty()) {
         best_headings(costs, candidate);
         local_search(costs, near, candidate, within_limit);
       } else {
