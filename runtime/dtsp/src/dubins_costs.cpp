@@ -1,5 +1,6 @@
 #include "dubins_costs.hpp"
 
+#include <algorithm>
 #include <numbers>
 
 #include "edge_length.hpp"
@@ -35,6 +36,9 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
   }
   candidates_.assign(static_cast<std::size_t>(n) * m_ * k_ * k_, 0.0);
   extra_ = std::vector<ExtraPairs>(n);
+  keep_within_m_.assign(static_cast<std::size_t>(n), 0.0);
+  for (int a = 0; a < n; ++a)
+    for (int b : near[a]) keep_within_m_[a] = std::max(keep_within_m_[a], kKeptReach * distance(weeds[a], weeds[b]));
   auto fill_weeds = [&](int first, int stride) {
     for (int a = first; a < n; a += stride)
       for (int c = 0; c < m_; ++c)
@@ -63,10 +67,16 @@ double DubinsCosts::sparse(int a, int ha, int b, int hb) const {
   const std::vector<int>& candidates = near_[a];
   for (int c = 0; c < m_; ++c)
     if (candidates[c] == b) return candidates_[((static_cast<std::size_t>(a) * m_ + c) * k_ + ha) * k_ + hb];
-  std::atomic<double>& slot = extra_slots(a, b)[ha * k_ + hb];
+  if (a == b) return 0.0;
+  // Far beyond a's candidates (a kick's new edge, read once or twice), or a
+  // weed that keeps no more pairs: computed each time.
+  const bool far = a != anchor_ && b != anchor_ && distance(weeds_[a], weeds_[b]) > keep_within_m_[a];
+  std::atomic<double>* slots = far ? nullptr : extra_slots(a, b);
+  if (!slots) return compute(a, ha, b, hb);
+  std::atomic<double>& slot = slots[ha * k_ + hb];
   double length = slot.load(std::memory_order_relaxed);
   if (length < 0.0) {  // not computed yet
-    length = a == b ? 0.0 : compute(a, ha, b, hb);
+    length = compute(a, ha, b, hb);
     slot.store(length, std::memory_order_relaxed);
   }
   return length;
@@ -77,6 +87,7 @@ std::atomic<double>* DubinsCosts::extra_slots(int a, int b) const {
   const std::lock_guard<std::mutex> hold(pairs.lock);
   for (const auto& [to, slots] : pairs.to)
     if (to == b) return slots.get();
+  if (pairs.to.size() >= kMostExtraPairsPerWeed) return nullptr;
   auto slots = std::make_unique<std::atomic<double>[]>(static_cast<std::size_t>(k_) * k_);
   for (int i = 0; i < k_ * k_; ++i) slots[i].store(-1.0, std::memory_order_relaxed);
   pairs.to.emplace_back(b, std::move(slots));

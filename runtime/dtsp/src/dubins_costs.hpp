@@ -86,7 +86,16 @@ class DubinsCosts {
   std::vector<double> candidates_;  // [n][m][K][K] when full_ is empty
   int m_ = 0;
   // When full_ is empty: per weed a, the other weeds b read so far with
-  // their K^2 slots (-1 until computed), under a lock per weed.
+  // their K^2 slots (-1 until computed), under a lock per weed, for the b
+  // within keep_within_m_[a] (kKeptReach times a's farthest candidate) and
+  // up to kMostExtraPairsPerWeed of them; lengths to any other weed are
+  // computed each time. The kicks join weeds anywhere in the field, each
+  // pair once or twice: keeping all of those took the clustered 2000-weed
+  // field from 66 to 443 MiB at a 20 s limit for the same plan (3691.7 m)
+  // and made the list scans grow with the kicks.
+  static constexpr double kKeptReach = 3.0;
+  static constexpr std::size_t kMostExtraPairsPerWeed = 64;
+  std::vector<double> keep_within_m_;
   struct ExtraPairs {
     std::mutex lock;
     std::vector<std::pair<int, std::unique_ptr<std::atomic<double>[]>>> to;
