@@ -98,7 +98,7 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
       ->check(kHeadings)
       ->capture_default_str();
   c.add_option("--seed", a.seed, "Seed of the coupled search (same seed, same tour)")->check(kSeed)->capture_default_str();
-  c.add_option("--rounds", a.rounds, "The coupled search stops after this many double-bridge kicks of the whole tour in a row found nothing shorter")
+  c.add_option("--rounds", a.rounds, "The coupled search stops after this many rounds of double-bridge kicks (one per five weeds) in a row found nothing shorter")
       ->check(kRounds)
       ->capture_default_str();
   c.add_option("--removal-rounds", a.removal_rounds,

@@ -50,7 +50,7 @@ constexpr int kMostPolishPasses = 10;
 constexpr int kWeedsPerKick = 5;
 long kicks_per_round(int weeds) { return std::max(1, (weeds + kWeedsPerKick - 1) / kWeedsPerKick); }
 // The progress line is told every so many kicks; the kicks stop once the
-// limit is less than this many of them away.
+// limit is less than this many of them away (or than a polish).
 constexpr long kKicksPerProgress = 64;
 constexpr double kKicksOfMargin = 2.0;
 
@@ -247,7 +247,12 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
       return elapsed_s <= removal_until_s;
     };
     detail::remove_and_reinsert(costs, near, tour, removal, rng);
+    const double polish_from_s = seconds_so_far();
     polish(costs, near, tour, within_limit);
+    // The last polish, after the kicks, costs about what this one did: the
+    // kicks leave it that much of the limit (at 2000 weeds a second, which
+    // the refinement after the search lost when they ran to the limit).
+    const double polish_s = seconds_so_far() - polish_from_s;
     Search out{tour, length(costs, tour)};
     // Kicks until options.rounds rounds in a row found nothing: a count, not
     // the clock, so that the plan depends on the seed, and a run of failures
@@ -265,7 +270,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
       const double elapsed_s = seconds_so_far();
       if (report && options.progress && kicks % kKicksPerProgress == 0) options.progress(elapsed_s, out.length);
       const double per_kick_s = kicks > 0 ? (elapsed_s - kicks_from_s) / static_cast<double>(kicks) : 0.0;
-      if (elapsed_s + kKicksOfMargin * per_kick_s > options.time_limit_s) break;
+      if (elapsed_s + std::max(kKicksOfMargin * per_kick_s, polish_s) > options.time_limit_s) break;
       Tour candidate = out.best;
       const std::vector<int> cut_ends = double_bridge(candidate, rng);
       // A tiny tour's swap, or two cuts at one place (one kick in 50 at 150

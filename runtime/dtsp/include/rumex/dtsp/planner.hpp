@@ -38,10 +38,12 @@ struct PlanOptions {
   double turning_radius_m = 0.5;
   int headings = 10;        // K, candidate headings k 2 pi / K per weed
   std::uint64_t seed = 1;   // the perturbations of the coupled search
-  // The coupled search's kicks (a double bridge, then the local search) stop
-  // after this many in a row that found nothing shorter: on dense clustered
-  // fields improvements still come after hundreds of failed kicks, on sparse
-  // ones the search ends soon after its last one.
+  // The coupled search's kicks (a double bridge, then the local search
+  // around its cuts) stop after this many rounds of them in a row found
+  // nothing shorter, a round being one kick per five weeds (30 at 150
+  // weeds: about the work of one local search of the whole tour): on dense
+  // clustered fields improvements still come after thousands of failed
+  // kicks, on sparse ones the search ends soon after its last one.
   int rounds = 1000;
   // Remove-and-reinsert rounds before them (-1: 100 per weed, at least
   // 10 000); they stop at 60 % of what the set-up left of the time limit.
