@@ -211,6 +211,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   clock.end("first local search");
   // The search's phases share what the set-up left of the limit.
   const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double first_search_s = clock.phases().back().seconds;
   const double removal_until_s = setup_s + 0.6 * std::max(0.0, options.time_limit_s - setup_s);
 
   // Two independent searches from the same local optimum, one per core, with
@@ -249,10 +250,12 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     detail::remove_and_reinsert(costs, near, tour, removal, rng);
     const double polish_from_s = seconds_so_far();
     polish(costs, near, tour, within_limit);
-    // The last polish, after the kicks, costs about what this one did: the
-    // kicks leave it that much of the limit (at 2000 weeds a second, which
-    // the refinement after the search lost when they ran to the limit).
-    const double polish_s = seconds_so_far() - polish_from_s;
+    // The last polish, after the kicks, costs about what this one did, or
+    // what the first local search did where lengths are still being read
+    // (among obstacles, detours): the kicks leave it that much of the limit.
+    // Run to the limit, at 2000 weeds they cost the refinement after the
+    // search its share; on the paddock the turning bound its.
+    const double reserve_s = std::max(seconds_so_far() - polish_from_s, first_search_s);
     Search out{tour, length(costs, tour)};
     // Kicks until options.rounds rounds in a row found nothing: a count, not
     // the clock, so that the plan depends on the seed, and a run of failures
@@ -270,7 +273,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
       const double elapsed_s = seconds_so_far();
       if (report && options.progress && kicks % kKicksPerProgress == 0) options.progress(elapsed_s, out.length);
       const double per_kick_s = kicks > 0 ? (elapsed_s - kicks_from_s) / static_cast<double>(kicks) : 0.0;
-      if (elapsed_s + std::max(kKicksOfMargin * per_kick_s, polish_s) > options.time_limit_s) break;
+      if (elapsed_s + std::max(kKicksOfMargin * per_kick_s, reserve_s) > options.time_limit_s) break;
       Tour candidate = out.best;
       const std::vector<int> cut_ends = double_bridge(candidate, rng);
       // A tiny tour's swap, or two cuts at one place (one kick in 50 at 150
