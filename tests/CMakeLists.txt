@@ -13,8 +13,8 @@ add_custom_target(rumex_test_executables)
 # One test executable per area; every TEST_CASE becomes its own ctest test.
 # THREADS names the tests that run threads, for the ThreadSanitizer build
 # (RUMEX_SANITIZE=thread), which runs exactly those: a Catch test spec such
-# as "[threads]", or "*" when every test may (each coupled plan searches on
-# two threads). An executable without THREADS is single-threaded throughout.
+# as "[threads]" or "~[long]", or "*" when every test may (each coupled plan
+# searches on two threads). An executable without THREADS is single-threaded throughout.
 function(rumex_add_test_executable name)
   cmake_parse_arguments(arg "" "THREADS" "SOURCES;LIBRARIES;DEFINITIONS;INCLUDE_DIRECTORIES" ${ARGN})
   set(spec "")
@@ -97,6 +97,7 @@ rumex_add_test_executable(runtime_nmpc_tests
     runtime/nmpc/nmpc_controller_test.cpp
     runtime/nmpc/tour_follower_test.cpp
     runtime/nmpc/tour_follower_dwell_test.cpp
+    runtime/nmpc/tour_follower_approach_test.cpp
     runtime/nmpc/module_contract_test.cpp
   THREADS "[threads]"
   LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex::freespace rumex::modules rumex_generated_dubins_segment
@@ -114,7 +115,11 @@ rumex_add_test_executable(runtime_dtsp_tests
   SOURCES runtime/dtsp/planner_test.cpp runtime/dtsp/search_parts_test.cpp runtime/dtsp/exact_test.cpp
     runtime/dtsp/free_space_plan_test.cpp runtime/dtsp/turning_bound_test.cpp
     runtime/dtsp/live_tour_test.cpp
-  THREADS "*"
+  # [long]: the exact-optimum and bound comparisons over many fields. The
+  # bounds run no threads, and the coupled search they repeat is the one the
+  # shorter tests run under ThreadSanitizer; there they took 717 of the
+  # suite's 1068 s of test time (session 15).
+  THREADS "~[long]"
   LIBRARIES rumex::dtsp
   # The search parts are tested on their own, through the library's internal headers.
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/dtsp/src)

@@ -38,7 +38,7 @@ bool GeneratedTnlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::N
   const rumex_nlp& nlp = *state_.nlp;
   for (Ipopt::Index i = 0; i < n; ++i) {
     x_l[i] = to_ipopt_bound(nlp.x_lower[i]);
-    x_u[i] = to_ipopt_bound(nlp.x_upper[i]);
+    x_u[i] = to_ipopt_bound(state_.x_upper[i]);
   }
   for (Ipopt::Index i = 0; i < m; ++i) {
     g_l[i] = to_ipopt_bound(nlp.g_lower[i]);

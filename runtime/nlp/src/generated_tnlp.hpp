@@ -15,6 +15,7 @@ struct TnlpState {
   const rumex_nlp* nlp = nullptr;
   std::vector<double> p;
   std::vector<double> x_start;
+  std::vector<double> x_upper;  // the descriptor's, or tighter (IpoptSolver::set_upper_bound)
   PrimalDual warm_start;
   bool use_warm_start = false;
   double time_budget_s = 0.0;

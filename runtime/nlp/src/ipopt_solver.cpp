@@ -4,6 +4,7 @@
 
 #include <IpIpoptApplication.hpp>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -86,6 +87,7 @@ IpoptSolver::IpoptSolver(const rumex_nlp& nlp, const IpoptOptions& options) : im
   s.nlp = &nlp;
   s.p.assign(nlp.p_default, nlp.p_default + nlp.np);
   s.x_start.assign(nlp.x_init, nlp.x_init + nlp.n);
+  s.x_upper.assign(nlp.x_upper, nlp.x_upper + nlp.n);
 
   set_ipopt_clock(options.clock);
   impl_->app = IpoptApplicationFactory();
@@ -137,6 +139,16 @@ void IpoptSolver::set_parameters(std::span<const double> p) {
 }
 
 std::span<const double> IpoptSolver::parameters() const { return impl_->state.p; }
+
+void IpoptSolver::set_upper_bound(int i, double value) {
+  const rumex_nlp& nlp = *impl_->state.nlp;
+  if (i < 0 || i >= nlp.n) throw std::out_of_range("set_upper_bound: variable " + std::to_string(i) + " of " + std::to_string(nlp.n));
+  if (!(value > nlp.x_lower[i]))
+    throw std::invalid_argument("set_upper_bound: variable " + std::to_string(i) + " needs an upper bound above its lower one");
+  impl_->state.x_upper[i] = std::min(value, nlp.x_upper[i]);
+}
+
+std::span<const double> IpoptSolver::upper_bounds() const { return impl_->state.x_upper; }
 
 void IpoptSolver::set_initial_point(std::span<const double> x) {
   require_size(x, impl_->state.nlp->n, "set_initial_point");

@@ -186,6 +186,22 @@ void NmpcController::set_robot_radius(double radius_m) {
   write_block(layout_.robot_radius, std::span(&radius_m, 1), "robot_radius");
 }
 
+void NmpcController::set_speed_limit(double v_mps) {
+  if (!(v_mps > 0.0)) throw std::invalid_argument("NMPC: a speed limit must be positive");
+  const OcpLayout& l = layout_;
+  if (l.speed_input >= 0)
+    for (int k = 0; k < l.horizon; ++k) solver_.set_upper_bound(l.u(k) + l.speed_input, v_mps);
+  if (l.speed_state >= 0)
+    for (int k = 1; k <= l.horizon; ++k) solver_.set_upper_bound(l.x(k) + l.speed_state, v_mps);
+}
+
+double NmpcController::speed_step_mps() const {
+  const OcpLayout& l = layout_;
+  if (l.speed_input >= 0 && l.du_max.present()) return p_[l.du_max.offset + l.speed_input];
+  if (l.speed_state >= 0 && l.acceleration_input >= 0)
+    return -model_.x_lower[l.u(0) + l.acceleration_input] * l.dt_s;  // braking
+  return INFINITY;
+}
 
 void NmpcController::set_tuning(const Tuning& t) { write_tuning(model_, layout_, t, p_); }
 
@@ -220,7 +236,7 @@ void NmpcController::prepare_start(std::span<const double> state) {
   std::vector<double> at(state.begin(), state.end());
   for (int k = 0; k < l.horizon; ++k) {
     for (int i = 0; i < l.nu; ++i)
-      x[l.u(k) + i] = std::clamp(last_input_[i], model_.x_lower[l.u(k) + i], model_.x_upper[l.u(k) + i]);
+      x[l.u(k) + i] = std::clamp(last_input_[i], model_.x_lower[l.u(k) + i], solver_.upper_bounds()[l.u(k) + i]);
     if (stepper_) stepper_->step(at, std::span(x).subspan(l.u(k), l.nu), l.dt_s, 1, at);
     std::copy(at.begin(), at.end(), x.begin() + l.x(k + 1));
   }

@@ -280,6 +280,7 @@ bool TourFollower::approach_failed(std::span<const double> state, double s) cons
 TourFollower::Output TourFollower::update(std::span<const double> state, double t_s, bool trusted,
                                           double position_std_m) {
   Output out;
+  position_std_m_ = position_std_m;
   if (!started_) {
     start_path(tour_[0], t_s, state[2]);
     phase_start_s_ = t_s;
@@ -312,6 +313,22 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
   out.phase = phase_;
   out.segment = segment_;
   return out;
+}
+
+void TourFollower::limit_approach_speed(std::span<const double> state, double distance_m) {
+  const double step = controller_.speed_step_mps();
+  if (!(settings_.approach_margin_sigmas > 0.0) || !std::isfinite(step)) return;
+  double limit = INFINITY;
+  if (ends_on_weed_now()) {
+    const double deceleration = step / controller_.layout().dt_s;
+    const double room_m = std::max(0.0, distance_m - settings_.approach_margin_sigmas * position_std_m_);
+    limit = std::sqrt(settings_.approach_creep_mps * settings_.approach_creep_mps + 2.0 * deceleration * room_m);
+    // Never below what one sample of braking reaches: that would leave the
+    // solver no feasible first input.
+    const double speed = controller_.ground_speed_mps(state, controller_.last_input());
+    limit = std::max(limit, speed - 0.9 * step);
+  }
+  controller_.set_speed_limit(limit);
 }
 
 double TourFollower::distance_to_end(std::span<const double> state) const {
@@ -387,10 +404,21 @@ void TourFollower::control(std::span<const double> state, double t_s, Output& ou
   const bool off_prediction =
       stop_without_solving && !braking_ && controller_.deviation_from_prediction(state) > settings_.replay_deviation_m;
   if (off_prediction && error <= settings_.aim_tolerance_m) braking_ = true;
-  if (phase_ == Phase::kDwelling || (stop_without_solving && !off_prediction) || braking_)
-    out.step = braking_ ? controller_.brake(state) : controller_.hold(state);
-  else
+  // Dwelling, a robot that zero input stops stands: it came to rest within
+  // the stop speed, and the rest of the last prediction is no plan for a
+  // standing robot (where the stop ended off the weed it was a manoeuvre
+  // back to it, which moved the "dwelling" robot out of the tolerance and
+  // made it retry). A model that keeps its speed replays its prediction,
+  // which brings it to rest.
+  const bool stands = phase_ == Phase::kDwelling && controller_.layout().speed_state < 0;
+  if (stands || braking_) {
+    out.step = controller_.brake(state);
+  } else if (phase_ == Phase::kDwelling || (stop_without_solving && !off_prediction)) {
+    out.step = controller_.hold(state);
+  } else {
+    limit_approach_speed(state, error);
     out.step = controller_.step(state);
+  }
   last_s_ = out.step.s;
   // A solve cut by its deadline is no sign that the solver gave up: the next
   // one resumes from its iterate, and a rejoin (a new path, a cold start)

@@ -65,15 +65,15 @@ void check_coupled_reaches_optimum(int k) {
 
 }  // namespace
 
-TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 4", "[dtsp][exact][optimum]") {
+TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 4", "[dtsp][exact][optimum][long]") {
   check_coupled_reaches_optimum(4);
 }
 
-TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 10", "[dtsp][exact][optimum]") {
+TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 10", "[dtsp][exact][optimum][long]") {
   check_coupled_reaches_optimum(10);
 }
 
-TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 16", "[dtsp][exact][optimum]") {
+TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 16", "[dtsp][exact][optimum][long]") {
   check_coupled_reaches_optimum(16);
 }
 

@@ -89,7 +89,7 @@ TEST_CASE("the Held-Karp bound is exact when the best 1-tree is a tour", "[dtsp]
   CHECK(held_karp_bound(w) == Approx(polygon).epsilon(1e-6));
 }
 
-TEST_CASE("a bound whose ascent is cut short is weaker, never invalid", "[dtsp][bound]") {
+TEST_CASE("a bound whose ascent is cut short is weaker, never invalid", "[dtsp][bound][long]") {
   for (const auto& w : {uniform_field_at_paper_density(1500, 8), clustered_field_at_paper_density(1500, 9)}) {
     const EuclideanTour euclid = euclidean_tour(w);
     const double bound = held_karp_bound(w, 300, euclid.length_m);

@@ -250,7 +250,7 @@ TEST_CASE("the neighbour lists of the tree search are the lists a full scan give
   CHECK(nearest_weeds(two, 12) == std::vector<std::vector<int>>{{1}, {0}});
 }
 
-TEST_CASE("the bound's ascent on candidate edges ends where the ascent on all edges does", "[dtsp][bound]") {
+TEST_CASE("the bound's ascent on candidate edges ends where the ascent on all edges does", "[dtsp][bound][long]") {
   // What held_karp_bound does beyond a thousand weeds, against what it does
   // below: both valid bounds (each an exact 1-tree), within 0.2 % here.
   for (const auto& w : {uniform_field_at_paper_density(1200, 8), clustered_field_at_paper_density(1200, 9)}) {

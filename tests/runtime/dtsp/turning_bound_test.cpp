@@ -64,7 +64,7 @@ TurningBoundOptions few_candidates(int headings, int candidates, double turning_
 }  // namespace
 
 TEST_CASE("no tour at the candidate headings is shorter than the turning bound: 400 small fields against the exact optimum",
-          "[dtsp][turning_bound]") {
+          "[dtsp][turning_bound][long]") {
   std::mt19937_64 rng(2026);
   int closed = 0;
   double bound_share = 0.0, held_karp_share = 0.0;  // of the optimum, summed over the closed fields
@@ -91,7 +91,7 @@ TEST_CASE("no tour at the candidate headings is shorter than the turning bound: 
 }
 
 TEST_CASE("where turning is most of the tour, the turning bound closes most of the gap between Held-Karp and the plan",
-          "[dtsp][turning_bound]") {
+          "[dtsp][turning_bound][long]") {
   // Patches of six weeds within 1.2 m, turning radius 1 m: the coupled plan
   // is 2.5 x the Held-Karp bound.
   const std::vector<Weed> weeds = clustered_field_at_paper_density(150, 2025);

@@ -2,6 +2,7 @@
 // optimum, Ipopt's own derivative checker, warm starts and the time budget.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,23 @@ TEST_CASE("HS071 reaches its known optimum through the generated module", "[nlp]
   CHECK(r.iterations > 0);
   CHECK(r.eval_time_s > 0.0);
   CHECK(r.eval_time_s < r.wall_time_s);
+}
+
+TEST_CASE("a tightened upper bound holds in the next solves, and a bound is never loosened", "[nlp][bounds]") {
+  IpoptSolver solver(hs071_nlp);
+  solver.set_upper_bound(1, 4.0);  // x1 is 4.743 at the free optimum, within [1, 5]
+  const SolveResult tight = solver.solve();
+  REQUIRE(tight.status == SolveStatus::kSolved);
+  CHECK(tight.solution.x[1] <= 4.0 * (1.0 + 1e-8));
+  CHECK(tight.objective > 17.0140173 + 1e-3);
+  solver.set_upper_bound(1, 1e9);  // back to the module's own bound of 5, no further
+  CHECK(solver.upper_bounds()[1] == 5.0);
+  const SolveResult free = solver.solve();
+  REQUIRE(free.status == SolveStatus::kSolved);
+  CHECK(free.objective == Approx(17.0140173).epsilon(1e-8));
+  CHECK_THROWS_AS(solver.set_upper_bound(4, 2.0), std::out_of_range);
+  CHECK_THROWS_AS(solver.set_upper_bound(0, 1.0), std::invalid_argument);  // not above the lower bound 1
+  CHECK_THROWS_AS(solver.set_upper_bound(0, NAN), std::invalid_argument);
 }
 
 TEST_CASE("iterations in the restoration phase are counted apart", "[nlp][restoration]") {

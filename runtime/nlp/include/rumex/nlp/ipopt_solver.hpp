@@ -90,6 +90,14 @@ class IpoptSolver {
   void set_parameters(std::span<const double> p);
   std::span<const double> parameters() const;
 
+  // Tightens variable i's upper bound to min(value, the descriptor's bound)
+  // for the next solves (e.g. a speed limit that depends on where the robot
+  // is); never loosens it. Throws std::out_of_range for i outside [0, n),
+  // std::invalid_argument for a NaN value or one that is not above the lower
+  // bound (a fixed variable would change the problem's structure).
+  void set_upper_bound(int i, double value);
+  std::span<const double> upper_bounds() const;
+
   // Cold start from x [n] (default: the descriptor's x_init); clears any warm start.
   void set_initial_point(std::span<const double> x);
   // Primal-dual warm start for the next solves (Ipopt's warm_start_init_point).

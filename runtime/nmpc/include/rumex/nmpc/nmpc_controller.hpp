@@ -150,6 +150,15 @@ class NmpcController {
   // half-plane slots takes only an empty list.
   void set_half_planes(std::span<const HalfPlane> half_planes);
   void set_robot_radius(double radius_m);
+  // Forward speed at most this (m/s) over the whole horizon from the next
+  // step on, below the module's own bound: a robot nearing a stop it knows
+  // only to within its localisation error comes in slower. Infinity lifts
+  // it. On a model without a speed input or state it does nothing. Throws
+  // std::invalid_argument for a limit that is NaN or not positive.
+  void set_speed_limit(double v_mps);
+  // The most the speed can fall in one sample (the rate limit's du_max, or
+  // the acceleration bound times dt); infinity when the model has none.
+  double speed_step_mps() const;
   void set_tuning(const Tuning& tuning);
   // The input applied before the next step (u(-1) of the rate limits).
   void set_last_input(std::span<const double> input);
@@ -160,9 +169,10 @@ class NmpcController {
   // not finite.
   StepResult step(std::span<const double> state);
 
-  // Stand still without solving: the next input of the last prediction (which
-  // ends at rest on p(s)), then zero. Used while dwelling on a weed, where a
-  // solve would only chase measurement noise: a unicycle cannot correct a
+  // Go on without solving: the next input of the last prediction (which
+  // ends at rest on p(s)), then zero. Used while stopping on a weed (and
+  // dwelling, for a model that zero input does not stop), where a solve
+  // would only chase measurement noise: a unicycle cannot correct a
   // millimetre of lateral offset at rest without a manoeuvre.
   StepResult hold(std::span<const double> state);
   // True if the last prediction, followed by zero input, stands still: its

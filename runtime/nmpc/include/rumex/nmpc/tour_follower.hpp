@@ -40,7 +40,9 @@ struct FollowerSettings {
   // A robot whose estimate is within the tolerance but not yet sure enough
   // of it at the end of the dwell (see update's position_std_m) stands up to
   // this much longer before the weed is retried.
-  double confirm_dwell_s = 3.0;
+  // (6 s: at 2 cm fixes an estimate 4 cm off needs some 40 fixes to be sure,
+  // and a retry's loop costs 10 s.)
+  double confirm_dwell_s = 6.0;
   // How sure "treated" must be: the estimate's distance to the weed plus
   // this many of its standard deviations (its widest direction) within the
   // tolerance. What decides is the estimate's error along the line to the
@@ -57,6 +59,16 @@ struct FollowerSettings {
   // Radius of the paths the follower plans itself (retries, rejoining after
   // a push): the plan's radius, above the controller's r_min.
   double turning_radius_m = 0.55;
+  // The approach's speed: at most what stops the robot, braking as hard as
+  // the model allows, this many of the estimate's standard deviations before
+  // the weed (update's position_std_m), and the creep speed from there; 0:
+  // no limit. A robot that brakes at its limit onto an estimate that then
+  // moves a centimetre or two toward the weed overshoots it and drives a
+  // loop to retry (the small field at 2 cm fixes and slip 0.01: 50 retries
+  // in 20 runs, 24 with this at 5). Without noise the margin is nil and the
+  // limit is the braking the solver plans anyway.
+  double approach_margin_sigmas = 5.0;
+  double approach_creep_mps = 0.05;
   // Approaches per weed, the first included; then the weed is missed.
   int max_tries = 3;
   // Paths re-planned from the robot's pose per weed after it was pushed off
@@ -170,6 +182,8 @@ class TourFollower : public Driver {
   // weed or via point was reached by it.
   void control(std::span<const double> state, double t_s, Output& out);
   double allowance_s() const;
+  // Before a solve: the approach's speed limit (FollowerSettings::approach_margin_sigmas).
+  void limit_approach_speed(std::span<const double> state, double distance_m);
 
   NmpcController& controller_;
   std::vector<dubins::Path> tour_;
@@ -182,6 +196,7 @@ class TourFollower : public Driver {
   Phase phase_ = Phase::kDriving;
   bool started_ = false;
   double path_start_s_ = 0.0;
+  double position_std_m_ = 0.0;  // the last update's
   double phase_start_s_ = 0.0;
   int tries_ = 1;
   int rejoins_ = 0;

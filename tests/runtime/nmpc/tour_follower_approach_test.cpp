@@ -1,0 +1,129 @@
+// The tour follower's last metre to a weed under localisation noise: how fast
+// it comes in, and that a dwelling robot stands.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "../../support/untimed_settings.hpp"
+#include "rumex/dubins/dubins.hpp"
+#include "rumex/nmpc/tour_follower.hpp"
+#include "unicycle_nlp.h"
+
+using namespace rumex;
+
+namespace {
+
+constexpr double kDt = 0.1;
+const dubins::Pose kWeed{1.0, 0.0, 0.0};
+
+// One sample of the approach as the follower saw it and what it applied.
+struct Sample {
+  double t_s;
+  double distance_m;  // robot to weed when the follower was asked
+  double speed_mps;   // the forward speed it applied
+  nmpc::Phase phase;
+};
+
+struct ApproachRun {
+  std::vector<Sample> samples;
+  nmpc::WeedVisit visit;
+  bool retried = false;
+};
+
+// Drives one straight metre to the weed at (1, 0) with the estimate's
+// standard deviation `std_m` at every sample; `push(t, phase, state)` may
+// move the robot (a slip) before the follower sees it.
+ApproachRun approach(double std_m, const nmpc::FollowerSettings& settings,
+                     const std::function<void(double, nmpc::Phase, std::vector<double>&)>& push = {}) {
+  nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+  nmpc::TourFollower follower(controller, {dubins::shortest_path({0.0, 0.0, 0.0}, kWeed, 0.55)}, settings);
+  std::vector<double> state{0.0, 0.0, 0.0};
+  nmpc::Phase phase = nmpc::Phase::kDriving;
+  ApproachRun run;
+  for (double t = 0.0; t < 40.0 && !follower.done(); t += kDt) {
+    if (push) push(t, phase, state);
+    const auto out = follower.update(state, t, true, std_m);
+    phase = out.phase;
+    run.samples.push_back({t, std::hypot(state[0] - kWeed.x_m, state[1] - kWeed.y_m), out.step.input[0], phase});
+    if (out.event == nmpc::Event::kRetry) {
+      run.retried = true;
+      return run;
+    }
+    for (int i = 0; i < 10; ++i) {  // the unicycle, exactly enough at 10 substeps
+      const double h = kDt / 10;
+      state[0] += h * out.step.input[0] * std::cos(state[2]);
+      state[1] += h * out.step.input[0] * std::sin(state[2]);
+      state[2] += h * out.step.input[1];
+    }
+  }
+  if (!follower.visits().empty()) run.visit = follower.visits().front();
+  return run;
+}
+
+double treated_at(const ApproachRun& run) {
+  REQUIRE_FALSE(run.retried);
+  REQUIRE_FALSE(run.visit.missed);
+  return run.visit.treated_at_s;
+}
+
+}  // namespace
+
+TEST_CASE("known to 1 cm, the robot comes in no faster than stops it 5 cm short of the weed, then creeps",
+          "[nmpc][follower][approach]") {
+  const nmpc::FollowerSettings settings;  // margin 5 sigmas, creep 5 cm/s
+  constexpr double kStd_m = 0.01, kStep_mps = 0.05;  // the unicycle's rate limit on v per sample
+  const double deceleration = kStep_mps / kDt;
+  const ApproachRun run = approach(kStd_m, settings);
+  REQUIRE(run.samples.size() > 2);
+  int bound_by_the_limit = 0;
+  for (std::size_t k = 1; k < run.samples.size(); ++k) {
+    const Sample& s = run.samples[k];
+    if (s.phase != nmpc::Phase::kDriving) continue;
+    const double room_m = std::max(0.0, s.distance_m - settings.approach_margin_sigmas * kStd_m);
+    const double limit = std::sqrt(settings.approach_creep_mps * settings.approach_creep_mps + 2 * deceleration * room_m);
+    CAPTURE(s.t_s, s.distance_m, s.speed_mps, limit);
+    CHECK(s.speed_mps <= std::max(limit, run.samples[k - 1].speed_mps - 0.9 * kStep_mps) + 1e-6);
+    if (s.speed_mps > limit - 1e-3 && s.distance_m < 0.2) ++bound_by_the_limit;
+  }
+  CHECK(bound_by_the_limit >= 3);
+  treated_at(run);
+  CHECK(run.visit.final_error_m < 0.005);
+}
+
+TEST_CASE("known exactly, the approach is the one without a speed limit", "[nmpc][follower][approach]") {
+  nmpc::FollowerSettings unlimited;
+  unlimited.approach_margin_sigmas = 0.0;
+  // Not bit for bit: the limit is the braking the solver plans, so it binds
+  // at rounding level; within one sample.
+  CHECK(treated_at(approach(0.0, nmpc::FollowerSettings{})) ==
+        Approx(treated_at(approach(0.0, unlimited))).margin(kDt + 1e-9));
+}
+
+TEST_CASE("dwelling, the robot stands, even where its last prediction drove on", "[nmpc][follower][dwell]") {
+  // Slip pushes the stopping robot 2 cm back and 2 cm sideways: the solve
+  // from there plans a manoeuvre back onto the weed, and the stop ends at
+  // rest before it begins. Replayed while dwelling (as the follower did),
+  // the manoeuvre drove the "dwelling" robot at 5 cm/s.
+  int stopping = 0;
+  bool pushed = false;
+  const auto slip = [&](double, nmpc::Phase phase, std::vector<double>& state) {
+    if (phase == nmpc::Phase::kStopping && ++stopping == 4) {
+      state[0] -= 0.02;
+      state[1] += 0.02;
+      pushed = true;
+    }
+  };
+  const ApproachRun run = approach(0.01, nmpc::FollowerSettings{}, slip);
+  REQUIRE(pushed);
+  int dwelling = 0;
+  for (const Sample& s : run.samples) {
+    if (s.phase != nmpc::Phase::kDwelling) continue;
+    ++dwelling;
+    CAPTURE(s.t_s, s.speed_mps);
+    CHECK(std::fabs(s.speed_mps) < nmpc::FollowerSettings{}.stop_speed_mps);
+  }
+  CHECK(dwelling >= 10);
+}
