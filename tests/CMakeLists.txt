@@ -118,8 +118,9 @@ rumex_add_test_executable(runtime_dtsp_tests
   # [long]: the exact-optimum and bound comparisons over many fields. The
   # bounds run no threads, and the coupled search they repeat is the one the
   # shorter tests run under ThreadSanitizer; there they took 717 of the
-  # suite's 1068 s of test time (session 15).
-  THREADS "~[long]"
+  # suite's 1068 s of test time (session 15). [one-thread]: a search told
+  # to run on one.
+  THREADS "~[long]~[one-thread]"
   LIBRARIES rumex::dtsp
   # The search parts are tested on their own, through the library's internal headers.
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/dtsp/src)
@@ -129,7 +130,7 @@ rumex_add_test_executable(runtime_mission_tests
     runtime/mission/half_planes_test.cpp
     runtime/mission/geometry_test.cpp runtime/mission/throughput_test.cpp runtime/mission/constraint_check_test.cpp
     runtime/mission/bicycle_model_test.cpp runtime/mission/live_mission_test.cpp
-  THREADS "*"
+  THREADS "~[bicycle]"  # the bicycle's tests plan nothing: one thread
   LIBRARIES rumex::mission rumex_generated_unicycle rumex_generated_unicycle_accel rumex_generated_bicycle)
 
 rumex_add_test_executable(runtime_geo_tests

@@ -315,6 +315,11 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
   return out;
 }
 
+bool TourFollower::zero_input_stops(std::span<const double> state) const {
+  const std::vector<double> zero(controller_.layout().nu, 0.0);
+  return controller_.ground_speed_mps(state, zero) < 1e-9;
+}
+
 void TourFollower::limit_approach_speed(std::span<const double> state, double distance_m) {
   const double step = controller_.speed_step_mps();
   if (!(settings_.approach_margin_sigmas > 0.0) || !std::isfinite(step)) return;
@@ -404,13 +409,12 @@ void TourFollower::control(std::span<const double> state, double t_s, Output& ou
   const bool off_prediction =
       stop_without_solving && !braking_ && controller_.deviation_from_prediction(state) > settings_.replay_deviation_m;
   if (off_prediction && error <= settings_.aim_tolerance_m) braking_ = true;
-  // Dwelling, a robot that zero input stops stands: it came to rest within
-  // the stop speed, and the rest of the last prediction is no plan for a
-  // standing robot (where the stop ended off the weed it was a manoeuvre
-  // back to it, which moved the "dwelling" robot out of the tolerance and
-  // made it retry). A model that keeps its speed replays its prediction,
-  // which brings it to rest.
-  const bool stands = phase_ == Phase::kDwelling && controller_.layout().speed_state < 0;
+  // Dwelling, a robot that zero input stops (the module's ODE says so)
+  // stands: the rest of the last prediction is no plan for a standing robot;
+  // where the stop ended off the weed it is a manoeuvre back to it, which
+  // would move the robot while it dwells. A model that keeps its speed
+  // replays its prediction, which brings it to rest.
+  const bool stands = phase_ == Phase::kDwelling && zero_input_stops(state);
   if (stands || braking_) {
     out.step = controller_.brake(state);
   } else if (phase_ == Phase::kDwelling || (stop_without_solving && !off_prediction)) {

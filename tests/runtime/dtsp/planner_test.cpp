@@ -288,7 +288,7 @@ TEST_CASE("tiny fields and few headings: every phase of the coupled search copes
   }
 }
 
-TEST_CASE("a coupled search on one thread: one search, seeded, a tour of every weed", "[dtsp][coupled]") {
+TEST_CASE("a coupled search on one thread: one search, seeded, a tour of every weed", "[dtsp][coupled][one-thread]") {
   const std::vector<Weed> weeds = clustered_field(40, 8.0, 8.0, 6);
   PlanOptions o;
   o.rounds = 30;

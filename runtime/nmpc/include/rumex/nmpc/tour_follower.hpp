@@ -64,9 +64,8 @@ struct FollowerSettings {
   // the weed (update's position_std_m), and the creep speed from there; 0:
   // no limit. A robot that brakes at its limit onto an estimate that then
   // moves a centimetre or two toward the weed overshoots it and drives a
-  // loop to retry (the small field at 2 cm fixes and slip 0.01: 50 retries
-  // in 20 runs, 24 with this at 5). Without noise the margin is nil and the
-  // limit is the braking the solver plans anyway.
+  // loop to retry. Without noise the margin is nil and the limit is the
+  // braking the solver plans anyway.
   double approach_margin_sigmas = 5.0;
   double approach_creep_mps = 0.05;
   // Approaches per weed, the first included; then the weed is missed.
@@ -184,6 +183,9 @@ class TourFollower : public Driver {
   double allowance_s() const;
   // Before a solve: the approach's speed limit (FollowerSettings::approach_margin_sigmas).
   void limit_approach_speed(std::span<const double> state, double distance_m);
+  // Whether the robot at `state` stands under zero input (the unicycle does;
+  // a model with a speed state keeps its speed).
+  bool zero_input_stops(std::span<const double> state) const;
 
   NmpcController& controller_;
   std::vector<dubins::Path> tour_;
