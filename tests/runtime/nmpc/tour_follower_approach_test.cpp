@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "../../support/unicycle_motion.hpp"
 #include "../../support/untimed_settings.hpp"
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/nmpc/tour_follower.hpp"
@@ -52,12 +53,7 @@ ApproachRun approach(double std_m, const nmpc::FollowerSettings& settings,
       run.retried = true;
       return run;
     }
-    for (int i = 0; i < 10; ++i) {  // the unicycle, exactly enough at 10 substeps
-      const double h = kDt / 10;
-      state[0] += h * out.step.input[0] * std::cos(state[2]);
-      state[1] += h * out.step.input[0] * std::sin(state[2]);
-      state[2] += h * out.step.input[1];
-    }
+    test::move_unicycle(state, out.step.input, kDt);
   }
   if (!follower.visits().empty()) run.visit = follower.visits().front();
   return run;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "../../support/unicycle_motion.hpp"
 #include "../../support/untimed_settings.hpp"
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/nmpc/tour_follower.hpp"
@@ -42,12 +43,7 @@ DwellRun stand_on_weed(StdAt std_at, double until_s, const nmpc::FollowerSetting
       run.retried_at_s = t;
       return run;
     }
-    for (int i = 0; i < 10; ++i) {  // the unicycle, exactly enough at 10 substeps
-      const double h = kDt / 10;
-      state[0] += h * out.step.input[0] * std::cos(state[2]);
-      state[1] += h * out.step.input[0] * std::sin(state[2]);
-      state[2] += h * out.step.input[1];
-    }
+    test::move_unicycle(state, out.step.input, kDt);
   }
   if (!follower.visits().empty()) run.visit = follower.visits().front();
   return run;
