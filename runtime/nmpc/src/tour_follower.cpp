@@ -84,6 +84,9 @@ TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path>
     throw std::invalid_argument("tour follower: aim_tolerance_m must be in (0, position_tolerance_m]");
   if (!(settings_.treated_confidence_sigmas >= 0.0 && settings_.treated_confidence_sigmas <= 10.0))
     throw std::invalid_argument("tour follower: treated_confidence_sigmas must be in [0, 10]");
+  if (!(settings_.approach_margin_sigmas >= 0.0 && settings_.approach_margin_sigmas <= 100.0) ||
+      !(settings_.approach_creep_mps > 0.0 && std::isfinite(settings_.approach_creep_mps)))
+    throw std::invalid_argument("tour follower: approach_margin_sigmas must be in [0, 100], approach_creep_mps positive");
   path_ = tour_[0];
   if (settings_.keep_within && settings_.detour_min_radius_m > 0.0 &&
       settings_.detour_min_radius_m < settings_.keep_within->robot_radius_m())

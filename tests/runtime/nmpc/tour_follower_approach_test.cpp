@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "../../support/unicycle_motion.hpp"
@@ -122,4 +124,23 @@ TEST_CASE("dwelling, the robot stands, even where its last prediction drove on",
     CHECK(std::fabs(s.speed_mps) < nmpc::FollowerSettings{}.stop_speed_mps);
   }
   CHECK(dwelling >= 10);
+}
+
+TEST_CASE("an approach margin or creep speed out of range is refused", "[nmpc][follower][approach][errors]") {
+  nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+  const std::vector tour{dubins::shortest_path({0.0, 0.0, 0.0}, kWeed, 0.55)};
+  const double kNaN = std::numeric_limits<double>::quiet_NaN(), kInf = std::numeric_limits<double>::infinity();
+  for (const double margin : {-1.0, kNaN, kInf}) {
+    nmpc::FollowerSettings s;
+    s.approach_margin_sigmas = margin;
+    CHECK_THROWS_AS(nmpc::TourFollower(controller, tour, s), std::invalid_argument);
+  }
+  for (const double creep : {0.0, -0.05, kNaN, kInf}) {
+    nmpc::FollowerSettings s;
+    s.approach_creep_mps = creep;
+    CHECK_THROWS_AS(nmpc::TourFollower(controller, tour, s), std::invalid_argument);
+  }
+  nmpc::FollowerSettings off;
+  off.approach_margin_sigmas = 0.0;  // no limit: allowed
+  CHECK_NOTHROW(nmpc::TourFollower(controller, tour, off));
 }

@@ -5,8 +5,11 @@
 //
 // Beyond the paper, for a robot that slips and is localised with noise:
 // "stopped" is judged from the commanded motion (the model's speed under the
-// applied input), never from two noisy positions; the prediction is replayed
-// while stopping only as long as the robot stays on it, else it brakes; an
+// applied input), never from two noisy positions; near the weed the robot
+// comes in no faster than stops it a few of the estimate's standard
+// deviations short, and creeps from there; the prediction is replayed
+// while stopping only as long as the robot stays on it, else it brakes; a
+// dwelling robot stands; an
 // approach that misses (the weed passed, or the robot at rest beside it) is
 // retried along the shortest Dubins path from where the robot is to the weed
 // at any heading (a short arc, or the loop a forward-only robot needs), or
