@@ -323,7 +323,7 @@ bool TourFollower::zero_input_stops(std::span<const double> state) const {
   return controller_.ground_speed_mps(state, zero) < 1e-9;
 }
 
-void TourFollower::limit_approach_speed(std::span<const double> state, double distance_m) {
+void TourFollower::limit_approach_speed(double distance_m, double speed_mps) {
   const double step = controller_.speed_step_mps();
   if (!(settings_.approach_margin_sigmas > 0.0) || !std::isfinite(step)) return;
   double limit = INFINITY;
@@ -333,8 +333,7 @@ void TourFollower::limit_approach_speed(std::span<const double> state, double di
     limit = std::sqrt(settings_.approach_creep_mps * settings_.approach_creep_mps + 2.0 * deceleration * room_m);
     // Never below what one sample of braking reaches: that would leave the
     // solver no feasible first input.
-    const double speed = controller_.ground_speed_mps(state, controller_.last_input());
-    limit = std::max(limit, speed - 0.9 * step);
+    limit = std::max(limit, speed_mps - 0.9 * step);
   }
   controller_.set_speed_limit(limit);
 }
@@ -423,7 +422,7 @@ void TourFollower::control(std::span<const double> state, double t_s, Output& ou
   } else if (phase_ == Phase::kDwelling || (stop_without_solving && !off_prediction)) {
     out.step = controller_.hold(state);
   } else {
-    limit_approach_speed(state, error);
+    limit_approach_speed(error, speed);
     out.step = controller_.step(state);
   }
   last_s_ = out.step.s;

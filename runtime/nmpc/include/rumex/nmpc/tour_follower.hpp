@@ -184,8 +184,9 @@ class TourFollower : public Driver {
   // weed or via point was reached by it.
   void control(std::span<const double> state, double t_s, Output& out);
   double allowance_s() const;
-  // Before a solve: the approach's speed limit (FollowerSettings::approach_margin_sigmas).
-  void limit_approach_speed(std::span<const double> state, double distance_m);
+  // Before a solve: the approach's speed limit (FollowerSettings::approach_margin_sigmas),
+  // from the robot's distance to the path's end and its ground speed now.
+  void limit_approach_speed(double distance_m, double speed_mps);
   // Whether the robot at `state` stands under zero input (the unicycle does;
   // a model with a speed state keeps its speed).
   bool zero_input_stops(std::span<const double> state) const;
