@@ -5,6 +5,19 @@ include(Catch)
 
 add_library(rumex_catch_main OBJECT catch_main.cpp)
 target_link_libraries(rumex_catch_main PUBLIC Catch2::Catch2)
+# Catch's runner is not what the tests measure: compiled unoptimised, its
+# 18 000 lines took 24-33 s of each build instead of a few.
+set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -O0)
+
+# Catch2's single header, parsed once for all test files instead of in each
+# (about 1.3 s a file, 54 files, three builds in CI): a precompiled header
+# the test executables reuse. Its own target because catch_main must define
+# CATCH_CONFIG_MAIN before the header; an executable (a runner without
+# tests) because a header precompiled for a library (-fPIC) is refused by
+# executables (-fPIE).
+add_executable(rumex_catch_header catch_header.cpp $<TARGET_OBJECTS:rumex_catch_main>)
+target_link_libraries(rumex_catch_header PRIVATE Catch2::Catch2)
+target_precompile_headers(rumex_catch_header PRIVATE <catch2/catch.hpp>)
 
 # Every test executable, so a build can ask for just them (the TSan step of
 # scripts/run-tests.sh, which needs none of the tools).
@@ -30,6 +43,7 @@ function(rumex_add_test_executable name)
   endif()
   add_executable(${name} ${arg_SOURCES} $<TARGET_OBJECTS:rumex_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${arg_LIBRARIES})
+  target_precompile_headers(${name} REUSE_FROM rumex_catch_header)
   target_compile_definitions(${name} PRIVATE ${arg_DEFINITIONS})
   target_include_directories(${name} PRIVATE ${arg_INCLUDE_DIRECTORIES})
   add_dependencies(rumex_test_executables ${name})

@@ -91,11 +91,7 @@ TEST_CASE("the definition hash moves with every label a runtime reads, not only 
   };
   const Labels base;
   CHECK(hash(base) == hash(Labels{}));
-  Labels kind, state, unit, input, description;
-  kind.kind = "fence";
-  state.state = "y";
-  unit.unit = "mm";
-  input.input = "w";
-  description.description = "another gain";
+  const Labels kind{.kind = "fence"}, state{.state = "y"}, unit{.unit = "mm"}, input{.input = "w"},
+      description{.description = "another gain"};
   for (const Labels* changed : {&kind, &state, &unit, &input, &description}) CHECK(hash(*changed) != hash(base));
 }

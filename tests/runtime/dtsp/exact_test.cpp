@@ -3,8 +3,8 @@
 // patches of weeds, where a search has most to find.
 #include <catch2/catch.hpp>
 
-
 #include "../../support/brute_force_gtsp.hpp"
+#include "../../support/sanitized.hpp"
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
 
@@ -41,10 +41,12 @@ namespace {
 // Measured: the optimum on 29 of these 30 instances (K = 4, 10, 16), the
 // other 0.04 % above it (K = 4, seed 6). Each K allows one miss, and no plan
 // more than 0.1 % above the optimum. One test case per K, so that ctest runs
-// them side by side: under the sanitizers the K = 16 tables are minutes.
+// them side by side: under the sanitizers the K = 16 tables are minutes
+// (there three seeds: 100 s of the ASan step's 600 for ten).
 void check_coupled_reaches_optimum(int k) {
+  const int seeds = rumex::test::cases(10, 3);
   int found = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
     const auto w = clustered_field_at_paper_density(12, seed);  // two patches
     PlanOptions o;
     o.headings = k;
@@ -60,7 +62,7 @@ void check_coupled_reaches_optimum(int k) {
     found += coupled <= optimum + 1e-9;
   }
   INFO("K " << k);
-  CHECK(found >= 9);
+  CHECK(found >= seeds - 1);
 }
 
 }  // namespace

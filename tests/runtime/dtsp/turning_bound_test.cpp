@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "../../support/sanitized.hpp"
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
 #include "rumex/dtsp/turning_bound.hpp"
@@ -68,7 +69,7 @@ TEST_CASE("no tour at the candidate headings is shorter than the turning bound: 
   std::mt19937_64 rng(2026);
   int closed = 0;
   double bound_share = 0.0, held_karp_share = 0.0;  // of the optimum, summed over the closed fields
-  for (int index = 0; index < 400; ++index) {
+  for (int index = 0; index < rumex::test::cases(400, 100); ++index) {
     const SmallField f = small_field(rng, index);
     const double optimum = plan_exact(f.weeds, f.plan).length_m;
     const TurningBound bound = turning_bound(f.weeds, f.bound);

@@ -8,6 +8,7 @@
 #include <random>
 #include <thread>
 
+#include "../../support/sanitized.hpp"
 #include "rumex/freespace/free_space.hpp"
 
 using namespace rumex::freespace;
@@ -62,10 +63,11 @@ TEST_CASE("exact checks agree with 1 mm samples: a free path samples free, and t
           "[freespace][property]") {
   std::mt19937 rng(2026);
   int free_paths = 0, blocked_paths = 0;
+  const int trials = rumex::test::cases(60, 20);  // per field
   for (int field = 0; field < 4; ++field) {
     const double r = 0.1 + 0.2 * field;
     const FreeSpace space(random_field(rng), r);
-    for (int trial = 0; trial < 60; ++trial) {
+    for (int trial = 0; trial < trials; ++trial) {
       const Path path = random_path(rng);
       const double exact = space.clearance_m(path);
       const bool free = space.is_free(path);
@@ -84,9 +86,9 @@ TEST_CASE("exact checks agree with 1 mm samples: a free path samples free, and t
       (free ? free_paths : blocked_paths) += 1;
     }
   }
-  // Both kinds were tested.
-  CHECK(free_paths > 40);
-  CHECK(blocked_paths > 40);
+  // Both kinds were tested, each in over a sixth of the trials.
+  CHECK(free_paths > 4 * trials / 6);
+  CHECK(blocked_paths > 4 * trials / 6);
 }
 
 TEST_CASE("the first contact is where a bisection on the clearance finds the robot disc first touching",
