@@ -4,7 +4,7 @@ target_link_libraries(generator_bench PRIVATE rumex::generator rumex_models)
 target_include_directories(generator_bench PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 
 add_executable(nmpc_bench nmpc_bench.cpp)
-target_link_libraries(nmpc_bench PRIVATE rumex::sim rumex::modules fmt::fmt)
+target_link_libraries(nmpc_bench PRIVATE rumex::sim rumex::modules rumex::mission fmt::fmt)
 
 add_executable(dtsp_bench dtsp_bench.cpp)
 target_link_libraries(dtsp_bench PRIVATE rumex::dtsp fmt::fmt)
@@ -42,4 +42,4 @@ target_link_libraries(dense_search_bench PRIVATE rumex::dtsp fmt::fmt)
 
 # What a weed found on the way costs: LiveTour insertions and removals (issue 16).
 add_executable(live_tour_bench live_tour_bench.cpp)
-target_link_libraries(live_tour_bench PRIVATE rumex::dtsp fmt::fmt)
+target_link_libraries(live_tour_bench PRIVATE rumex::dtsp rumex::mission fmt::fmt)

@@ -23,18 +23,11 @@
 #include "rumex/dtsp/live_tour.hpp"
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
+#include "rumex/mission/metrics.hpp"
 
 using namespace rumex::dtsp;
 using rumex::bench::parse_numbers;
-
-namespace {
-
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
-
-}  // namespace
+using rumex::mission::percentile;
 
 int main(int argc, char** argv) try {
   std::vector<int> sizes{150, 2000};

@@ -42,10 +42,12 @@
 #include <vector>
 
 #include "../tests/support/fixed_tour.hpp"
+#include "rumex/mission/metrics.hpp"
 #include "rumex/sim/closed_loop.hpp"
 #include "rumex/modules/registry.hpp"
 
 using namespace rumex;
+using mission::percentile;
 
 namespace {
 
@@ -72,11 +74,6 @@ struct Options {
   nmpc::Tuning tuning;  // empty: the module's default cost
   std::string step_log_path;
 };
-
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
 
 // --ipopt NAME=VALUE: Ipopt types its options, so a whole integer goes in as
 // an integer, another number as a number, anything else as a string.

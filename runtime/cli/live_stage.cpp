@@ -7,23 +7,19 @@
 #include <sstream>
 
 #include "rumex/io/outputs.hpp"
+#include "rumex/mission/metrics.hpp"
 #include "rumex/report/figures.hpp"
 
 namespace rumex::cli {
 namespace {
 
+using mission::percentile;
 using nlohmann::ordered_json;
 
 // Of one background search, which its rounds end (so that runs stay seeded):
 // this only keeps a slow machine moving; a leg at walking pace takes some
 // seconds.
 constexpr double kImproveLimit_s = 10.0;
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
 
 std::vector<double> latencies_ms(const mission::LiveDrive& live, mission::LiveEventKind kind) {
   std::vector<double> ms;

@@ -14,12 +14,6 @@
 namespace rumex::mission {
 namespace {
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
-
 std::vector<double> parameter_or(const rumex_nlp& model, const nmpc::BlockRef& block, const std::vector<double>& given) {
   if (!given.empty()) return given;
   if (!block.present()) return {};
@@ -27,6 +21,12 @@ std::vector<double> parameter_or(const rumex_nlp& model, const nmpc::BlockRef& b
 }
 
 }  // namespace
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
 
 InputLimits input_limits(const rumex_nlp& model, const nmpc::Tuning& tuning) {
   const nmpc::OcpLayout layout = nmpc::resolve_layout(model);

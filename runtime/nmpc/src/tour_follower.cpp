@@ -88,6 +88,7 @@ TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path>
       !(settings_.approach_creep_mps > 0.0 && std::isfinite(settings_.approach_creep_mps)))
     throw std::invalid_argument("tour follower: approach_margin_sigmas must be in [0, 100], approach_creep_mps positive");
   path_ = tour_[0];
+  zero_input_.assign(controller_.layout().nu, 0.0);
   if (settings_.keep_within && settings_.detour_min_radius_m > 0.0 &&
       settings_.detour_min_radius_m < settings_.keep_within->robot_radius_m())
     least_margin_ = std::make_shared<const freespace::FreeSpace>(settings_.keep_within->shapes(),
@@ -319,8 +320,7 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
 }
 
 bool TourFollower::zero_input_stops(std::span<const double> state) const {
-  const std::vector<double> zero(controller_.layout().nu, 0.0);
-  return controller_.ground_speed_mps(state, zero) < 1e-9;
+  return controller_.ground_speed_mps(state, zero_input_) < 1e-9;
 }
 
 void TourFollower::limit_approach_speed(double distance_m, double speed_mps) {

@@ -90,3 +90,13 @@ TEST_CASE("the module says what its rows are, and names its states and inputs", 
   CHECK(std::string(unicycle_accel_nlp.input_names[0]) == "a");
   CHECK(std::string(unicycle_accel_nlp.state_units[3]) == "m/s");
 }
+
+TEST_CASE("a percentile is one of the samples: the (floor(q n) + 1)-th smallest, the largest at q = 1", "[mission][metrics]") {
+  const std::vector<double> ms{4.0, 1.0, 3.0, 2.0};  // unsorted, as solve times arrive
+  CHECK(mission::percentile(ms, 0.0) == 1.0);
+  CHECK(mission::percentile(ms, 0.5) == 3.0);  // of an even count, the upper middle
+  CHECK(mission::percentile(ms, 0.74) == 3.0);
+  CHECK(mission::percentile(ms, 0.75) == 4.0);
+  CHECK(mission::percentile(ms, 1.0) == 4.0);
+  CHECK(mission::percentile({}, 0.5) == 0.0);
+}

@@ -35,6 +35,12 @@ InputLimits input_limits(const rumex_nlp& model, const nmpc::Tuning& tuning);
 // unnamed (g_kinds NULL) is checked on its bounds alone.
 int constraint_violations(const sim::SimulationResult& run, const InputLimits& limits, double tol = 1e-6);
 
+// The q-quantile of `values` (q in [0, 1]) as one of them: the
+// (floor(q n) + 1)-th smallest of n, the largest for q = 1; 0 for none. The
+// one definition behind every median and p99 rumex reports (metrics.json,
+// the re-planning log, the benchmarks).
+double percentile(std::vector<double> values, double q);
+
 struct Metrics {
   double tour_length_m = 0.0;  // the planned closed tour
   double drive_length_m = 0.0;  // the segments driven (lead-in and tour as driven)

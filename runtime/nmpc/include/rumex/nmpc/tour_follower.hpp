@@ -215,6 +215,7 @@ class TourFollower : public Driver {
   // keep_within's shapes for a disc of detour_min_radius_m: where nothing
   // keeps keep_within's margin, the paths that keep this one (null: none).
   std::shared_ptr<const freespace::FreeSpace> least_margin_;
+  std::vector<double> zero_input_;  // [nu] zeros, for zero_input_stops
   int detours_searched_ = 0;
   int detours_found_ = 0;
 };
