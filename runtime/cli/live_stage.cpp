@@ -160,12 +160,8 @@ std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
   return t;
 }
 
-int live_exit_code(const LiveStage& stage) {
-  const mission::Metrics& m = stage.metrics;
-  const int seen = m.weeds_total - stage.live.never_seen;
-  const bool clean = m.weeds_reached == seen && stage.live.false_visited == 0 && m.constraint_violations == 0 &&
-                     m.samples_outside_fence == 0 && m.samples_in_obstacles == 0 && m.finished;
-  return clean ? 0 : 3;
+std::string live_shortfall(const LiveStage& stage) {
+  return shortfall(stage.metrics, stage.live.never_seen, stage.live.false_visited, true);
 }
 
 }  // namespace rumex::cli

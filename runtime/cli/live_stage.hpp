@@ -32,8 +32,9 @@ void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder&
 
 std::string live_summary(const PlanStage& plan, const LiveStage& stage);
 
-// 0 for a run that treated every true weed that came into view, stopped on
-// no false one, broke no limit and kept inside fence and clearances; else 3.
-int live_exit_code(const LiveStage& stage);
+// Empty for a run that treated every true weed that came into view, stopped
+// on no false one, broke no limit, kept inside fence and clearances and
+// finished (exit 0); else why it exits 3, one line (shortfall()).
+std::string live_shortfall(const LiveStage& stage);
 
 }  // namespace rumex::cli

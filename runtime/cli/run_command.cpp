@@ -61,14 +61,14 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
       add_live_files(plan, live, folder);
       out << live_summary(plan, live);
       out << "wrote\n" << folder.write_all(err);
-      return live_exit_code(live);
+      return exit_code(live_shortfall(live), err);
     }
     const DriveStage drive = drive_stage(plan, args->drive, args->planner, progress);
     add_plan_files(plan, args->planner, folder);
     add_drive_files(plan, drive, args->drive, folder);
     out << summary(plan, &drive);
     out << "wrote\n" << folder.write_all(err);
-    return exit_code(drive.metrics);
+    return exit_code(shortfall(drive.metrics), err);
   };
 }
 

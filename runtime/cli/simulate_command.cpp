@@ -39,7 +39,7 @@ Action add_simulate_command(CLI::App& app, std::ostream& out, std::ostream& err)
     add_drive_files(plan, drive, args->drive, folder);
     out << summary(plan, &drive);
     out << "wrote\n" << folder.write_all(err);
-    return exit_code(drive.metrics);
+    return exit_code(shortfall(drive.metrics), err);
   };
 }
 

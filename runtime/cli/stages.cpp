@@ -405,10 +405,27 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
   return t;
 }
 
-int exit_code(const mission::Metrics& m) {
-  const bool clean = m.weeds_reached == m.weeds_total && m.constraint_violations == 0 && m.samples_outside_fence == 0 &&
-                     m.samples_in_obstacles == 0;
-  return clean ? 0 : 3;
+std::string shortfall(const mission::Metrics& m, int never_seen, int false_visited, bool must_finish) {
+  std::vector<std::string> why;
+  const int expected = m.weeds_total - never_seen;
+  if (m.weeds_reached != expected)
+    why.push_back(fmt::format("{} of {} weeds not reached within tolerance{}", expected - m.weeds_reached, expected,
+                              never_seen ? fmt::format(" ({} more never came into view)", never_seen) : ""));
+  if (false_visited) why.push_back(fmt::format("{} false weed(s) stopped on", false_visited));
+  if (m.constraint_violations) why.push_back(fmt::format("a limit broken at {} samples", m.constraint_violations));
+  if (m.samples_outside_fence) why.push_back(fmt::format("{} samples across the fence", m.samples_outside_fence));
+  if (m.samples_in_obstacles)
+    why.push_back(fmt::format("{} samples within an obstacle's clearance", m.samples_in_obstacles));
+  if (must_finish && !m.finished) why.push_back("stopped at the time limit");
+  if (why.empty()) return "";
+  std::string line = "rumex: exit 3: " + why.front();
+  for (std::size_t i = 1; i < why.size(); ++i) line += "; " + why[i];
+  return line + "\n";
+}
+
+int exit_code(const std::string& shortfall, std::ostream& err) {
+  err << shortfall;
+  return shortfall.empty() ? 0 : 3;
 }
 
 }  // namespace rumex::cli

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -77,8 +78,17 @@ void add_drive_files(const PlanStage& plan, const DriveStage& drive, const Drive
 
 std::string summary(const PlanStage& plan, const DriveStage* drive);
 
-// 0 for a run that treated every weed within tolerance, broke no limit and
-// stayed inside the fence and out of the obstacles; 3 otherwise.
-int exit_code(const mission::Metrics& metrics);
+// What keeps a run from exit 0, as one line for stderr ("rumex: exit 3:
+// 2 of 150 weeds not reached, ..."); empty for a clean run. Clean: every weed
+// treated within tolerance but the `never_seen` ones (a field known in
+// part), no false weed visited, no limit broken, inside the fence and out
+// of the clearances, and, with `must_finish`, done before the time limit.
+std::string shortfall(const mission::Metrics& metrics, int never_seen = 0, int false_visited = 0,
+                      bool must_finish = false);
+
+// A run's exit code from its shortfall() line: 0 when it is empty, else 3,
+// with the line written to `err` (the summary on stdout has the figures;
+// this says which of them made the run fail).
+int exit_code(const std::string& shortfall, std::ostream& err);
 
 }  // namespace rumex::cli

@@ -313,3 +313,25 @@ TEST_CASE("rumex run --open: an open path from the start pose, driven from there
   CHECK_FALSE(fs::exists(dir / "x"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("a run that falls short says why on stderr, one line, and exits 3 with its files written", "[cli][run]") {
+  const fs::path dir = fresh_folder();
+  // Five simulated seconds: the first weeds at most.
+  const CommandRun r = run_rumex_command(
+      {"run", kSmallField.string(), "--max-time", "5", "--time-budget", "0", "--out", (dir / "out").string(), "--quiet"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 3);
+  const json m = json::parse(read(dir / "out" / "metrics.json"));
+  const int reached = m["weeds_reached"].get<int>();
+  REQUIRE(reached < 12);
+  CHECK(r.err == fmt::format("rumex: exit 3: {} of 12 weeds not reached within tolerance\n", 12 - reached));
+
+  // A field known in part also names the time limit: it must end on its last weed.
+  const CommandRun live = run_rumex_command({"run", kSmallField.string(), "--known-fraction", "0.5", "--max-time", "5",
+                                             "--time-budget", "0", "--out", (dir / "live").string(), "--quiet"});
+  INFO(live.out << live.err);
+  REQUIRE(live.code == 3);
+  CHECK_THAT(live.err, Catch::StartsWith("rumex: exit 3: ") && Catch::EndsWith("; stopped at the time limit\n"));
+  CHECK(std::count(live.err.begin(), live.err.end(), '\n') == 1);
+  fs::remove_all(dir);
+}
