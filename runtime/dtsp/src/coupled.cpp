@@ -202,16 +202,28 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
                           options.free_space.get());
   clock.end("Dubins costs");
 
+  // The search's clock: time since the start, less what the caller's pause
+  // point blocked (one thread then: check_options).
+  std::chrono::steady_clock::duration paused{};
+  auto seconds_so_far = [&] {
+    if (options.pause_point) {
+      const auto before = std::chrono::steady_clock::now();
+      options.pause_point();
+      paused += std::chrono::steady_clock::now() - before;
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start - paused).count();
+  };
+  auto within_limit = [&] { return seconds_so_far() <= options.time_limit_s; };
+
+  const double first_search_from_s = seconds_so_far();
   Tour start_tour{starting_order(weeds, all, anchor, options), std::vector<int>(all.size(), 0), anchor};
   best_headings(costs, start_tour);
   // At most half the limit: the search's phases improve more per second.
-  local_search(costs, near, start_tour, [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <= 0.5 * options.time_limit_s;
-  });
+  local_search(costs, near, start_tour, [&] { return seconds_so_far() <= 0.5 * options.time_limit_s; });
   clock.end("first local search");
   // The search's phases share what the set-up left of the limit.
-  const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double first_search_s = clock.phases().back().seconds;
+  const double setup_s = seconds_so_far();
+  const double first_search_s = setup_s - first_search_from_s;
   const double removal_until_s = setup_s + 0.6 * std::max(0.0, options.time_limit_s - setup_s);
 
   // Two independent searches from the same local optimum, one per core, with
@@ -221,8 +233,6 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     Tour best;
     double length = 0.0;
   };
-  auto seconds_so_far = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  auto within_limit = [&] { return seconds_so_far() <= options.time_limit_s; };
   auto search = [&](std::uint64_t seed, bool report) {
     std::mt19937_64 rng(seed);
     // Phases, cheapest per weed first: remove-and-reinsert rounds (up to

@@ -34,6 +34,7 @@ void check_options(const PlanOptions& o) {
   if (o.headings < 1) throw std::invalid_argument("planner: headings (K) must be at least 1");
   if (o.rounds < 0) throw std::invalid_argument("planner: rounds must be >= 0");
   if (o.threads != 1 && o.threads != 2) throw std::invalid_argument("planner: threads must be 1 or 2");
+  if (o.pause_point && o.threads != 1) throw std::invalid_argument("planner: a pause point needs threads = 1");
   if (o.removal_rounds < -1)
     throw std::invalid_argument("planner: removal rounds must be >= 0, or -1 for 100 per weed");
 }

@@ -12,6 +12,23 @@ double milliseconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Raises `flag` while it lives, and wakes whoever waits on it when lowered
+// (also when the step throws: a search left waiting would hold the
+// mission's destructor for ever).
+class Raised {
+ public:
+  explicit Raised(std::atomic<bool>& flag) : flag_(flag) { flag_.store(true); }
+  ~Raised() {
+    flag_.store(false);
+    flag_.notify_all();
+  }
+  Raised(const Raised&) = delete;
+  Raised& operator=(const Raised&) = delete;
+
+ private:
+  std::atomic<bool>& flag_;
+};
+
 }  // namespace
 
 const char* to_string(LiveEventKind kind) {
@@ -129,7 +146,11 @@ nmpc::DriverOutput LiveMission::update(std::span<const double> state, double t_s
     out.phase = nmpc::Phase::kDone;
     return out;
   }
-  nmpc::DriverOutput out = follower_->update(state, t_s, trusted, position_std_m);
+  nmpc::DriverOutput out;
+  {
+    const Raised solving(*solving_);
+    out = follower_->update(state, t_s, trusted, position_std_m);
+  }
   if (settings_.improve && out.phase == nmpc::Phase::kDwelling && follower_->segment() == target_last_ &&
       arrived_on_ != target_last_) {
     arrived_on_ = target_last_;
@@ -173,6 +194,8 @@ void LiveMission::on_arrival(double t_s) {
   options.open = dtsp::OpenEnds{rest.front().pose(), std::nullopt};
   options.euclidean_order.clear();  // of other weeds
   options.progress = nullptr;       // not from another thread
+  if (settings_.pause_improvement_while_solving)
+    options.pause_point = [solving = solving_] { solving->wait(true); };
   improvement_ = std::async(std::launch::async, [rest = std::move(rest), options, version = version_] {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<dtsp::Weed> weeds;

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <thread>
 
 #include "rumex/dtsp/planner.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
@@ -305,4 +306,32 @@ TEST_CASE("a coupled search on one thread: one search, seeded, a tour of every w
   CHECK(plan_coupled(weeds, o).length_m <= one.length_m + 1e-9);
   o.threads = 3;
   CHECK_THROWS_WITH(plan_coupled(weeds, o), Catch::Contains("threads must be 1 or 2"));
+}
+
+TEST_CASE("a search paused by its caller ends as one that was not: the pause is not search time",
+          "[dtsp][coupled][one-thread]") {
+  const std::vector<Weed> weeds = clustered_field(40, 8.0, 8.0, 6);
+  PlanOptions o;
+  // Rounds that end the search in a few hundredths of a second (the
+  // remove-and-reinsert rounds too: by default they run to a share of the
+  // limit), far inside the limit.
+  o.rounds = 30;
+  o.removal_rounds = 400;
+  o.threads = 1;
+  o.time_limit_s = 0.5;
+  const Plan unpaused = plan_coupled(weeds, o);
+  // Paused longer than the whole limit at its first clock read (as while the
+  // controller solves), then at every read after: were the pause counted,
+  // the search would stop at once.
+  int reads = 0;
+  o.pause_point = [&reads] {
+    if (reads++ == 0) std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  };
+  const Plan paused = plan_coupled(weeds, o);
+  CHECK(reads > 100);  // every kick reads the clock
+  CHECK(paused.order == unpaused.order);
+  CHECK(paused.headings_rad == unpaused.headings_rad);
+  // The pause is for one search on one thread.
+  o.threads = 2;
+  CHECK_THROWS_WITH(plan_coupled(weeds, o), Catch::Contains("a pause point needs threads = 1"));
 }

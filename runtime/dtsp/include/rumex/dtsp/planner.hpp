@@ -63,6 +63,15 @@ struct PlanOptions {
   std::vector<int> euclidean_order;
   // Called once per round of the coupled search: seconds so far, best length so far.
   std::function<void(double elapsed_s, double best_length_m)> progress;
+  // Set: called at each of the search's clock reads (every kick, every 16
+  // remove-and-reinsert rounds, inside the local searches), on the search's
+  // thread. It may block; the time it blocks is left out of time_limit_s, so
+  // a search paused by its caller ends as one that was not. For a search
+  // that shares the machine with a real-time task and lets it run alone (the
+  // background search of mission::LiveMission waits while the controller
+  // solves). The set-up before the search (neighbour lists, Dubins costs) does
+  // not pause. Needs threads = 1.
+  std::function<void()> pause_point;
   // Unset: every edge costs its plain Dubins length (the paper's). Set: an
   // edge whose Dubins path is blocked costs its detour (searched when the
   // planner first asks for that edge, then kept), in the coupled and exact

@@ -17,6 +17,7 @@
 // a fixed tour (mission::drive_live does, with a simulated camera).
 #pragma once
 
+#include <atomic>
 #include <future>
 #include <memory>
 #include <optional>
@@ -54,6 +55,13 @@ struct LiveMissionSettings {
   // real-time loop, where a search that takes longer than a leg waits for
   // the next arrival).
   bool wait_for_improvement = false;
+  // With improve: the search stands still while update() solves (its
+  // PlanOptions::pause_point waits on a flag update() raises around the
+  // follower's step), so the controller's solve has the machine to itself:
+  // beside a search on the other core, a solve's p99 rose by up to a third
+  // (benchmarks/RESULTS.md, "Weeds found on the way"). In a 10 Hz loop that
+  // solves for 2 ms, the search still has 98 % of its core.
+  bool pause_improvement_while_solving = true;
 };
 
 enum class LiveEventKind {
@@ -156,6 +164,8 @@ class LiveMission : public nmpc::Driver {
   std::vector<LiveEvent> log_;
   long version_ = 0;            // counts additions and drops: a search of an older tour is stale
   int arrived_on_ = -1;         // the follower segment whose arrival was handled
+  // Raised while update() solves; the background search waits while it is.
+  std::shared_ptr<std::atomic<bool>> solving_ = std::make_shared<std::atomic<bool>>(false);
   std::future<Improvement> improvement_;
 };
 
