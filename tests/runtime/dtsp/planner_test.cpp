@@ -310,22 +310,21 @@ TEST_CASE("a coupled search on one thread: one search, seeded, a tour of every w
 
 TEST_CASE("a search paused by its caller ends as one that was not: the pause is not search time",
           "[dtsp][coupled][one-thread]") {
-  const std::vector<Weed> weeds = clustered_field(40, 8.0, 8.0, 6);
+  const std::vector<Weed> weeds = clustered_field(30, 8.0, 8.0, 5);
   PlanOptions o;
-  // Rounds that end the search in a few hundredths of a second (the
+  // Rounds that end the search in a hundredth of a second (the
   // remove-and-reinsert rounds too: by default they run to a share of the
-  // limit), far inside the limit.
-  o.rounds = 30;
-  o.removal_rounds = 400;
+  // limit), far inside the limit even under a sanitizer (a tenth there).
+  o.rounds = 20;
+  o.removal_rounds = 200;
   o.threads = 1;
-  o.time_limit_s = 0.5;
+  o.time_limit_s = 3.0;
   const Plan unpaused = plan_coupled(weeds, o);
   // Paused longer than the whole limit at its first clock read (as while the
-  // controller solves), then at every read after: were the pause counted,
-  // the search would stop at once.
+  // controller solves): were the pause counted, the search would stop at once.
   int reads = 0;
   o.pause_point = [&reads] {
-    if (reads++ == 0) std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    if (reads++ == 0) std::this_thread::sleep_for(std::chrono::milliseconds(3500));
   };
   const Plan paused = plan_coupled(weeds, o);
   CHECK(reads > 100);  // every kick reads the clock
