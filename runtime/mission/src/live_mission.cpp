@@ -147,8 +147,10 @@ nmpc::DriverOutput LiveMission::update(std::span<const double> state, double t_s
     return out;
   }
   nmpc::DriverOutput out;
-  {
-    const Raised solving(*solving_);
+  if (settings_.improve && settings_.pause_improvement_while_solving) {
+    const Raised solving(*solving_);  // nobody waits on it otherwise
+    out = follower_->update(state, t_s, trusted, position_std_m);
+  } else {
     out = follower_->update(state, t_s, trusted, position_std_m);
   }
   if (settings_.improve && out.phase == nmpc::Phase::kDwelling && follower_->segment() == target_last_ &&

@@ -57,10 +57,13 @@ struct LiveMissionSettings {
   bool wait_for_improvement = false;
   // With improve: the search stands still while update() solves (its
   // PlanOptions::pause_point waits on a flag update() raises around the
-  // follower's step), so the controller's solve has the machine to itself:
-  // beside a search on the other core, a solve's p99 rose by up to a third
-  // (benchmarks/RESULTS.md, "Weeds found on the way"). In a 10 Hz loop that
-  // solves for 2 ms, the search still has 98 % of its core.
+  // follower's step), so it does not compute beside a solve. In a 10 Hz
+  // loop that solves for 2 ms the search still has 98 % of its core. It
+  // cuts only part of the slowdown: on the meadow the controller's median
+  // and p99 stayed 20-50 % above a run without the search, the pause taking
+  // 12-16 % off the median and 5 % off the p99 (benchmarks/RESULTS.md,
+  // "Weeds found on the way"): the search's set-up does not pause, and what
+  // it does between solves still costs them.
   bool pause_improvement_while_solving = true;
 };
 
@@ -164,7 +167,8 @@ class LiveMission : public nmpc::Driver {
   std::vector<LiveEvent> log_;
   long version_ = 0;            // counts additions and drops: a search of an older tour is stale
   int arrived_on_ = -1;         // the follower segment whose arrival was handled
-  // Raised while update() solves; the background search waits while it is.
+  // Raised while update() solves (with the pause on); the background search
+  // waits while it is.
   std::shared_ptr<std::atomic<bool>> solving_ = std::make_shared<std::atomic<bool>>(false);
   std::future<Improvement> improvement_;
 };
