@@ -115,6 +115,19 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
   s.simulation.plant.seed = d.noise_seed;
   s.simulation.follower.turning_radius_m = p.radius_m;
   s.simulation.follower.max_tries = d.max_tries;
+  if (d.process_noise > 0.0) {
+    // Under slip an approach that ends on a turn of the plan's radius misses
+    // about twice as often as one that ends straight (meadow, slip 0.01,
+    // 2 cm fixes: 15 % against 8 % of first approaches), and a miss costs a
+    // retry's loop of some 10 s. The slack buys straight finishes with path:
+    // at slip 0.01 half a metre did best of 0.1, 0.5 and 1.5 m (small field,
+    // 20 seeds: 1.27 -> 1.20 x the noise-free time on average; 1.5 m: 1.29 x,
+    // the detours cost more than the retries they saved), and less slip
+    // saves fewer retries, so the slack shrinks with it
+    // (benchmarks/RESULTS.md). Without slip the plan is driven as it is.
+    constexpr double kSlackPerSlip_m = 50.0;
+    s.simulation.follower.straight_finish_slack_m = kSlackPerSlip_m * d.process_noise;
+  }
   for (const std::string& fault : d.faults) s.simulation.faults.push_back(parse_fault(fault));
   const bool noisy = d.process_noise > 0.0 || d.measurement_noise > 0.0;
   if (d.estimator == "kalman" || (d.estimator == "auto" && noisy)) {

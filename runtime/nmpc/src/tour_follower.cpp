@@ -87,6 +87,8 @@ TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path>
   if (!(settings_.approach_margin_sigmas >= 0.0 && settings_.approach_margin_sigmas <= 100.0) ||
       !(settings_.approach_creep_mps > 0.0 && std::isfinite(settings_.approach_creep_mps)))
     throw std::invalid_argument("tour follower: approach_margin_sigmas must be in [0, 100], approach_creep_mps positive");
+  if (!(settings_.straight_finish_slack_m >= 0.0 && std::isfinite(settings_.straight_finish_slack_m)))
+    throw std::invalid_argument("tour follower: straight_finish_slack_m must be finite and >= 0");
   path_ = tour_[0];
   zero_input_.assign(controller_.layout().nu, 0.0);
   if (settings_.keep_within && settings_.detour_min_radius_m > 0.0 &&
@@ -169,19 +171,52 @@ void TourFollower::next_segment(std::span<const double> state, double t_s, bool 
   // obstacle.)
   const bool displaced = position_off_m > kRestartOffset_m || heading_off > kRestartHeading_rad;
   if (from_via_point || !displaced) {
-    start_path(planned, t_s, state[2]);
+    start_approach(planned, t_s, state[2]);
     return;
   }
   if (off_start) {
-    start_chain(path_from_robot(state, false), t_s, state[2]);
+    std::vector<dubins::Path> chain = path_from_robot(state, false);
+    if (chain.size() == 1) start_approach(chain.front(), t_s, state[2]);
+    else start_chain(std::move(chain), t_s, state[2]);
     return;
   }
   const dubins::Path direct = dubins::shortest_path(robot, planned.end(), settings_.turning_radius_m);
   const freespace::FreeSpace* clear = least_margin_ ? least_margin_.get() : settings_.keep_within.get();
   if (direct.length_m() <= planned.length_m() + kRestartSlack_m && (!clear || clear->is_free(direct)))
-    start_path(direct, t_s, state[2]);
+    start_approach(direct, t_s, state[2]);
   else
-    start_path(planned, t_s, state[2]);
+    start_approach(planned, t_s, state[2]);
+}
+
+void TourFollower::start_approach(const dubins::Path& path, double t_s, double heading_rad) {
+  if (!(settings_.straight_finish_slack_m > 0.0) || !ends_on_weed_[segment_]) {
+    start_path(path, t_s, heading_rad);
+    return;
+  }
+  // Nothing to gain where the plan ends straight already.
+  constexpr double kStraight_m = 1e-6;
+  if (path.pieces[2].length_m <= kStraight_m && path.pieces[1].curvature_per_m == 0.0) {
+    start_path(path, t_s, heading_rad);
+    return;
+  }
+  const double rho = settings_.turning_radius_m;
+  const bool has_next = segment_ + 1 < static_cast<int>(tour_.size());
+  const auto way_on_m = [&](const dubins::Pose& at) {
+    return has_next ? dubins::shortest_path(at, tour_[segment_ + 1].end(), rho).length_m() : 0.0;
+  };
+  const dubins::Pose weed = path.end();
+  double best_m = path.length_m() + way_on_m(weed) + settings_.straight_finish_slack_m;
+  std::optional<dubins::Path> best;
+  for (const double heading : turn_then_straight_headings(path.start, weed.x_m, weed.y_m, rho)) {
+    dubins::Path candidate = dubins::shortest_path(path.start, {weed.x_m, weed.y_m, heading}, rho);
+    const bool straight = candidate.pieces[2].length_m <= kStraight_m && candidate.pieces[1].curvature_per_m == 0.0;
+    const double total_m = candidate.length_m() + way_on_m(candidate.end());
+    if (straight && total_m < best_m && (!settings_.keep_within || settings_.keep_within->is_free(candidate))) {
+      best = std::move(candidate);
+      best_m = total_m;
+    }
+  }
+  start_path(best ? *best : path, t_s, heading_rad);
 }
 
 std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> state, bool any_heading) {
@@ -286,7 +321,7 @@ TourFollower::Output TourFollower::update(std::span<const double> state, double 
   Output out;
   position_std_m_ = position_std_m;
   if (!started_) {
-    start_path(tour_[0], t_s, state[2]);
+    start_approach(tour_[0], t_s, state[2]);
     phase_start_s_ = t_s;
     started_ = true;
   }

@@ -22,3 +22,15 @@ TEST_CASE("under slip the terminal band is half the slip per sample, unless give
   drive.terminal_tolerance = {0.002, 0.003};
   CHECK(drive_settings(drive, planner).tuning.terminal_tolerance == std::vector{0.002, 0.003});
 }
+
+TEST_CASE("under slip approaches may end straight, for a slack that grows with the slip", "[cli][drive]") {
+  const rumex::cli::PlannerArgs planner;
+  rumex::cli::DriveArgs drive;
+  CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == 0.0);  // the plan as it is
+  drive.measurement_noise = 0.02;
+  CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == 0.0);  // no slip, no misses to save
+  drive.process_noise = 0.01;
+  CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == Approx(0.5));
+  drive.process_noise = 0.005;
+  CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == Approx(0.25));
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -126,7 +127,44 @@ TEST_CASE("dwelling, the robot stands, even where its last prediction drove on",
   CHECK(dwelling >= 10);
 }
 
-TEST_CASE("an approach margin or creep speed out of range is refused", "[nmpc][follower][approach][errors]") {
+TEST_CASE("given a slack, an approach the plan ends on a turn ends on a straight line, where that costs no more than the slack",
+          "[nmpc][follower][approach]") {
+  // The plan turns onto the weed at (2, 1) facing north, and drives on north
+  // to the next, 0.8 m on. A turn then a straight line reach the weed
+  // sooner, facing north-east, but the leg on from there needs a loop.
+  constexpr double kRho = 0.55;
+  const dubins::Pose start{0.0, 0.0, 0.0}, weed{2.0, 1.0, std::numbers::pi / 2}, next{2.0, 1.8, std::numbers::pi / 2};
+  const std::vector tour{dubins::shortest_path(start, weed, kRho), dubins::shortest_path(weed, next, kRho)};
+  REQUIRE(tour[0].pieces[2].length_m > 0.1);  // the plan ends on a turn
+
+  const auto first_path = [&](double slack_m) {
+    nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+    nmpc::FollowerSettings settings;
+    settings.turning_radius_m = kRho;
+    settings.straight_finish_slack_m = slack_m;
+    nmpc::TourFollower follower(controller, tour, settings);
+    (void)follower.update(std::vector{start.x_m, start.y_m, start.heading_rad}, 0.0);
+    return follower.current_path();
+  };
+  const auto ends_straight = [](const dubins::Path& p) {
+    return p.pieces[2].length_m < 1e-9 && p.pieces[1].curvature_per_m == 0.0;
+  };
+  const dubins::Path straight = first_path(10.0);
+  REQUIRE(ends_straight(straight));
+  CHECK(straight.end().x_m == Approx(weed.x_m).margin(1e-9));
+  CHECK(straight.end().y_m == Approx(weed.y_m).margin(1e-9));
+  const double planned_m = tour[0].length_m() + tour[1].length_m();
+  const double extra_m = straight.length_m() + dubins::shortest_path(straight.end(), next, kRho).length_m() - planned_m;
+  REQUIRE(extra_m > 0.02);  // the precondition: the straight finish costs something here
+
+  CHECK(ends_straight(first_path(extra_m + 0.01)));
+  const dubins::Path within_less = first_path(extra_m - 0.01);
+  CHECK(within_less.length_m() == Approx(tour[0].length_m()).margin(1e-12));
+  CHECK_FALSE(ends_straight(within_less));
+  CHECK(first_path(0.0).length_m() == Approx(tour[0].length_m()).margin(1e-12));  // the default: the plan
+}
+
+TEST_CASE("an approach margin, creep speed or straight-finish slack out of range is refused", "[nmpc][follower][approach][errors]") {
   nmpc::NmpcController controller(unicycle_nlp, test::untimed());
   const std::vector tour{dubins::shortest_path({0.0, 0.0, 0.0}, kWeed, 0.55)};
   const double kNaN = std::numeric_limits<double>::quiet_NaN(), kInf = std::numeric_limits<double>::infinity();
@@ -138,6 +176,11 @@ TEST_CASE("an approach margin or creep speed out of range is refused", "[nmpc][f
   for (const double creep : {0.0, -0.05, kNaN, kInf}) {
     nmpc::FollowerSettings s;
     s.approach_creep_mps = creep;
+    CHECK_THROWS_AS(nmpc::TourFollower(controller, tour, s), std::invalid_argument);
+  }
+  for (const double slack : {-0.1, kNaN, kInf}) {
+    nmpc::FollowerSettings s;
+    s.straight_finish_slack_m = slack;
     CHECK_THROWS_AS(nmpc::TourFollower(controller, tour, s), std::invalid_argument);
   }
   nmpc::FollowerSettings off;

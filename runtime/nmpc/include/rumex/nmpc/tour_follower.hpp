@@ -7,15 +7,16 @@
 // "stopped" is judged from the commanded motion (the model's speed under the
 // applied input), never from two noisy positions; near the weed the robot
 // comes in no faster than stops it a few of the estimate's standard
-// deviations short, and creeps from there; the prediction is replayed
-// while stopping only as long as the robot stays on it, else it brakes; a
-// dwelling robot stands; an
-// approach that misses (the weed passed, or the robot at rest beside it) is
-// retried along the shortest Dubins path from where the robot is to the weed
-// at any heading (a short arc, or the loop a forward-only robot needs), or
-// round what blocks that path (a detour chain, its joints passed in motion);
-// and every weed has a bounded number of tries and of time, after which it is
-// reported missed and the robot goes on. Nothing waits for ever.
+// deviations short, and creeps from there; under slip an approach may end
+// on a straight line instead of the plan's last turn
+// (straight_finish_slack_m); the prediction is replayed while stopping only
+// as long as the robot stays on it, else it brakes; a dwelling robot stands;
+// an approach that misses (the weed passed, or the robot at rest beside it)
+// is retried along the shortest Dubins path from where the robot is to the
+// weed at any heading (a short arc, or the loop a forward-only robot needs),
+// or round what blocks that path (a detour chain, its joints passed in
+// motion); and every weed has a bounded number of tries and of time, after
+// which it is reported missed and the robot goes on. Nothing waits for ever.
 #pragma once
 
 #include <cstddef>
@@ -71,6 +72,15 @@ struct FollowerSettings {
   // braking the solver plans anyway.
   double approach_margin_sigmas = 5.0;
   double approach_creep_mps = 0.05;
+  // An approach along the plan often ends on a turn of the plan's radius,
+  // where the controller has only the curvature between that and its r_min
+  // to take out what slip puts on the outside of the turn (measured on the
+  // meadow under slip: those approaches missed twice as often as ones that
+  // end on a straight line). Where a turn and a straight line reach the weed
+  // (at another heading) and this approach plus the leg after it are no more
+  // than this much longer than along the plan, the follower drives that
+  // instead. 0: the plan as it is.
+  double straight_finish_slack_m = 0.0;
   // Approaches per weed, the first included; then the weed is missed.
   int max_tries = 3;
   // Paths re-planned from the robot's pose per weed after it was pushed off
@@ -157,6 +167,9 @@ class TourFollower : public Driver {
   // toward the current segment's end.
   void start_chain(std::vector<dubins::Path> chain, double t_s, double heading_rad);
   void start_path(const dubins::Path& path, double t_s, double heading_rad) { start_chain({path}, t_s, heading_rad); }
+  // The first approach of the current segment's weed along `path`, or along
+  // one that ends straight (FollowerSettings::straight_finish_slack_m).
+  void start_approach(const dubins::Path& path, double t_s, double heading_rad);
   // Toward the same end from the robot's pose, as a retry (counts a try) or
   // a rejoin; past the bounds, the weed is missed and the robot goes on.
   Event replan(std::span<const double> state, double t_s, bool as_retry);
