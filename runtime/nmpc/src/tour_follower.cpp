@@ -35,8 +35,19 @@ constexpr double kRestartSlack_m = 0.05;
 // and a straight line do not reach it, or the path is blocked, one of this
 // many headings.
 constexpr int kRetryHeadings = 16;
+// A straight finish only for a weed at least this many turning radii clear
+// of the fence and every obstacle (beyond keep_within's margin): room to
+// turn away whatever the heading at the weed.
+constexpr double kStraightFinishClearance = 2.0;
 
 dubins::Pose pose_of(std::span<const double> state) { return {state[0], state[1], state[2]}; }
+
+// Whether the path's last piece is a straight line (a turn of zero length
+// after it left out).
+bool ends_straight(const dubins::Path& path) {
+  constexpr double kNoLength_m = 1e-6;
+  return path.pieces[2].length_m <= kNoLength_m && path.pieces[1].curvature_per_m == 0.0;
+}
 
 // The headings at which a turn of radius rho, then a straight line, reach
 // `point` from `robot` (left turn first, then right; none where the point
@@ -189,29 +200,47 @@ void TourFollower::next_segment(std::span<const double> state, double t_s, bool 
 }
 
 void TourFollower::start_approach(const dubins::Path& path, double t_s, double heading_rad) {
-  if (!(settings_.straight_finish_slack_m > 0.0) || !ends_on_weed_[segment_]) {
-    start_path(path, t_s, heading_rad);
-    return;
-  }
-  // Nothing to gain where the plan ends straight already.
-  constexpr double kStraight_m = 1e-6;
-  if (path.pieces[2].length_m <= kStraight_m && path.pieces[1].curvature_per_m == 0.0) {
+  if (!(settings_.straight_finish_slack_m > 0.0) || !ends_on_weed_[segment_] || ends_straight(path)) {
     start_path(path, t_s, heading_rad);
     return;
   }
   const double rho = settings_.turning_radius_m;
+  const freespace::FreeSpace* keep = settings_.keep_within.get();
   const bool has_next = segment_ + 1 < static_cast<int>(tour_.size());
-  const auto way_on_m = [&](const dubins::Pose& at) {
-    return has_next ? dubins::shortest_path(at, tour_[segment_ + 1].end(), rho).length_m() : 0.0;
+  // The leg on from `at`, if it keeps clear: the plan chose the heading at
+  // the weed also for the way out (beside a fence, say), and a robot left
+  // facing the fence cannot turn away from it.
+  const auto way_on = [&](const dubins::Pose& at) -> std::optional<dubins::Path> {
+    if (!has_next) return dubins::Path{at, dubins::Word::kLSL, rho, {}};
+    dubins::Path leg = dubins::shortest_path(at, tour_[segment_ + 1].end(), rho);
+    if (keep && !keep->is_free(leg)) return {};
+    return leg;
   };
   const dubins::Pose weed = path.end();
-  double best_m = path.length_m() + way_on_m(weed) + settings_.straight_finish_slack_m;
+  // Near the fence or an obstacle the plan's heading at the weed is kept:
+  // it is also the way out, and on the paddock under slip 0.01 straight
+  // finishes there left robots facing the fence (80 and 22 of 100 weeds on
+  // two noise seeds against 100 and 80 without them).
+  if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kStraightFinishClearance * rho) {
+    start_path(path, t_s, heading_rad);
+    return;
+  }
+  const std::optional<dubins::Path> planned_way_on = way_on(weed);
+  // Where the way on is a detour (a via point next, or no single path that
+  // keeps clear), the heading at the weed is the detour's: the plan it is.
+  if ((has_next && !ends_on_weed_[segment_ + 1]) || !planned_way_on) {
+    start_path(path, t_s, heading_rad);
+    return;
+  }
+  double best_m = path.length_m() + planned_way_on->length_m() + settings_.straight_finish_slack_m;
   std::optional<dubins::Path> best;
   for (const double heading : turn_then_straight_headings(path.start, weed.x_m, weed.y_m, rho)) {
     dubins::Path candidate = dubins::shortest_path(path.start, {weed.x_m, weed.y_m, heading}, rho);
-    const bool straight = candidate.pieces[2].length_m <= kStraight_m && candidate.pieces[1].curvature_per_m == 0.0;
-    const double total_m = candidate.length_m() + way_on_m(candidate.end());
-    if (straight && total_m < best_m && (!settings_.keep_within || settings_.keep_within->is_free(candidate))) {
+    if (!ends_straight(candidate) || (keep && !keep->is_free(candidate))) continue;
+    const std::optional<dubins::Path> leg = way_on(candidate.end());
+    if (!leg) continue;
+    const double total_m = candidate.length_m() + leg->length_m();
+    if (total_m < best_m) {
       best = std::move(candidate);
       best_m = total_m;
     }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "../../support/unicycle_motion.hpp"
 #include "../../support/untimed_settings.hpp"
 #include "rumex/dubins/dubins.hpp"
+#include "rumex/freespace/free_space.hpp"
 #include "rumex/nmpc/tour_follower.hpp"
 #include "unicycle_nlp.h"
 
@@ -162,6 +164,32 @@ TEST_CASE("given a slack, an approach the plan ends on a turn ends on a straight
   CHECK(within_less.length_m() == Approx(tour[0].length_m()).margin(1e-12));
   CHECK_FALSE(ends_straight(within_less));
   CHECK(first_path(0.0).length_m() == Approx(tour[0].length_m()).margin(1e-12));  // the default: the plan
+
+  SECTION("near the fence or an obstacle, the plan's heading at the weed is kept: it is also the way out") {
+    // The next weed straight on from the straight finish, so that only the
+    // tree decides.
+    const double h = straight.end().heading_rad;
+    const dubins::Pose ahead{weed.x_m + 2.5 * std::cos(h), weed.y_m + 2.5 * std::sin(h), h};
+    const std::vector on{tour[0], dubins::shortest_path(weed, ahead, kRho)};
+    const auto with_tree_at = [&](double x_m, double y_m) {
+      freespace::FieldShapes shapes;
+      shapes.circles.push_back(freespace::Circle{{x_m, y_m}, 0.2});
+      nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+      nmpc::FollowerSettings settings;
+      settings.turning_radius_m = kRho;
+      settings.straight_finish_slack_m = 10.0;
+      settings.keep_within = std::make_shared<const freespace::FreeSpace>(shapes, 0.5);
+      nmpc::TourFollower follower(controller, on, settings);
+      (void)follower.update(std::vector{start.x_m, start.y_m, start.heading_rad}, 0.0);
+      return follower.current_path();
+    };
+    CHECK(ends_straight(with_tree_at(2.0, -2.5)));  // far: as without it
+    // South-east of the weed, 0.2 m beyond keep_within's margin, clear of
+    // both straight legs.
+    const dubins::Path near = with_tree_at(2.6, 0.3);
+    CHECK_FALSE(ends_straight(near));
+    CHECK(near.length_m() == Approx(tour[0].length_m()).margin(1e-12));
+  }
 }
 
 TEST_CASE("an approach margin, creep speed or straight-finish slack out of range is refused", "[nmpc][follower][approach][errors]") {

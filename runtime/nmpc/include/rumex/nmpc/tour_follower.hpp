@@ -79,7 +79,9 @@ struct FollowerSettings {
   // end on a straight line). Where a turn and a straight line reach the weed
   // (at another heading) and this approach plus the leg after it are no more
   // than this much longer than along the plan, the follower drives that
-  // instead. 0: the plan as it is.
+  // instead, if both keep within keep_within. Near the fence or an obstacle
+  // (two turning radii), and before a detour, the plan's heading is kept:
+  // it is also the way out. 0: the plan as it is.
   double straight_finish_slack_m = 0.0;
   // Approaches per weed, the first included; then the weed is missed.
   int max_tries = 3;
