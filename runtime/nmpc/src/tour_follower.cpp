@@ -206,25 +206,23 @@ void TourFollower::start_approach(const dubins::Path& path, double t_s, double h
   }
   const double rho = settings_.turning_radius_m;
   const freespace::FreeSpace* keep = settings_.keep_within.get();
+  const dubins::Pose weed = path.end();
+  // Near the fence or an obstacle the plan's heading at the weed is kept: it
+  // is also the way out, and straight finishes there left robots facing the
+  // fence on the paddock under slip (benchmarks/RESULTS.md).
+  if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kStraightFinishClearance * rho) {
+    start_path(path, t_s, heading_rad);
+    return;
+  }
   const bool has_next = segment_ + 1 < static_cast<int>(tour_.size());
-  // The leg on from `at`, if it keeps clear: the plan chose the heading at
-  // the weed also for the way out (beside a fence, say), and a robot left
-  // facing the fence cannot turn away from it.
+  // The leg on from `at` if it keeps clear (after the last weed: none, of
+  // no length).
   const auto way_on = [&](const dubins::Pose& at) -> std::optional<dubins::Path> {
     if (!has_next) return dubins::Path{at, dubins::Word::kLSL, rho, {}};
     dubins::Path leg = dubins::shortest_path(at, tour_[segment_ + 1].end(), rho);
     if (keep && !keep->is_free(leg)) return {};
     return leg;
   };
-  const dubins::Pose weed = path.end();
-  // Near the fence or an obstacle the plan's heading at the weed is kept:
-  // it is also the way out, and on the paddock under slip 0.01 straight
-  // finishes there left robots facing the fence (80 and 22 of 100 weeds on
-  // two noise seeds against 100 and 80 without them).
-  if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kStraightFinishClearance * rho) {
-    start_path(path, t_s, heading_rad);
-    return;
-  }
   const std::optional<dubins::Path> planned_way_on = way_on(weed);
   // Where the way on is a detour (a via point next, or no single path that
   // keeps clear), the heading at the weed is the detour's: the plan it is.
