@@ -200,50 +200,44 @@ void TourFollower::next_segment(std::span<const double> state, double t_s, bool 
 }
 
 void TourFollower::start_approach(const dubins::Path& path, double t_s, double heading_rad) {
-  if (!(settings_.straight_finish_slack_m > 0.0) || !ends_on_weed_[segment_] || ends_straight(path)) {
-    start_path(path, t_s, heading_rad);
-    return;
-  }
+  const std::optional<dubins::Path> straight = straight_finish(path);
+  start_path(straight ? *straight : path, t_s, heading_rad);
+}
+
+std::optional<dubins::Path> TourFollower::straight_finish(const dubins::Path& path) const {
+  if (!(settings_.straight_finish_slack_m > 0.0) || !ends_on_weed_[segment_] || ends_straight(path)) return {};
   const double rho = settings_.turning_radius_m;
   const freespace::FreeSpace* keep = settings_.keep_within.get();
   const dubins::Pose weed = path.end();
   // Near the fence or an obstacle the plan's heading at the weed is kept: it
   // is also the way out, and straight finishes there left robots facing the
   // fence on the paddock under slip (benchmarks/RESULTS.md).
-  if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kStraightFinishClearance * rho) {
-    start_path(path, t_s, heading_rad);
-    return;
-  }
+  if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kStraightFinishClearance * rho) return {};
   const bool has_next = segment_ + 1 < static_cast<int>(tour_.size());
-  // The leg on from `at` if it keeps clear (after the last weed: none, of
-  // no length).
-  const auto way_on = [&](const dubins::Pose& at) -> std::optional<dubins::Path> {
-    if (!has_next) return dubins::Path{at, dubins::Word::kLSL, rho, {}};
-    dubins::Path leg = dubins::shortest_path(at, tour_[segment_ + 1].end(), rho);
+  // Before a detour (a via point next) the heading at the weed is the detour's.
+  if (has_next && !ends_on_weed_[segment_ + 1]) return {};
+  // The length of the leg on from `at`, if it keeps clear (0 after the last weed).
+  const auto way_on_m = [&](const dubins::Pose& at) -> std::optional<double> {
+    if (!has_next) return 0.0;
+    const dubins::Path leg = dubins::shortest_path(at, tour_[segment_ + 1].end(), rho);
     if (keep && !keep->is_free(leg)) return {};
-    return leg;
+    return leg.length_m();
   };
-  const std::optional<dubins::Path> planned_way_on = way_on(weed);
-  // Where the way on is a detour (a via point next, or no single path that
-  // keeps clear), the heading at the weed is the detour's: the plan it is.
-  if ((has_next && !ends_on_weed_[segment_ + 1]) || !planned_way_on) {
-    start_path(path, t_s, heading_rad);
-    return;
-  }
-  double best_m = path.length_m() + planned_way_on->length_m() + settings_.straight_finish_slack_m;
+  // Nor where no single path on from the plan's heading keeps clear.
+  const std::optional<double> planned_way_on_m = way_on_m(weed);
+  if (!planned_way_on_m) return {};
+  double best_m = path.length_m() + *planned_way_on_m + settings_.straight_finish_slack_m;
   std::optional<dubins::Path> best;
   for (const double heading : turn_then_straight_headings(path.start, weed.x_m, weed.y_m, rho)) {
     dubins::Path candidate = dubins::shortest_path(path.start, {weed.x_m, weed.y_m, heading}, rho);
     if (!ends_straight(candidate) || (keep && !keep->is_free(candidate))) continue;
-    const std::optional<dubins::Path> leg = way_on(candidate.end());
-    if (!leg) continue;
-    const double total_m = candidate.length_m() + leg->length_m();
-    if (total_m < best_m) {
+    const std::optional<double> leg_m = way_on_m(candidate.end());
+    if (leg_m && candidate.length_m() + *leg_m < best_m) {
+      best_m = candidate.length_m() + *leg_m;
       best = std::move(candidate);
-      best_m = total_m;
     }
   }
-  start_path(best ? *best : path, t_s, heading_rad);
+  return best;
 }
 
 std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> state, bool any_heading) {

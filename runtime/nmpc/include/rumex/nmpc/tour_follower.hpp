@@ -172,6 +172,8 @@ class TourFollower : public Driver {
   // The first approach of the current segment's weed along `path`, or along
   // one that ends straight (FollowerSettings::straight_finish_slack_m).
   void start_approach(const dubins::Path& path, double t_s, double heading_rad);
+  // The path that ends straight instead of `path`, or nothing.
+  std::optional<dubins::Path> straight_finish(const dubins::Path& path) const;
   // Toward the same end from the robot's pose, as a retry (counts a try) or
   // a rejoin; past the bounds, the weed is missed and the robot goes on.
   Event replan(std::span<const double> state, double t_s, bool as_retry);
