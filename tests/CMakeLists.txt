@@ -112,6 +112,7 @@ rumex_add_test_executable(runtime_nmpc_tests
     runtime/nmpc/tour_follower_test.cpp
     runtime/nmpc/tour_follower_dwell_test.cpp
     runtime/nmpc/tour_follower_approach_test.cpp
+    runtime/nmpc/tour_follower_retry_test.cpp
     runtime/nmpc/module_contract_test.cpp
   THREADS "[threads]"
   LIBRARIES rumex::nlp rumex::nmpc rumex::dubins rumex::freespace rumex::modules rumex_generated_dubins_segment

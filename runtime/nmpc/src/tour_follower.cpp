@@ -29,7 +29,8 @@ constexpr double kStartHeadingSlack_rad = 0.1;
 constexpr double kRestartOffset_m = 0.005;
 constexpr double kRestartHeading_rad = 0.01;
 constexpr double kRestartSlack_m = 0.05;
-// A retry may reach the weed at any heading: only its position matters, and
+// A retry may reach the weed at any heading from which the robot can drive
+// on (away from the fence and obstacles): only its position matters, and
 // the heading the plan chose is often what made the first approach
 // infeasible (a few centimetres of lateral offset at the end). Where a turn
 // and a straight line do not reach it, or the path is blocked, one of this
@@ -204,34 +205,41 @@ void TourFollower::start_approach(const dubins::Path& path, double t_s, double h
   start_path(straight ? *straight : path, t_s, heading_rad);
 }
 
+bool TourFollower::heading_at_weed_is_free() const {
+  const freespace::FreeSpace* keep = settings_.keep_within.get();
+  const dubins::Pose weed = tour_[segment_].end();
+  // Straight finishes and retries at other headings left robots facing the
+  // paddock's fence under slip, with less room than a forward-only robot
+  // needs to turn away (benchmarks/RESULTS.md).
+  if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kStraightFinishClearance * settings_.turning_radius_m)
+    return false;
+  const bool has_next = segment_ + 1 < static_cast<int>(tour_.size());
+  return !has_next || ends_on_weed_[segment_ + 1];
+}
+
+std::optional<double> TourFollower::way_on_m(const dubins::Pose& at, const freespace::FreeSpace* within) const {
+  if (segment_ + 1 == static_cast<int>(tour_.size())) return 0.0;
+  const dubins::Path leg = dubins::shortest_path(at, tour_[segment_ + 1].end(), settings_.turning_radius_m);
+  if (within && !within->is_free(leg)) return {};
+  return leg.length_m();
+}
+
 std::optional<dubins::Path> TourFollower::straight_finish(const dubins::Path& path) const {
-  if (!(settings_.straight_finish_slack_m > 0.0) || !ends_on_weed_[segment_] || ends_straight(path)) return {};
+  if (!(settings_.straight_finish_slack_m > 0.0) || !ends_on_weed_[segment_] || ends_straight(path) ||
+      !heading_at_weed_is_free())
+    return {};
   const double rho = settings_.turning_radius_m;
   const freespace::FreeSpace* keep = settings_.keep_within.get();
   const dubins::Pose weed = path.end();
-  // Near the fence or an obstacle the plan's heading at the weed is kept: it
-  // is also the way out, and straight finishes there left robots facing the
-  // fence on the paddock under slip (benchmarks/RESULTS.md).
-  if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kStraightFinishClearance * rho) return {};
-  const bool has_next = segment_ + 1 < static_cast<int>(tour_.size());
-  // Before a detour (a via point next) the heading at the weed is the detour's.
-  if (has_next && !ends_on_weed_[segment_ + 1]) return {};
-  // The length of the leg on from `at`, if it keeps clear (0 after the last weed).
-  const auto way_on_m = [&](const dubins::Pose& at) -> std::optional<double> {
-    if (!has_next) return 0.0;
-    const dubins::Path leg = dubins::shortest_path(at, tour_[segment_ + 1].end(), rho);
-    if (keep && !keep->is_free(leg)) return {};
-    return leg.length_m();
-  };
   // Nor where no single path on from the plan's heading keeps clear.
-  const std::optional<double> planned_way_on_m = way_on_m(weed);
+  const std::optional<double> planned_way_on_m = way_on_m(weed, keep);
   if (!planned_way_on_m) return {};
   double best_m = path.length_m() + *planned_way_on_m + settings_.straight_finish_slack_m;
   std::optional<dubins::Path> best;
   for (const double heading : turn_then_straight_headings(path.start, weed.x_m, weed.y_m, rho)) {
     dubins::Path candidate = dubins::shortest_path(path.start, {weed.x_m, weed.y_m, heading}, rho);
     if (!ends_straight(candidate) || (keep && !keep->is_free(candidate))) continue;
-    const std::optional<double> leg_m = way_on_m(candidate.end());
+    const std::optional<double> leg_m = way_on_m(candidate.end(), keep);
     if (leg_m && candidate.length_m() + *leg_m < best_m) {
       best_m = candidate.length_m() + *leg_m;
       best = std::move(candidate);
@@ -244,28 +252,34 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
   const dubins::Pose robot = pose_of(state);
   dubins::Pose end = tour_[segment_].end();
   const double rho = settings_.turning_radius_m;
-  std::vector<double> headings{end.heading_rad};
-  if (any_heading) {
+  const double planned_heading = end.heading_rad;
+  std::vector<double> headings{planned_heading};
+  if (any_heading && heading_at_weed_is_free()) {
     const std::vector<double> direct = turn_then_straight_headings(robot, end.x_m, end.y_m, rho);
     headings.insert(headings.begin(), direct.begin(), direct.end());
   }
   // The shortest of the paths to `end` at `headings` that are free in
-  // `within` (null: any).
+  // `within` (null: a field without shapes, where all are). A weed reached
+  // at another heading than the plan's needs a leg on from there that is
+  // free too, if the plan's is: a retry that came in along the paddock's
+  // fence, facing it, left a forward-only robot no room to turn away.
   const auto shortest = [&](const freespace::FreeSpace* within) {
+    const bool way_on_matters = ends_on_weed_[segment_] && way_on_m(tour_[segment_].end(), within);
     std::optional<dubins::Path> best;
     for (const double heading : headings) {
       end.heading_rad = heading;
       dubins::Path candidate = dubins::shortest_path(robot, end, rho);
-      if ((!best || candidate.length_m() < best->length_m()) && (!within || within->is_free(candidate)))
+      if ((!best || candidate.length_m() < best->length_m()) && (!within || within->is_free(candidate)) &&
+          (heading == planned_heading || !way_on_matters || way_on_m(candidate.end(), within)))
         best = std::move(candidate);
     }
-    end.heading_rad = tour_[segment_].end().heading_rad;
+    end.heading_rad = planned_heading;
     return best;
   };
   const freespace::FreeSpace* keep = settings_.keep_within.get();
   if (auto clear = shortest(keep)) return {*clear};
   // Blocked at the planned heading: any heading that keeps clear will do.
-  for (int k = 1; k < kRetryHeadings; ++k) headings.push_back(tour_[segment_].end().heading_rad + 2 * std::numbers::pi * k / kRetryHeadings);
+  for (int k = 1; k < kRetryHeadings; ++k) headings.push_back(planned_heading + 2 * std::numbers::pi * k / kRetryHeadings);
   if (auto clear = shortest(keep)) return {*clear};
   // No single path keeps clear (the robot pushed close to a tree, facing
   // it): round it. Without this the controller holds the robot at the
@@ -289,7 +303,10 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
       }
     }
   }
-  return {*shortest(nullptr)};  // nothing keeps clear: the controller's constraints still do
+  // Nothing keeps clear: the plan's heading, which the planner chose to
+  // leave the weed by; the controller's constraints still keep the robot
+  // clear on the way.
+  return {dubins::shortest_path(robot, tour_[segment_].end(), rho)};
 }
 
 std::vector<dubins::Path> TourFollower::detour_from(const dubins::Pose& robot, const dubins::Pose& end) {

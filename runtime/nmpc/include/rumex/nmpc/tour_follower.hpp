@@ -13,8 +13,9 @@
 // as long as the robot stays on it, else it brakes; a dwelling robot stands;
 // an approach that misses (the weed passed, or the robot at rest beside it)
 // is retried along the shortest Dubins path from where the robot is to the
-// weed at any heading (a short arc, or the loop a forward-only robot needs),
-// or round what blocks that path (a detour chain, its joints passed in
+// weed at any heading from which it can drive on (a short arc, or the loop a
+// forward-only robot needs; near the fence or an obstacle, the plan's), or
+// round what blocks that path (a detour chain, its joints passed in
 // motion); and every weed has a bounded number of tries and of time, after
 // which it is reported missed and the robot goes on. Nothing waits for ever.
 #pragma once
@@ -174,6 +175,14 @@ class TourFollower : public Driver {
   void start_approach(const dubins::Path& path, double t_s, double heading_rad);
   // The path that ends straight instead of `path`, or nothing.
   std::optional<dubins::Path> straight_finish(const dubins::Path& path) const;
+  // Whether the current segment's weed may be reached at another heading
+  // than the plan's: not near the fence or an obstacle, where the plan's
+  // heading is also the way out, nor before a detour, which leaves at it.
+  bool heading_at_weed_is_free() const;
+  // The length of the leg on from `at` (the current weed at some heading)
+  // to the next segment's end, if that leg is free in `within` (null: any;
+  // 0 after the last weed); nothing where it is not.
+  std::optional<double> way_on_m(const dubins::Pose& at, const freespace::FreeSpace* within) const;
   // Toward the same end from the robot's pose, as a retry (counts a try) or
   // a rejoin; past the bounds, the weed is missed and the robot goes on.
   Event replan(std::span<const double> state, double t_s, bool as_retry);
@@ -182,9 +191,11 @@ class TourFollower : public Driver {
   void next_segment(std::span<const double> state, double t_s, bool record = true);
   // The shortest path from the robot to the current segment's end that
   // stays within keep_within: at the planned heading if it can, or at any
-  // heading (any_heading: a retry, where only the position matters); where
-  // none does, a detour's chain; where none is found, the shortest path (the
-  // controller's constraints still keep the robot clear).
+  // heading (any_heading: a retry, where only the position matters, if
+  // heading_at_weed_is_free) from which the leg on keeps within too; where
+  // none does, a detour's chain, then the same with the least margin; where
+  // none is found, the path at the plan's heading (the controller's
+  // constraints still keep the robot clear).
   std::vector<dubins::Path> path_from_robot(std::span<const double> state, bool any_heading);
   // Whether the path being driven ends on the weed (not on a via point,
   // nor on a joint of the follower's own detour).
