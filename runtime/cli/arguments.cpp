@@ -126,7 +126,13 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
     // saves fewer retries, so the slack shrinks with it
     // (benchmarks/RESULTS.md). Without slip the plan is driven as it is.
     constexpr double kSlackPerSlip_m = 50.0;
+    constexpr double kNearObstacleSpeedUnderSlip_mps = 0.25;
     s.simulation.follower.straight_finish_slack_m = kSlackPerSlip_m * d.process_noise;
+    // Half speed within 0.2 m of the clearances: on the paddock at slip 0.01
+    // / 2 cm fixes (9 seeds) the robot's disc went up to 5 cm into an ash
+    // tree's clearance in 4 runs at full speed, none at half (driving time
+    // +1.3 %; benchmarks/RESULTS.md).
+    s.simulation.follower.near_obstacle_speed_mps = kNearObstacleSpeedUnderSlip_mps;
   }
   for (const std::string& fault : d.faults) s.simulation.faults.push_back(parse_fault(fault));
   const bool noisy = d.process_noise > 0.0 || d.measurement_noise > 0.0;

@@ -99,6 +99,8 @@ TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path>
   if (!(settings_.approach_margin_sigmas >= 0.0 && settings_.approach_margin_sigmas <= 100.0) ||
       !(settings_.approach_creep_mps > 0.0 && std::isfinite(settings_.approach_creep_mps)))
     throw std::invalid_argument("tour follower: approach_margin_sigmas must be in [0, 100], approach_creep_mps positive");
+  if (!(settings_.near_obstacle_speed_mps > 0.0))
+    throw std::invalid_argument("tour follower: near_obstacle_speed_mps must be positive (infinity: no limit)");
   if (!(settings_.straight_finish_slack_m >= 0.0 && std::isfinite(settings_.straight_finish_slack_m)))
     throw std::invalid_argument("tour follower: straight_finish_slack_m must be finite and >= 0");
   path_ = tour_[0];
@@ -396,18 +398,20 @@ bool TourFollower::zero_input_stops(std::span<const double> state) const {
   return controller_.ground_speed_mps(state, zero_input_) < 1e-9;
 }
 
-void TourFollower::limit_approach_speed(double distance_m, double speed_mps) {
+void TourFollower::limit_speed(std::span<const double> state, double distance_m, double speed_mps) {
   const double step = controller_.speed_step_mps();
-  if (!(settings_.approach_margin_sigmas > 0.0) || !std::isfinite(step)) return;
   double limit = INFINITY;
-  if (ends_on_weed_now()) {
+  if (settings_.keep_within && settings_.keep_within->clearance_m(freespace::Point{state[0], state[1]}) < 0.0)
+    limit = settings_.near_obstacle_speed_mps;
+  if (settings_.approach_margin_sigmas > 0.0 && std::isfinite(step) && ends_on_weed_now()) {
     const double deceleration = step / controller_.layout().dt_s;
     const double room_m = std::max(0.0, distance_m - settings_.approach_margin_sigmas * position_std_m_);
-    limit = std::sqrt(settings_.approach_creep_mps * settings_.approach_creep_mps + 2.0 * deceleration * room_m);
-    // Never below what one sample of braking reaches: that would leave the
-    // solver no feasible first input.
-    limit = std::max(limit, speed_mps - 0.9 * step);
+    limit = std::min(limit, std::sqrt(settings_.approach_creep_mps * settings_.approach_creep_mps +
+                                      2.0 * deceleration * room_m));
   }
+  // Never below what one sample of braking reaches: that would leave the
+  // solver no feasible first input.
+  if (std::isfinite(step)) limit = std::max(limit, speed_mps - 0.9 * step);
   controller_.set_speed_limit(limit);
 }
 
@@ -495,7 +499,7 @@ void TourFollower::control(std::span<const double> state, double t_s, Output& ou
   } else if (phase_ == Phase::kDwelling || (stop_without_solving && !off_prediction)) {
     out.step = controller_.hold(state);
   } else {
-    limit_approach_speed(error, speed);
+    limit_speed(state, error, speed);
     out.step = controller_.step(state);
   }
   last_s_ = out.step.s;

@@ -2,6 +2,7 @@
 // it takes for the user where an option is left out.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <vector>
 
 #include "arguments.hpp"
@@ -33,4 +34,14 @@ TEST_CASE("under slip approaches may end straight, for a slack that grows with t
   CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == Approx(0.5));
   drive.process_noise = 0.005;
   CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == Approx(0.25));
+}
+
+TEST_CASE("under slip the robot passes the fence and obstacles at half speed", "[cli][drive]") {
+  const rumex::cli::PlannerArgs planner;
+  rumex::cli::DriveArgs drive;
+  CHECK(std::isinf(drive_settings(drive, planner).simulation.follower.near_obstacle_speed_mps));  // full speed
+  drive.measurement_noise = 0.02;
+  CHECK(std::isinf(drive_settings(drive, planner).simulation.follower.near_obstacle_speed_mps));
+  drive.process_noise = 0.01;
+  CHECK(drive_settings(drive, planner).simulation.follower.near_obstacle_speed_mps == Approx(0.25));
 }

@@ -192,7 +192,41 @@ TEST_CASE("given a slack, an approach the plan ends on a turn ends on a straight
   }
 }
 
-TEST_CASE("an approach margin, creep speed or straight-finish slack out of range is refused", "[nmpc][follower][approach][errors]") {
+TEST_CASE("within keep_within's margin of an obstacle the robot drives no faster than the near-obstacle speed",
+          "[nmpc][follower][approach]") {
+  // A straight 4 m past a post 0.5 m beside its middle: the path keeps
+  // 0.1 m of the robot's radius, and runs for 0.66 m within keep_within's
+  // 0.6 m of the post's centre.
+  const dubins::Path segment = dubins::shortest_path({0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}, 0.55);
+  freespace::FieldShapes shapes;
+  shapes.circles.push_back(freespace::Circle{{2.0, 0.5}, 0.1});
+  const auto speeds_near_post = [&](double near_obstacle_speed_mps) {
+    nmpc::FollowerSettings settings;
+    settings.keep_within = std::make_shared<const freespace::FreeSpace>(shapes, 0.5);
+    settings.near_obstacle_speed_mps = near_obstacle_speed_mps;
+    nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+    nmpc::TourFollower follower(controller, {segment}, settings);
+    std::vector<double> state{0.0, 0.0, 0.0};
+    std::vector<double> near;  // speeds applied within the margin, in order
+    for (double t = 0.0; t < 30.0 && !follower.done(); t += kDt) {
+      const auto out = follower.update(state, t, true, 0.0);
+      if (settings.keep_within->clearance_m(freespace::Point{state[0], state[1]}) < 0.0) near.push_back(out.step.input[0]);
+      test::move_unicycle(state, out.step.input, kDt);
+    }
+    REQUIRE(follower.done());
+    REQUIRE_FALSE(follower.visits().front().missed);
+    return near;
+  };
+  const std::vector<double> unlimited = speeds_near_post(std::numeric_limits<double>::infinity());
+  REQUIRE_FALSE(unlimited.empty());
+  CHECK(*std::max_element(unlimited.begin(), unlimited.end()) == Approx(0.5));  // the precondition: full speed
+  const std::vector<double> limited = speeds_near_post(0.25);
+  // Braked to it within the rate limit (0.05 m/s a sample) from full speed.
+  REQUIRE(limited.size() > 6);
+  for (std::size_t i = 5; i < limited.size(); ++i) CHECK(limited[i] <= 0.25 + 1e-9);
+}
+
+TEST_CASE("an approach margin, creep speed, near-obstacle speed or straight-finish slack out of range is refused", "[nmpc][follower][approach][errors]") {
   nmpc::NmpcController controller(unicycle_nlp, test::untimed());
   const std::vector tour{dubins::shortest_path({0.0, 0.0, 0.0}, kWeed, 0.55)};
   const double kNaN = std::numeric_limits<double>::quiet_NaN(), kInf = std::numeric_limits<double>::infinity();
@@ -209,6 +243,11 @@ TEST_CASE("an approach margin, creep speed or straight-finish slack out of range
   for (const double slack : {-0.1, kNaN, kInf}) {
     nmpc::FollowerSettings s;
     s.straight_finish_slack_m = slack;
+    CHECK_THROWS_AS(nmpc::TourFollower(controller, tour, s), std::invalid_argument);
+  }
+  for (const double speed : {0.0, -0.25, kNaN}) {
+    nmpc::FollowerSettings s;
+    s.near_obstacle_speed_mps = speed;
     CHECK_THROWS_AS(nmpc::TourFollower(controller, tour, s), std::invalid_argument);
   }
   nmpc::FollowerSettings off;

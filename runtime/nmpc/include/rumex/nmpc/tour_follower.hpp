@@ -20,6 +20,7 @@
 // which it is reported missed and the robot goes on. Nothing waits for ever.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -73,6 +74,13 @@ struct FollowerSettings {
   // braking the solver plans anyway.
   double approach_margin_sigmas = 5.0;
   double approach_creep_mps = 0.05;
+  // Within keep_within's margin of the fence or an obstacle, the robot
+  // drives no faster than this, m/s (braking to it within the rate limits;
+  // infinity: as fast as the model allows). Under slip the controller cuts
+  // past a tree at its constraint, and at full speed a few samples' slip
+  // toward the tree left the solver infeasible and the robot's disc in the
+  // tree; slower, every metre has more samples to correct it in.
+  double near_obstacle_speed_mps = INFINITY;
   // An approach along the plan often ends on a turn of the plan's radius,
   // where the controller has only the curvature between that and its r_min
   // to take out what slip puts on the outside of the turn (measured on the
@@ -212,9 +220,11 @@ class TourFollower : public Driver {
   // weed or via point was reached by it.
   void control(std::span<const double> state, double t_s, Output& out);
   double allowance_s() const;
-  // Before a solve: the approach's speed limit (FollowerSettings::approach_margin_sigmas),
-  // from the robot's distance to the path's end and its ground speed now.
-  void limit_approach_speed(double distance_m, double speed_mps);
+  // Before a solve: the speed limit near the fence or an obstacle
+  // (FollowerSettings::near_obstacle_speed_mps) and on the approach
+  // (approach_margin_sigmas), from the robot's pose, its distance to the
+  // path's end and its ground speed now.
+  void limit_speed(std::span<const double> state, double distance_m, double speed_mps);
   // Whether the robot at `state` stands under zero input (the unicycle does;
   // a model with a speed state keeps its speed).
   bool zero_input_stops(std::span<const double> state) const;
