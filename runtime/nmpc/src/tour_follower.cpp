@@ -260,20 +260,29 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
     const std::vector<double> direct = turn_then_straight_headings(robot, end.x_m, end.y_m, rho);
     headings.insert(headings.begin(), direct.begin(), direct.end());
   }
-  // The shortest of the paths to `end` at `headings` that are free in
-  // `within` (null: a field without shapes, where all are). A weed reached
-  // at another heading than the plan's needs a leg on from there that is
-  // free too, if the plan's is: a retry that came in along the paddock's
-  // fence, facing it, left a forward-only robot no room to turn away.
+  // Of the paths to `end` at `headings` that are free in `within` (null: a
+  // field without shapes, where all are), the one that with the leg on from
+  // where it ends is shortest: a retry that came back at another heading
+  // than the plan's next to the next weed had to loop to reach it (small
+  // field, slip 0.01: 7 s). A weed reached at another heading also needs a
+  // leg on that is free, if the plan's is: a retry that came in along the
+  // paddock's fence, facing it, left a forward-only robot no room to turn
+  // away.
+  const bool weed_next = ends_on_weed_[segment_];
   const auto shortest = [&](const freespace::FreeSpace* within) {
-    const bool way_on_matters = ends_on_weed_[segment_] && way_on_m(tour_[segment_].end(), within);
+    const bool way_on_matters = weed_next && way_on_m(tour_[segment_].end(), within);
     std::optional<dubins::Path> best;
+    double best_m = INFINITY;
     for (const double heading : headings) {
       end.heading_rad = heading;
       dubins::Path candidate = dubins::shortest_path(robot, end, rho);
-      if ((!best || candidate.length_m() < best->length_m()) && (!within || within->is_free(candidate)) &&
-          (heading == planned_heading || !way_on_matters || way_on_m(candidate.end(), within)))
+      if (within && !within->is_free(candidate)) continue;
+      if (heading != planned_heading && way_on_matters && !way_on_m(candidate.end(), within)) continue;
+      const double total_m = candidate.length_m() + (weed_next ? *way_on_m(candidate.end(), nullptr) : 0.0);
+      if (total_m < best_m) {
+        best_m = total_m;
         best = std::move(candidate);
+      }
     }
     end.heading_rad = planned_heading;
     return best;

@@ -22,7 +22,7 @@ namespace {
 constexpr double kRho_m = 0.55;
 constexpr double kPi = std::numbers::pi;
 // The weed, reached heading south-east; the next one 3.6 m south of it.
-const dubins::Pose kWeed{0.0, 0.0, -kPi / 4}, kNext{0.0, -3.6, -kPi / 2};
+const dubins::Pose kWeed{0.0, 0.0, -kPi / 4}, kSouth{0.0, -3.6, -kPi / 2};
 // Where the robot stands when the retry is decided: 10 cm south-west of the
 // weed, turned 10 degrees left of the plan (slip while stopping).
 const std::vector kPushed{-0.06, -0.085, -kPi / 4 + 0.17};
@@ -37,9 +37,10 @@ freespace::FieldShapes fence_east_at(double east_m) {
 // Drives the plan from 2.8 m north-west of the weed onto it, noise-free, and
 // pushes the robot to kPushed as it begins to dwell: 10.4 cm off, beyond
 // twice the tolerance, is a retry at once. Returns the retry's path.
-dubins::Path retry_path(const std::shared_ptr<const freespace::FreeSpace>& keep_within) {
+dubins::Path retry_path(const std::shared_ptr<const freespace::FreeSpace>& keep_within,
+                        const dubins::Pose& next = kSouth) {
   const dubins::Pose start{-2.0, 2.0, -kPi / 4};
-  const std::vector tour{dubins::shortest_path(start, kWeed, kRho_m), dubins::shortest_path(kWeed, kNext, kRho_m)};
+  const std::vector tour{dubins::shortest_path(start, kWeed, kRho_m), dubins::shortest_path(kWeed, next, kRho_m)};
   nmpc::FollowerSettings settings;
   settings.turning_radius_m = kRho_m;
   settings.keep_within = keep_within;
@@ -67,7 +68,7 @@ dubins::Path retry_path(const std::shared_ptr<const freespace::FreeSpace>& keep_
 }
 
 bool way_on_is_free(const freespace::FreeSpace& keep, const dubins::Pose& at) {
-  return keep.is_free(dubins::shortest_path(at, kNext, kRho_m));
+  return keep.is_free(dubins::shortest_path(at, kSouth, kRho_m));
 }
 
 // The shortest path from kPushed to the weed at any of 3600 headings that
@@ -104,14 +105,25 @@ TEST_CASE("a retry beside the fence comes back at a heading from which the robot
   CHECK(way_on_is_free(*keep, retry.end()));
 }
 
-TEST_CASE("a retry in the open may come back at another heading than the plan's", "[nmpc][follower][retry]") {
-  // The same stop with the fence 3 m off: only the weed's position matters,
-  // and a turn then a straight line reach it facing east.
+TEST_CASE("a retry in the open comes back at the heading that makes it and the leg on shortest together",
+          "[nmpc][follower][retry]") {
+  // The same stop with the fence 3 m off: only the weed's position matters.
   const auto keep = std::make_shared<const freespace::FreeSpace>(fence_east_at(3.0), 0.5);
-  const dubins::Path retry = retry_path(keep);
   const dubins::Path at_plan = dubins::shortest_path({kPushed[0], kPushed[1], kPushed[2]}, kWeed, kRho_m);
-  CHECK(std::hypot(retry.end().x_m - kWeed.x_m, retry.end().y_m - kWeed.y_m) < 1e-9);
-  CHECK(retry.length_m() <= at_plan.length_m());
-  CHECK(std::fabs(std::remainder(retry.end().heading_rad, 2 * kPi)) < 0.1);
-  CHECK(way_on_is_free(*keep, retry.end()));
+  // The next weed 2.5 m east: a turn then a straight line reach the weed
+  // facing east, from where the leg on is straight.
+  const dubins::Path east = retry_path(keep, {2.5, 0.0, 0.0});
+  CHECK(std::hypot(east.end().x_m - kWeed.x_m, east.end().y_m - kWeed.y_m) < 1e-9);
+  CHECK(std::fabs(std::remainder(east.end().heading_rad, 2 * kPi)) < 0.1);
+  CHECK(east.length_m() < at_plan.length_m());
+  // The next weed 0.6 m straight on along the plan's heading: facing east
+  // it lies inside the robot's right turning circle and the leg on needs a
+  // loop; the retry comes back at the plan's heading, the longer way to the
+  // weed (small field under slip: a loop of 7 s saved).
+  const dubins::Pose ahead{0.6 * std::cos(kWeed.heading_rad), 0.6 * std::sin(kWeed.heading_rad), kWeed.heading_rad};
+  REQUIRE(dubins::shortest_path(east.end(), ahead, kRho_m).length_m() > 3.0);  // the precondition: that loop
+  const dubins::Path on = retry_path(keep, ahead);
+  CHECK(std::hypot(on.end().x_m - kWeed.x_m, on.end().y_m - kWeed.y_m) < 1e-9);
+  CHECK(std::remainder(on.end().heading_rad - kWeed.heading_rad, 2 * kPi) == Approx(0.0).margin(1e-9));
+  CHECK(on.length_m() > east.length_m());
 }

@@ -197,10 +197,11 @@ class TourFollower : public Driver {
   // Finishes the current segment (treated or missed; with record false,
   // dropped: no visit, and the next starts from the robot) and starts the next.
   void next_segment(std::span<const double> state, double t_s, bool record = true);
-  // The shortest path from the robot to the current segment's end that
-  // stays within keep_within: at the planned heading if it can, or at any
-  // heading (any_heading: a retry, where only the position matters, if
-  // heading_at_weed_is_free) from which the leg on keeps within too; where
+  // The path from the robot to the current segment's end that stays within
+  // keep_within and, with the leg on from there, is shortest: at the
+  // planned heading if it can, or at any heading (any_heading: a retry,
+  // where only the position matters, if heading_at_weed_is_free) from which
+  // the leg on keeps within too; where
   // none does, a detour's chain, then the same with the least margin; where
   // none is found, the path at the plan's heading (the controller's
   // constraints still keep the robot clear).
