@@ -262,15 +262,14 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
   }
   // Of the paths to `end` at `headings` that are free in `within` (null: a
   // field without shapes, where all are), the one that with the leg on from
-  // where it ends is shortest: a retry that came back at another heading
-  // than the plan's next to the next weed had to loop to reach it (small
-  // field, slip 0.01: 7 s). A weed reached at another heading also needs a
-  // leg on that is free, if the plan's is: a retry that came in along the
-  // paddock's fence, facing it, left a forward-only robot no room to turn
-  // away.
-  const bool weed_next = ends_on_weed_[segment_];
-  const auto shortest = [&](const freespace::FreeSpace* within) {
-    const bool way_on_matters = weed_next && way_on_m(tour_[segment_].end(), within);
+  // where it ends is shortest: a retry that came back facing away from a
+  // next weed close by had to loop to reach it (small field, slip 0.01:
+  // 7 s). A weed reached at another heading also needs a leg on that is
+  // free, if the plan's is: a retry that came in along the paddock's fence,
+  // facing it, left a forward-only robot no room to turn away.
+  const bool ends_on_weed = ends_on_weed_[segment_];
+  const auto best_path = [&](const freespace::FreeSpace* within) {
+    const bool way_on_matters = ends_on_weed && way_on_m(tour_[segment_].end(), within);
     std::optional<dubins::Path> best;
     double best_m = INFINITY;
     for (const double heading : headings) {
@@ -278,7 +277,7 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
       dubins::Path candidate = dubins::shortest_path(robot, end, rho);
       if (within && !within->is_free(candidate)) continue;
       if (heading != planned_heading && way_on_matters && !way_on_m(candidate.end(), within)) continue;
-      const double total_m = candidate.length_m() + (weed_next ? *way_on_m(candidate.end(), nullptr) : 0.0);
+      const double total_m = candidate.length_m() + (ends_on_weed ? *way_on_m(candidate.end(), nullptr) : 0.0);
       if (total_m < best_m) {
         best_m = total_m;
         best = std::move(candidate);
@@ -288,10 +287,11 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
     return best;
   };
   const freespace::FreeSpace* keep = settings_.keep_within.get();
-  if (auto clear = shortest(keep)) return {*clear};
-  // Blocked at the planned heading: any heading that keeps clear will do.
+  if (auto clear = best_path(keep)) return {*clear};
+  // Blocked at the planned heading: any heading that keeps clear (with its
+  // leg on) will do.
   for (int k = 1; k < kRetryHeadings; ++k) headings.push_back(planned_heading + 2 * std::numbers::pi * k / kRetryHeadings);
-  if (auto clear = shortest(keep)) return {*clear};
+  if (auto clear = best_path(keep)) return {*clear};
   // No single path keeps clear (the robot pushed close to a tree, facing
   // it): round it. Without this the controller holds the robot at the
   // obstacle's constraint, where it waits out every try of this weed and of
@@ -302,7 +302,7 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
   // from its clearance; the shortest path ran through the star, and the
   // robot stood at its constraint for the rest of the run.)
   if (least_margin_) {
-    if (auto clear = shortest(least_margin_.get())) return {*clear};
+    if (auto clear = best_path(least_margin_.get())) return {*clear};
     if (least_margin_->clearance_m(freespace::Point{robot.x_m, robot.y_m}) >= 0.0) {
       ++detours_searched_;
       detour::SearchLimits limits;
@@ -410,7 +410,8 @@ bool TourFollower::zero_input_stops(std::span<const double> state) const {
 void TourFollower::limit_speed(std::span<const double> state, double distance_m, double speed_mps) {
   const double step = controller_.speed_step_mps();
   double limit = INFINITY;
-  if (settings_.keep_within && settings_.keep_within->clearance_m(freespace::Point{state[0], state[1]}) < 0.0)
+  if (std::isfinite(settings_.near_obstacle_speed_mps) && settings_.keep_within &&
+      settings_.keep_within->clearance_m(freespace::Point{state[0], state[1]}) < 0.0)
     limit = settings_.near_obstacle_speed_mps;
   if (settings_.approach_margin_sigmas > 0.0 && std::isfinite(step) && ends_on_weed_now()) {
     const double deceleration = step / controller_.layout().dt_s;
