@@ -276,8 +276,10 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
       end.heading_rad = heading;
       dubins::Path candidate = dubins::shortest_path(robot, end, rho);
       if (within && !within->is_free(candidate)) continue;
-      if (heading != planned_heading && way_on_matters && !way_on_m(candidate.end(), within)) continue;
-      const double total_m = candidate.length_m() + (ends_on_weed ? *way_on_m(candidate.end(), nullptr) : 0.0);
+      const std::optional<double> free_on_m = way_on_m(candidate.end(), within);
+      if (heading != planned_heading && way_on_matters && !free_on_m) continue;
+      const double on_m = !ends_on_weed ? 0.0 : free_on_m ? *free_on_m : *way_on_m(candidate.end(), nullptr);
+      const double total_m = candidate.length_m() + on_m;
       if (total_m < best_m) {
         best_m = total_m;
         best = std::move(candidate);

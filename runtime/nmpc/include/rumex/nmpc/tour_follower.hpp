@@ -12,12 +12,14 @@
 // (straight_finish_slack_m); the prediction is replayed while stopping only
 // as long as the robot stays on it, else it brakes; a dwelling robot stands;
 // an approach that misses (the weed passed, or the robot at rest beside it)
-// is retried along the shortest Dubins path from where the robot is to the
-// weed at any heading from which it can drive on (a short arc, or the loop a
-// forward-only robot needs; near the fence or an obstacle, the plan's), or
-// round what blocks that path (a detour chain, its joints passed in
-// motion); and every weed has a bounded number of tries and of time, after
-// which it is reported missed and the robot goes on. Nothing waits for ever.
+// is retried along the Dubins path from where the robot is to the weed that,
+// with the leg on from there, is shortest, at any heading from which it can
+// drive on (a short arc, or the loop a forward-only robot needs; near the
+// fence or an obstacle, the plan's), or round what blocks that path (a
+// detour chain, its joints passed in motion); near the fence and obstacles
+// under slip it drives at most near_obstacle_speed_mps; and every weed has a
+// bounded number of tries and of time, after which it is reported missed
+// and the robot goes on. Nothing waits for ever.
 #pragma once
 
 #include <cmath>
@@ -201,10 +203,9 @@ class TourFollower : public Driver {
   // keep_within and, with the leg on from there, is shortest: at the
   // planned heading if it can, or at any heading (any_heading: a retry,
   // where only the position matters, if heading_at_weed_is_free) from which
-  // the leg on keeps within too; where
-  // none does, a detour's chain, then the same with the least margin; where
-  // none is found, the path at the plan's heading (the controller's
-  // constraints still keep the robot clear).
+  // the leg on keeps within too; where none does, a detour's chain, then the
+  // same with the least margin; where none is found, the path at the plan's
+  // heading (the controller's constraints still keep the robot clear).
   std::vector<dubins::Path> path_from_robot(std::span<const double> state, bool any_heading);
   // Whether the path being driven ends on the weed (not on a via point,
   // nor on a joint of the follower's own detour).
