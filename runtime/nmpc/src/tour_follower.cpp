@@ -36,10 +36,11 @@ constexpr double kRestartSlack_m = 0.05;
 // and a straight line do not reach it, or the path is blocked, one of this
 // many headings.
 constexpr int kRetryHeadings = 16;
-// A straight finish only for a weed at least this many turning radii clear
-// of the fence and every obstacle (beyond keep_within's margin): room to
-// turn away whatever the heading at the weed.
-constexpr double kStraightFinishClearance = 2.0;
+// Another heading at the weed than the plan's (a straight finish, a retry)
+// only for a weed at least this many turning radii clear of the fence and
+// every obstacle (beyond keep_within's margin): room to turn away whatever
+// the heading at the weed.
+constexpr double kFreeHeadingClearance = 2.0;
 
 dubins::Pose pose_of(std::span<const double> state) { return {state[0], state[1], state[2]}; }
 
@@ -213,7 +214,7 @@ bool TourFollower::heading_at_weed_is_free() const {
   // Straight finishes and retries at other headings left robots facing the
   // paddock's fence under slip, with less room than a forward-only robot
   // needs to turn away (benchmarks/RESULTS.md).
-  if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kStraightFinishClearance * settings_.turning_radius_m)
+  if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kFreeHeadingClearance * settings_.turning_radius_m)
     return false;
   const bool has_next = segment_ + 1 < static_cast<int>(tour_.size());
   return !has_next || ends_on_weed_[segment_ + 1];
@@ -276,7 +277,7 @@ std::vector<dubins::Path> TourFollower::path_from_robot(std::span<const double> 
       end.heading_rad = heading;
       dubins::Path candidate = dubins::shortest_path(robot, end, rho);
       if (within && !within->is_free(candidate)) continue;
-      const std::optional<double> free_on_m = way_on_m(candidate.end(), within);
+      const std::optional<double> free_on_m = ends_on_weed ? way_on_m(candidate.end(), within) : std::nullopt;
       if (heading != planned_heading && way_on_matters && !free_on_m) continue;
       const double on_m = !ends_on_weed ? 0.0 : free_on_m ? *free_on_m : *way_on_m(candidate.end(), nullptr);
       const double total_m = candidate.length_m() + on_m;
