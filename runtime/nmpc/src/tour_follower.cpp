@@ -97,6 +97,8 @@ TourFollower::TourFollower(NmpcController& controller, std::vector<dubins::Path>
     throw std::invalid_argument("tour follower: aim_tolerance_m must be in (0, position_tolerance_m]");
   if (!(settings_.treated_confidence_sigmas >= 0.0 && settings_.treated_confidence_sigmas <= 10.0))
     throw std::invalid_argument("tour follower: treated_confidence_sigmas must be in [0, 10]");
+  if (!(settings_.confirm_hope_sigmas >= 0.0))
+    throw std::invalid_argument("tour follower: confirm_hope_sigmas must be >= 0 (infinity: wait the whole time)");
   if (!(settings_.approach_margin_sigmas >= 0.0 && settings_.approach_margin_sigmas <= 100.0) ||
       !(settings_.approach_creep_mps > 0.0 && std::isfinite(settings_.approach_creep_mps)))
     throw std::invalid_argument("tour follower: approach_margin_sigmas must be in [0, 100], approach_creep_mps positive");
@@ -432,6 +434,26 @@ double TourFollower::distance_to_end(std::span<const double> state) const {
   return std::hypot(state[0] - path_.end().x_m, state[1] - path_.end().y_m);
 }
 
+bool TourFollower::may_yet_be_sure(double error_m, double position_std_m, double t_s) const {
+  // A standing robot's fixes add information (1/sigma^2) at a steady rate:
+  // from its growth since the dwell began, the deviation the estimate will
+  // have at the wait's end. Until then the estimate still moves by about
+  // sqrt(now^2 - end^2), what the fixes to come take out of today's
+  // uncertainty. Without an uncertainty (no estimator) nothing narrows.
+  const double waited_s = t_s - phase_start_s_;
+  if (!(position_std_m > 0.0) || !(dwell_start_std_m_ > 0.0) || !(waited_s > 0.0))
+    return error_m <= settings_.position_tolerance_m;
+  const double end_s = settings_.dwell_s + settings_.confirm_dwell_s;
+  const double information_now = 1.0 / (position_std_m * position_std_m);
+  const double rate = std::max(0.0, information_now - 1.0 / (dwell_start_std_m_ * dwell_start_std_m_)) / waited_s;
+  const double std_at_end_m = 1.0 / std::sqrt(information_now + rate * (end_s - waited_s));
+  const double movement_m = std::sqrt(std::max(0.0, position_std_m * position_std_m - std_at_end_m * std_at_end_m));
+  const double hope_m = movement_m > 0.0 ? settings_.confirm_hope_sigmas * movement_m : 0.0;
+  return error_m - hope_m +
+             settings_.treated_confidence_sigmas * std_at_end_m <=
+         settings_.position_tolerance_m;
+}
+
 Event TourFollower::decide(std::span<const double> state, double t_s, double position_std_m) {
   const double error = distance_to_end(state);
   const double speed = controller_.ground_speed_mps(state, controller_.last_input());
@@ -441,6 +463,7 @@ Event TourFollower::decide(std::span<const double> state, double t_s, double pos
     if (error <= tolerance) {
       phase_ = Phase::kDwelling;
       phase_start_s_ = t_s;
+      dwell_start_std_m_ = position_std_m;
     } else {
       event = replan(state, t_s, true);
     }
@@ -457,7 +480,8 @@ Event TourFollower::decide(std::span<const double> state, double t_s, double pos
         current_.treated_at_s = t_s;
         current_.final_error_m = error;
         next_segment(state, t_s);
-      } else if (error <= tolerance && t_s - phase_start_s_ < settings_.dwell_s + settings_.confirm_dwell_s) {
+      } else if (t_s - phase_start_s_ < settings_.dwell_s + settings_.confirm_dwell_s &&
+                 may_yet_be_sure(error, position_std_m, t_s)) {
         // Likely on the weed, not yet sure: every fix of a standing robot
         // narrows the estimate, and a few seconds more cost less than the
         // loop of a retry.

@@ -51,6 +51,17 @@ struct FollowerSettings {
   // (6 s: at 2 cm fixes an estimate 4 cm off needs some 40 fixes to be sure,
   // and a retry's loop costs 10 s.)
   double confirm_dwell_s = 6.0;
+  // The wait ends sooner, in a retry, once being sure by its end would take
+  // the estimate moving toward the weed by more than this many of the
+  // deviations the fixes still to come can move it (a standing robot's
+  // estimate narrows at the rate it did since the dwell began; one that
+  // does not narrow is retried at once), and an estimate just outside the
+  // tolerance waits too where it may yet be sure. Infinity: wait the whole
+  // time. (2: a wait given up had less than a 2.3 % chance; on the meadow
+  // at slip 0.01 / 2 cm fixes 1 gave up waits that would have ended sure,
+  // and more retries: 9 seeds 1.27 -> 1.28 x the noise-free time, 2 and 3
+  // 1.26 x; benchmarks/RESULTS.md.)
+  double confirm_hope_sigmas = 2.0;
   // How sure "treated" must be: the estimate's distance to the weed plus
   // this many of its standard deviations (its widest direction) within the
   // tolerance. What decides is the estimate's error along the line to the
@@ -222,6 +233,10 @@ class TourFollower : public Driver {
   // weed or via point was reached by it.
   void control(std::span<const double> state, double t_s, Output& out);
   double allowance_s() const;
+  // Dwelling past dwell_s, not yet sure of the weed: whether the fixes of
+  // the rest of confirm_dwell_s may still make it sure
+  // (FollowerSettings::confirm_hope_sigmas).
+  bool may_yet_be_sure(double error_m, double position_std_m, double t_s) const;
   // Before a solve: the speed limit near the fence or an obstacle
   // (FollowerSettings::near_obstacle_speed_mps) and on the approach
   // (approach_margin_sigmas), from the robot's pose, its distance to the
@@ -244,6 +259,7 @@ class TourFollower : public Driver {
   double path_start_s_ = 0.0;
   double position_std_m_ = 0.0;  // the last update's
   double phase_start_s_ = 0.0;
+  double dwell_start_std_m_ = 0.0;  // position_std_m when the dwell began
   int tries_ = 1;
   int rejoins_ = 0;
   int resting_samples_ = 0;  // in a row, driving, at the end of s, off the weed
