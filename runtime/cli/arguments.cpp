@@ -120,12 +120,13 @@ mission::DriveSettings drive_settings(const DriveArgs& d, const PlannerArgs& p) 
     // about twice as often as one that ends straight (meadow, slip 0.01,
     // 2 cm fixes: 15 % against 8 % of first approaches), and a miss costs a
     // retry's loop of some 10 s. The slack buys straight finishes with path:
-    // at slip 0.01 half a metre did best of 0.1, 0.5 and 1.5 m (small field,
-    // 20 seeds: 1.27 -> 1.20 x the noise-free time on average; 1.5 m: 1.29 x,
-    // the detours cost more than the retries they saved), and less slip
-    // saves fewer retries, so the slack shrinks with it
-    // (benchmarks/RESULTS.md). Without slip the plan is driven as it is.
-    constexpr double kSlackPerSlip_m = 50.0;
+    // at slip 0.01 a metre did best of 0.25, 0.5, 1 and 1.5 m (2 cm fixes,
+    // meadow seeds 1-9: 1.28, 1.263, 1.239 and 1.247 x the noise-free time,
+    // 1.5 m with three seeds over 1.3 x; paddock seeds 1-5: 1.291 x at 0.5 m,
+    // 1.224 x at 1 m; the small field's 20 seeds the same at 0.5 and 1 m, 1.5
+    // m worse there), and less slip saves fewer retries, so the slack shrinks
+    // with it (benchmarks/RESULTS.md). Without slip the plan is driven as it is.
+    constexpr double kSlackPerSlip_m = 100.0;
     constexpr double kNearObstacleSpeedUnderSlip_mps = 0.25;
     s.simulation.follower.straight_finish_slack_m = kSlackPerSlip_m * d.process_noise;
     // Half speed within 0.2 m of the clearances: on the paddock at slip 0.01

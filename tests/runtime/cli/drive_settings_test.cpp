@@ -31,9 +31,9 @@ TEST_CASE("under slip approaches may end straight, for a slack that grows with t
   drive.measurement_noise = 0.02;
   CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == 0.0);  // no slip, no misses to save
   drive.process_noise = 0.01;
-  CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == Approx(0.5));
+  CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == Approx(1.0));
   drive.process_noise = 0.005;
-  CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == Approx(0.25));
+  CHECK(drive_settings(drive, planner).simulation.follower.straight_finish_slack_m == Approx(0.5));
 }
 
 TEST_CASE("under slip the robot passes the fence and obstacles at half speed", "[cli][drive]") {
