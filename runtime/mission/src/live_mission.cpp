@@ -1,6 +1,7 @@
 #include "rumex/mission/live_mission.hpp"
 
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
 namespace rumex::mission {
@@ -146,13 +147,10 @@ nmpc::DriverOutput LiveMission::update(std::span<const double> state, double t_s
     out.phase = nmpc::Phase::kDone;
     return out;
   }
-  nmpc::DriverOutput out;
-  if (settings_.improve && settings_.pause_improvement_while_solving) {
-    const Raised solving(*solving_);  // nobody waits on it otherwise
-    out = follower_->update(state, t_s, trusted, position_std_m);
-  } else {
-    out = follower_->update(state, t_s, trusted, position_std_m);
-  }
+  std::optional<Raised> solving;  // raised only where a paused search waits on it
+  if (settings_.improve && settings_.pause_improvement_while_solving) solving.emplace(*solving_);
+  nmpc::DriverOutput out = follower_->update(state, t_s, trusted, position_std_m);
+  solving.reset();
   if (settings_.improve && out.phase == nmpc::Phase::kDwelling && follower_->segment() == target_last_ &&
       arrived_on_ != target_last_) {
     arrived_on_ = target_last_;

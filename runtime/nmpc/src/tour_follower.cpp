@@ -438,7 +438,7 @@ bool TourFollower::may_yet_be_sure(double error_m, double position_std_m, double
   // A standing robot's fixes add information (1/sigma^2) at a steady rate:
   // from its growth since the dwell began, the deviation the estimate will
   // have at the wait's end. Until then the estimate still moves by about
-  // sqrt(now^2 - end^2), what the fixes to come take out of today's
+  // sqrt(now^2 - end^2), what the fixes to come take out of the present
   // uncertainty. Without an uncertainty (no estimator) nothing narrows.
   const double waited_s = t_s - phase_start_s_;
   if (!(position_std_m > 0.0) || !(dwell_start_std_m_ > 0.0) || !(waited_s > 0.0))
@@ -449,9 +449,7 @@ bool TourFollower::may_yet_be_sure(double error_m, double position_std_m, double
   const double std_at_end_m = 1.0 / std::sqrt(information_now + rate * (end_s - waited_s));
   const double movement_m = std::sqrt(std::max(0.0, position_std_m * position_std_m - std_at_end_m * std_at_end_m));
   const double hope_m = movement_m > 0.0 ? settings_.confirm_hope_sigmas * movement_m : 0.0;
-  return error_m - hope_m +
-             settings_.treated_confidence_sigmas * std_at_end_m <=
-         settings_.position_tolerance_m;
+  return error_m - hope_m + settings_.treated_confidence_sigmas * std_at_end_m <= settings_.position_tolerance_m;
 }
 
 Event TourFollower::decide(std::span<const double> state, double t_s, double position_std_m) {
