@@ -50,6 +50,7 @@ LiveMission::LiveMission(nmpc::NmpcController& controller, const std::vector<dts
   // an end pose is not one it can keep in step.
   if (settings_.tour.end) throw std::invalid_argument("live mission: the tour ends on its last weed (no end pose)");
   settings_.follower.turning_radius_m = settings_.tour.turning_radius_m;
+  settings_.follower.tour_may_go_on = true;  // its follower sees a leg at a time
   if (tour_.empty())
     idle_ = true;
   else

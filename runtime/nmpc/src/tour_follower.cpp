@@ -218,8 +218,11 @@ bool TourFollower::heading_at_weed_is_free() const {
   // needs to turn away (benchmarks/RESULTS.md).
   if (keep && keep->clearance_m(freespace::Point{weed.x_m, weed.y_m}) < kFreeHeadingClearance * settings_.turning_radius_m)
     return false;
+  // Nor on the last segment of a tour that may go on
+  // (FollowerSettings::tour_may_go_on): no leg on is known there to weigh.
   const bool has_next = segment_ + 1 < static_cast<int>(tour_.size());
-  return !has_next || ends_on_weed_[segment_ + 1];
+  if (!has_next) return !settings_.tour_may_go_on;
+  return ends_on_weed_[segment_ + 1];
 }
 
 std::optional<double> TourFollower::way_on_m(const dubins::Pose& at, const freespace::FreeSpace* within) const {

@@ -165,6 +165,26 @@ TEST_CASE("given a slack, an approach the plan ends on a turn ends on a straight
   CHECK_FALSE(ends_straight(within_less));
   CHECK(first_path(0.0).length_m() == Approx(tour[0].length_m()).margin(1e-12));  // the default: the plan
 
+  SECTION("the last weed of a tour that may go on is reached at the plan's heading; of one that ends, straight") {
+    // The same approach with no leg on known: alone, the straight finish is
+    // the shorter, but where more legs may follow (a live mission hands its
+    // follower a leg at a time) it could cost the next one a loop.
+    REQUIRE(straight.length_m() < tour[0].length_m());
+    const auto last_path = [&](bool may_go_on) {
+      nmpc::NmpcController controller(unicycle_nlp, test::untimed());
+      nmpc::FollowerSettings settings;
+      settings.turning_radius_m = kRho;
+      settings.straight_finish_slack_m = 10.0;
+      settings.tour_may_go_on = may_go_on;
+      nmpc::TourFollower follower(controller, {tour[0]}, settings);
+      (void)follower.update(std::vector{start.x_m, start.y_m, start.heading_rad}, 0.0);
+      return follower.current_path();
+    };
+    CHECK(ends_straight(last_path(false)));
+    const dubins::Path may_go_on = last_path(true);
+    CHECK_FALSE(ends_straight(may_go_on));
+    CHECK(may_go_on.length_m() == Approx(tour[0].length_m()).margin(1e-12));
+  }
   SECTION("near the fence or an obstacle, the plan's heading at the weed is kept: it is also the way out") {
     // The next weed straight on from the straight finish, so that only the
     // tree decides.

@@ -103,8 +103,16 @@ struct FollowerSettings {
   // than this much longer than along the plan, the follower drives that
   // instead, if both keep within keep_within. Near the fence or an obstacle
   // (two turning radii), and before a detour, the plan's heading is kept:
-  // it is also the way out. 0: the plan as it is.
+  // it is also the way out; on the last segment too where the tour may go
+  // on (tour_may_go_on). 0: the plan as it is.
   double straight_finish_slack_m = 0.0;
+  // Whether more segments may follow the tour's last (replace_after; a
+  // live mission hands its follower a leg at a time): then the last weed is
+  // reached at the plan's heading, by straight finishes and retries alike,
+  // since a heading the plan did not choose can cost the leg to come a loop
+  // (meadow, weeds found on the way, slip 0.005 / 1 cm fixes: 437 m driven
+  // when straight finishes weighed no leg on, 373 m at the plan's headings).
+  bool tour_may_go_on = false;
   // Approaches per weed, the first included; then the weed is missed.
   int max_tries = 3;
   // Paths re-planned from the robot's pose per weed after it was pushed off
@@ -198,7 +206,8 @@ class TourFollower : public Driver {
   std::optional<dubins::Path> straight_finish(const dubins::Path& path) const;
   // Whether the current segment's weed may be reached at another heading
   // than the plan's: not near the fence or an obstacle, where the plan's
-  // heading is also the way out, nor before a detour, which leaves at it.
+  // heading is also the way out, nor before a detour, which leaves at it,
+  // nor on the last segment of a tour that may go on.
   bool heading_at_weed_is_free() const;
   // The length of the leg on from `at` (the current weed at some heading)
   // to the next segment's end, if that leg is free in `within` (null: any;
