@@ -52,13 +52,13 @@ DwellRun stand_on_weed(StdAt std_at, double until_s, const nmpc::FollowerSetting
   return run;
 }
 
-}  // namespace
-
 // A standing robot's fixes add information at a steady rate: 1/sigma^2
 // grows by `per_s` a second from 3 cm at the dwell's start.
 auto narrowing(double per_s) {
   return [per_s](double s) { return 1.0 / std::sqrt(1.0 / (0.03 * 0.03) + per_s * std::max(0.0, s)); };
 }
+
+}  // namespace
 
 TEST_CASE("on the weed but not yet sure of it at the dwell's end, the robot stands on until it is, without a retry",
           "[nmpc][follower][dwell]") {
