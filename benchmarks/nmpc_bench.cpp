@@ -7,6 +7,7 @@
 //              [--processes 2 | --threads 2] [--ipopt-clock wallclock|stock]
 //              [--warm-mu X] [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]
 //              [--tour tour.csv [--radius M]] [--step-log FILE] [--cost brake-late|paper]
+//              [--realtime]
 //
 // --tour drives the stops of a tour.csv (as `rumex plan` writes it) instead
 // of the ten-weed tour, from its first stop, with Dubins segments of --radius
@@ -18,7 +19,18 @@
 // now and then; no controller can meet a deadline through that). The core is
 // kept busy for a second before a budgeted run.
 // --step-log writes every step of the (last) run as CSV: where the longest
-// steps are, by segment, phase, status, iterations and the follower's events.
+// steps are, by segment, phase, status, iterations and the follower's events,
+// and what the system did to the thread in each (CPU time, page faults,
+// preemptions: a late step with little CPU time waited for the core).
+// --realtime runs each control step as a robot's control thread runs: at
+// SCHED_FIFO (no ordinary task preempts it; on the 2-core VM such preemptions
+// of ~6 ms were the late steps that remained), its memory locked, one step
+// per period of twice the budget (time compressed: the plant does not wait
+// for 0.1 s). Between steps the thread is an ordinary one again and spins to
+// the next period: the other tasks get the core then, the kernel's throttle
+// of real-time threads (95 % of each second) never applies, and the core
+// stays busy (a core left idle between steps ran them 20-100 % slower per
+// iteration). Needs root or CAP_SYS_NICE.
 // --cost paper drives the paper's cost (no distance pull) instead of the
 // module's default (issue 17).
 // --linear-solver both runs MUMPS and ours one after the other in this
@@ -28,7 +40,10 @@
 // process (ours only), results compared bit for bit with a one-thread run.
 #include <fmt/format.h>
 #include <sched.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -56,6 +71,7 @@ constexpr const char* kUsage =
     "                  [--processes 2 | --threads 2] [--ipopt-clock wallclock|stock]\n"
     "                  [--warm-mu X] [--primal-warm-start] [--ipopt NAME=VALUE]... [--budget S]\n"
     "                  [--tour tour.csv [--radius M]] [--step-log FILE] [--cost brake-late|paper]\n"
+    "                  [--realtime]\n"
     "The closed loop over the ten-weed test tour (or --tour's stops) with a generated OCP (--model, of\n"
     "this build's modules; default unicycle, the paper's):\n"
     "per-step solve times, iterations, the share in generated code and in the linear solver. With\n"
@@ -73,6 +89,7 @@ struct Options {
   nmpc::NmpcSettings settings;
   nmpc::Tuning tuning;  // empty: the module's default cost
   std::string step_log_path;
+  bool realtime = false;
 };
 
 // --ipopt NAME=VALUE: Ipopt types its options, so a whole integer goes in as
@@ -101,6 +118,27 @@ void pin_to(int cpu) {
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);
   if (sched_setaffinity(0, sizeof set, &set) != 0) std::perror("nmpc_bench: sched_setaffinity");
+}
+
+// On: SCHED_FIFO for the calling thread and every page of the process locked
+// in memory, as a robot's control thread runs; throws when the system
+// refuses. Off: back to an ordinary thread.
+void set_realtime(bool on) {
+  sched_param priority{};
+  priority.sched_priority = on ? 50 : 0;
+  if (sched_setscheduler(0, on ? SCHED_FIFO : SCHED_OTHER, &priority) != 0)
+    throw std::runtime_error("--realtime: SCHED_FIFO refused (needs root or CAP_SYS_NICE)");
+}
+
+// Spins until the next multiple of `period_s` since `start`: the step
+// period of a --realtime run.
+void wait_for_next_period(std::chrono::steady_clock::time_point start, double period_s, long& period_index) {
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(period_s));
+  const auto now = std::chrono::steady_clock::now();
+  do ++period_index; while (start + period * period_index <= now);  // a late step skips to the next slot
+  while (std::chrono::steady_clock::now() < start + period * period_index) {
+  }
 }
 
 struct Run {
@@ -138,25 +176,74 @@ const char* phase_name(nmpc::Phase phase) {
   return "";
 }
 
-void write_step_log(const std::string& path, const sim::SimulationResult& r) {
+// What the operating system did to the control thread during one step: the
+// CPU time it got and the page faults and preemptions it met. A step whose
+// wall time is far above its CPU time waited for the core; one with page
+// faults touched memory for the first time.
+struct ThreadUsage {
+  double cpu_s = 0.0;
+  long minor_faults = 0, major_faults = 0, involuntary_switches = 0;
+
+  static ThreadUsage now() {
+    ThreadUsage u;
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    u.cpu_s = static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    rusage r{};
+    getrusage(RUSAGE_THREAD, &r);
+    u.minor_faults = r.ru_minflt;
+    u.major_faults = r.ru_majflt;
+    u.involuntary_switches = r.ru_nivcsw;
+    return u;
+  }
+  ThreadUsage operator-(const ThreadUsage& o) const {
+    return {cpu_s - o.cpu_s, minor_faults - o.minor_faults, major_faults - o.major_faults,
+            involuntary_switches - o.involuntary_switches};
+  }
+};
+
+void write_step_log(const std::string& path, const sim::SimulationResult& r, const std::vector<ThreadUsage>& usage) {
   std::ofstream out(path);
-  out << "t_s,step_ms,solve_ms,iterations,restoration_iterations,status,fallback,event,segment,phase,s\n";
-  for (const auto& row : r.log)
-    out << fmt::format("{:.2f},{:.3f},{:.3f},{},{},{},{},{},{},{},{:.6f}\n", row.t_s, row.step_time_s * 1e3,
-                       row.solve_time_s * 1e3, row.iterations, row.restoration_iterations, row.status,
-                       row.fallback ? 1 : 0, nmpc::to_string(row.event), row.segment, phase_name(row.phase), row.s);
+  out << "t_s,step_ms,solve_ms,iterations,restoration_iterations,status,fallback,event,segment,phase,s,"
+         "thread_cpu_ms,minor_faults,major_faults,involuntary_switches\n";
+  for (std::size_t k = 0; k < r.log.size(); ++k) {
+    const auto& row = r.log[k];
+    const ThreadUsage u = k < usage.size() ? usage[k] : ThreadUsage{};
+    out << fmt::format("{:.2f},{:.3f},{:.3f},{},{},{},{},{},{},{},{:.6f},{:.3f},{},{},{}\n", row.t_s,
+                       row.step_time_s * 1e3, row.solve_time_s * 1e3, row.iterations, row.restoration_iterations,
+                       row.status, row.fallback ? 1 : 0, nmpc::to_string(row.event), row.segment,
+                       phase_name(row.phase), row.s, u.cpu_s * 1e3, u.minor_faults, u.major_faults,
+                       u.involuntary_switches);
+  }
   if (!out) throw std::runtime_error(path + ": cannot write the step log");
 }
 
 Run run_tour(const rumex_nlp& model, nmpc::NmpcSettings settings, const nmpc::Tuning& tuning,
              const std::string& linear_solver, const std::vector<dubins::Path>& tour,
-             const std::string& step_log_path = {}) {
+             const std::string& step_log_path = {}, bool paced = false) {
   settings.ipopt.linear_solver = linear_solver;
   nmpc::NmpcController controller(model, settings);
   controller.set_tuning(tuning);
   const auto start = std::chrono::steady_clock::now();
   sim::SimulationSettings sim_settings;
   sim_settings.max_time_s = 36000.0;
+  std::vector<ThreadUsage> usage;  // per step, with --step-log
+  ThreadUsage before;
+  long period_index = 0;
+  const bool log_steps = !step_log_path.empty();
+  if (log_steps || paced)
+    sim_settings.before_step = [&](std::span<const double>) {
+      if (paced) set_realtime(true);
+      if (log_steps) before = ThreadUsage::now();
+    };
+  if (log_steps || paced)
+    sim_settings.after_step = [&](const sim::LogRow&, int) {
+      if (log_steps) usage.push_back(ThreadUsage::now() - before);
+      if (paced) {
+        set_realtime(false);
+        wait_for_next_period(start, 2.0 * settings.time_budget_s, period_index);
+      }
+    };
   // At rest on the first stop: the pose, then the model's other states at 0.
   std::vector<double> initial(static_cast<std::size_t>(controller.layout().nx), 0.0);
   initial[0] = tour[0].start.x_m;
@@ -164,7 +251,7 @@ Run run_tour(const rumex_nlp& model, nmpc::NmpcSettings settings, const nmpc::Tu
   initial[2] = tour[0].start.heading_rad;
   const auto r = sim::simulate(controller, tour, initial, sim_settings);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!step_log_path.empty()) write_step_log(step_log_path, r);
+  if (!step_log_path.empty()) write_step_log(step_log_path, r, usage);
 
   Run run;
   std::vector<double> ms, iterations, step_ms;
@@ -326,6 +413,7 @@ int main(int argc, char** argv) {
       else if (arg == "--budget") o.settings.time_budget_s = std::stod(value());
       else if (arg == "--tour") tour_path = value();
       else if (arg == "--step-log") o.step_log_path = value();
+      else if (arg == "--realtime") o.realtime = true;
       else if (arg == "--cost") {
         const std::string v = value();
         if (v == "paper") o.tuning = nmpc::Tuning::paper_cost();
@@ -350,6 +438,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool parallel = o.processes == 2 || o.threads == 2;
+  if (o.realtime && (parallel || !(o.settings.time_budget_s > 0.0))) {
+    std::cerr << "nmpc_bench: --realtime paces a single run's steps by its --budget\n";
+    return 2;
+  }
   if (o.processes < 1 || o.processes > 2 || o.threads < 1 || o.threads > 2 || (o.processes == 2 && o.threads == 2)) {
     std::cerr << "nmpc_bench: --processes 2 or --threads 2, not both\n";
     return 2;
@@ -383,7 +475,17 @@ int main(int argc, char** argv) {
       // busy second): a robot's computer that runs its loop is not idle when
       // the mission starts.
       if (o.settings.time_budget_s > 0.0) machine_stalls(1.0);
-      Run run = run_tour(*o.model, o.settings, o.tuning, o.linear_solvers[k], o.tour, o.step_log_path);
+      try {
+        if (o.realtime) {  // refused here, before the run, rather than inside it
+          set_realtime(true);
+          set_realtime(false);
+          if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) throw std::runtime_error("--realtime: mlockall refused");
+        }
+      } catch (const std::exception& e) {
+        std::cerr << "nmpc_bench: " << e.what() << "\n";
+        return 2;
+      }
+      Run run = run_tour(*o.model, o.settings, o.tuning, o.linear_solvers[k], o.tour, o.step_log_path, o.realtime);
       if (o.settings.time_budget_s > 0.0) run.json.insert(run.json.size() - 1, ", " + machine_stalls(run.wall_s));
       json += (k ? ",\n " : "") + run.json;
     }

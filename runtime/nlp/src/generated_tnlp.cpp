@@ -121,12 +121,27 @@ bool GeneratedTnlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Inde
   if (state_.time_budget_s > 0.0) {
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - state_.solve_start).count();
+    const bool restoring = mode == Ipopt::RestorationPhaseMode;
     // Iteration 0 ends Ipopt's initialisation, which is no iteration's length.
-    if (iter > 0)
-      state_.longest_iteration_s = std::max(state_.longest_iteration_s,
-                                            std::chrono::duration<double>(now - state_.last_iteration_end).count());
+    if (iter > 0) {
+      const double iteration_s = std::chrono::duration<double>(now - state_.last_iteration_end).count();
+      state_.longest_iteration_s = std::max(state_.longest_iteration_s, iteration_s);
+      if (restoring) {
+        auto& recent = state_.recent_restoration_iterations_s;
+        recent[state_.next_restoration_slot] = iteration_s;
+        state_.next_restoration_slot = (state_.next_restoration_slot + 1) % recent.size();
+      }
+    }
     state_.last_iteration_end = now;
-    if (elapsed + state_.longest_iteration_s > state_.time_budget_s) {
+    double next_iteration_s = state_.longest_iteration_s;
+    if (restoring) {
+      // The second longest of the recent ones: a single iteration the
+      // machine stalled should not cut the next sixteen short.
+      auto recent = state_.recent_restoration_iterations_s;
+      std::nth_element(recent.begin(), recent.end() - 2, recent.end());
+      next_iteration_s = std::max(next_iteration_s, recent[recent.size() - 2]);
+    }
+    if (elapsed + next_iteration_s > state_.time_budget_s) {
       state_.budget_exceeded = true;
       return false;  // Ipopt stops with User_Requested_Stop
     }

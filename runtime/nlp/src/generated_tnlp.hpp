@@ -3,7 +3,9 @@
 
 #include <IpTNLP.hpp>
 
+#include <array>
 #include <chrono>
+#include <cstddef>
 #include <vector>
 
 #include "rumex/nlp/ipopt_solver.hpp"
@@ -28,6 +30,12 @@ struct TnlpState {
   // whose next iteration would likely end past it, not only one already past.
   std::chrono::steady_clock::time_point last_iteration_end;
   double longest_iteration_s = 0.0;
+  // Kept across solves: the lengths of the last restoration-phase
+  // iterations. Ipopt's restoration phase is entered from a solve's first
+  // iterations, which are too few and too cheap to foretell its iterations,
+  // two to three times as long (1.0-1.2 ms against 0.4 ms on the meadow).
+  std::array<double, 16> recent_restoration_iterations_s{};
+  std::size_t next_restoration_slot = 0;
   int iterations = 0;
   int restoration_iterations = 0;
   double barrier_mu = 0.0;

@@ -229,10 +229,25 @@ SolveResult IpoptSolver::solve() {
 
 void IpoptSolver::prepare() {
   if (impl_->structure_known) return;
-  const double budget_s = impl_->state.time_budget_s;
-  impl_->state.time_budget_s = 1e-300;  // stops at the first check, after the set-up
+  TnlpState& s = impl_->state;
+  const double budget_s = s.time_budget_s;
+  const int iteration_budget = s.iteration_budget;
+  s.time_budget_s = 1e-300;  // stops at the first check, after the set-up
   solve();
-  impl_->state.time_budget_s = budget_s;
+  s.time_budget_s = 0.0;
+  // Ipopt builds its restoration phase's objects (its problem, iterates and
+  // their vectors) when a solve first enters it, and that first entry also
+  // meets every page of that memory and that code for the first time: on the
+  // meadow's budgeted tour it made the only step past 2.5 ms of a run (62
+  // page faults in two iterations, 2.59 ms). Two iterations in it now.
+  std::string start_with_resto = "no";  // Ipopt's default, unless the options set it
+  impl_->app->Options()->GetStringValue("start_with_resto", start_with_resto, "");
+  set_option("start_with_resto", std::string("yes"));
+  s.iteration_budget = 2;
+  solve();
+  set_option("start_with_resto", start_with_resto);
+  s.iteration_budget = iteration_budget;
+  s.time_budget_s = budget_s;
 }
 
 }  // namespace rumex::nlp

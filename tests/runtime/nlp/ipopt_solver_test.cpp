@@ -61,6 +61,28 @@ TEST_CASE("iterations in the restoration phase are counted apart", "[nlp][restor
   CHECK(r.objective == Approx(direct.objective).epsilon(1e-8));
 }
 
+TEST_CASE("prepare leaves the solves after it as they would have been", "[nlp][prepare]") {
+  // prepare() runs a solve into the restoration phase and back out; none of
+  // that may reach the next solve, nor undo an option the caller chose.
+  for (const std::string start_with_resto : {"no", "yes"}) {
+    IpoptOptions options;
+    options.string_options = {{"start_with_resto", start_with_resto}};
+    IpoptSolver unprepared(hs071_nlp, options);
+    IpoptSolver prepared(hs071_nlp, options);
+    prepared.prepare();
+    for (int round = 0; round < 2; ++round) {
+      const SolveResult a = unprepared.solve();
+      const SolveResult b = prepared.solve();
+      REQUIRE(a.status == SolveStatus::kSolved);
+      CHECK(b.status == a.status);
+      CHECK(b.iterations == a.iterations);
+      CHECK(b.restoration_iterations == a.restoration_iterations);
+      CHECK(b.solution.x == a.solution.x);
+      CHECK(b.solution.lambda_g == a.solution.lambda_g);
+    }
+  }
+}
+
 TEST_CASE("Ipopt's second-order derivative checker finds no error in HS071", "[nlp][hs071][derivative-test]") {
   const auto log = std::filesystem::temp_directory_path() / "rumex_hs071_derivative_test.txt";
   IpoptOptions options;

@@ -106,8 +106,10 @@ class IpoptSolver {
 
   // Stop a solve within this much wall time: checked after every iteration,
   // it stops the solve once the next iteration, as long as the longest one so
-  // far, would end past the budget (Ipopt 3.11 has no time limit of its own).
-  // Overshoot is then Ipopt's start-up plus one unusually long iteration.
+  // far, would end past the budget (Ipopt 3.11 has no time limit of its own);
+  // in the restoration phase, as long as the recent solves' restoration
+  // iterations too, which are dearer than the ones before it. Overshoot is
+  // then Ipopt's start-up plus one unusually long iteration.
   // 0 or less: no budget.
   void set_time_budget(double seconds);
   // Stop a solve after this many iterations as if its time had run out
@@ -125,7 +127,9 @@ class IpoptSolver {
   // What the first solve would pay once, done now: Ipopt's set-up of the
   // problem's structure and the linear solver's ordering and analysis (2.5-3
   // ms for the NMPC, more than a 2 ms deadline), by a solve from the current
-  // start stopped before its first iteration. Later solves are unchanged.
+  // start stopped before its first iteration; and the first entry into
+  // Ipopt's restoration phase, which builds that phase's objects, by two
+  // iterations of a solve that starts there. Later solves are unchanged.
   void prepare();
 
  private:
