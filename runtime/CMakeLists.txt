@@ -181,6 +181,7 @@ add_library(rumex_cli STATIC
   cli/external_tool.cpp
   cli/start_pose.cpp
   cli/reachable_weeds.cpp
+  cli/loop_report.cpp
   cli/stages.cpp
   cli/live_stage.cpp
   cli/plan_command.cpp

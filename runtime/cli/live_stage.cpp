@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "loop_report.hpp"
 #include "rumex/io/outputs.hpp"
 #include "rumex/mission/metrics.hpp"
 #include "rumex/report/figures.hpp"
@@ -64,6 +65,7 @@ LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args,
   }
   stage.metrics = mission::measure(plan.loaded.field, stage.live.first_plan, plan.reference, as_driven, stage.limits,
                                    drive_args.tolerance_m, drive_args.robot_radius_m);
+  stage.throughput = mission::measure_throughput(model, as_driven, stage.limits, drive_args.dwell_s);
   stage.offline_plan_m = plan.tours.front().tour.length_m;
   return stage;
 }
@@ -96,6 +98,7 @@ void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder&
                     {"weeds_hidden", live.map.hidden.size()},
                     {"weeds_never_seen", live.never_seen},
                     {"weeds_reached", m.weeds_reached},
+                    {"weeds_missed", m.weeds_missed},
                     {"false_visited", live.false_visited},
                     {"weeds_added", count(mission::LiveEventKind::kAdded)},
                     {"weeds_dropped", count(mission::LiveEventKind::kDropped)},
@@ -112,8 +115,12 @@ void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder&
                     {"solve_p99_ms", m.solve_p99_ms},
                     {"solver_failures", m.solver_failures},
                     {"constraint_violations", m.constraint_violations},
+                    {"geofence_breaches", m.fence_breaches},
+                    {"obstacle_crossings", m.obstacle_crossings},
                     {"samples_outside_fence", m.samples_outside_fence},
-                    {"samples_in_obstacles", m.samples_in_obstacles}};
+                    {"samples_in_obstacles", m.samples_in_obstacles},
+                    {"trouble", trouble_json(m.trouble)},
+                    {"time", time_json(stage.throughput, false)}};
   out.add("metrics.json", json.dump(2) + "\n");
   out.add("log.csv", io::log_csv(live.result, stage.limits.model));
   mission::Drive drawn;
@@ -149,9 +156,11 @@ std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
                    m.max_final_error_m ? fmt::format(" (max final error {:.3f} m)", *m.max_final_error_m) : std::string(),
                    live.never_seen, live.false_visited, m.driven_length_m, m.sim_time_s,
                    m.finished ? "" : " (stopped at the time limit)");
+  t += recovered_line(m.trouble);
   if (!plan.loaded.field.boundary.empty() || !plan.loaded.field.obstacles.empty())
     t += fmt::format("driven path     {} samples across the fence, {} within an obstacle's clearance\n",
                      m.samples_outside_fence, m.samples_in_obstacles);
+  t += time_line(stage.throughput, false);
   t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed\n", m.solve_median_ms, m.solve_p99_ms,
                    m.trouble.solves_failed);
   t += fmt::format("constraints     {}\n", m.constraint_violations == 0

@@ -9,6 +9,7 @@
 #include "progress.hpp"
 #include "rumex/mission/live_drive.hpp"
 #include "rumex/mission/metrics.hpp"
+#include "rumex/mission/throughput.hpp"
 #include "stages.hpp"
 
 namespace rumex::cli {
@@ -19,6 +20,7 @@ struct LiveStage {
   // Of the true field: weeds reached among all true weeds, solves, limits,
   // the driven path against fence and obstacles.
   mission::Metrics metrics;
+  mission::Throughput throughput;  // where the time went (no floor: the segments changed as it drove)
   double offline_plan_m = 0.0;  // the coupled plan of the whole true field (plan.tours[0])
 };
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rumex/io/outputs.hpp"
+#include "loop_report.hpp"
 #include "rumex/report/figures.hpp"
 #include "start_pose.hpp"
 
@@ -287,27 +288,8 @@ void add_drive_files(const PlanStage& plan, const DriveStage& stage, const Drive
                     {"obstacle_crossings", m.obstacle_crossings},
                     {"samples_outside_fence", m.samples_outside_fence},
                     {"samples_in_obstacles", m.samples_in_obstacles},
-                    {"trouble",
-                     {{"measurements_missing", m.trouble.measurements_missing},
-                      {"measurements_rejected", m.trouble.measurements_rejected},
-                      {"estimator_resets", m.trouble.estimator_resets},
-                      {"safe_stop_samples", m.trouble.safe_stop_samples},
-                      {"solves_failed", m.trouble.solves_failed},
-                      {"solves_cut_by_budget", m.trouble.solves_cut},
-                      {"retries", m.trouble.retries},
-                      {"rejoins", m.trouble.rejoins},
-                      {"detours", m.trouble.detours}}},
-                    {"time",
-                     {{"mission_s", stage.throughput.mission_s},
-                      {"driving_s", stage.throughput.driving_s},
-                      {"stopping_s", stage.throughput.stopping_s},
-                      {"dwelling_s", stage.throughput.dwelling_s},
-                      {"below_0_1_mps_s", stage.throughput.slow_s},
-                      {"floor_s", stage.throughput.floor_s},
-                      {"over_floor", stage.throughput.floor_ratio()},
-                      {"weeds_per_hour", stage.throughput.weeds_per_hour()},
-                      {"floor_v_max_mps", stage.throughput.v_max_mps},
-                      {"floor_a_max_mps2", stage.throughput.a_max_mps2}}},
+                    {"trouble", trouble_json(m.trouble)},
+                    {"time", time_json(stage.throughput, true)},
                     {"model", args.model},
                     {"linear_solver", args.linear_solver},
                     {"position_tolerance_m", args.tolerance_m}};
@@ -376,20 +358,11 @@ std::string summary(const PlanStage& plan, const DriveStage* drive) {
                      m.max_final_error_m ? fmt::format("max final error {:.3f} m", *m.max_final_error_m)
                                          : std::string("no weed treated"),
                      m.driven_length_m, m.sim_time_s, m.finished ? "" : " (stopped at the time limit)");
-    const sim::TroubleCounts& c = m.trouble;
-    if (c.retries + c.rejoins + c.measurements_missing + c.measurements_rejected + c.safe_stop_samples + c.solves_cut > 0)
-      t += fmt::format("recovered       {} retries and {} rejoins ({} round an obstacle), {} measurements missing, {} "
-                       "rejected, {} estimator resets, {} samples braking blind, {} solves cut by the budget\n",
-                       c.retries, c.rejoins, c.detours, c.measurements_missing, c.measurements_rejected,
-                       c.estimator_resets, c.safe_stop_samples, c.solves_cut);
+    t += recovered_line(m.trouble);
     if (!plan.loaded.field.boundary.empty() || !plan.loaded.field.obstacles.empty())
       t += fmt::format("driven path     {} samples across the fence, {} within an obstacle's clearance\n",
                        m.samples_outside_fence, m.samples_in_obstacles);
-    const mission::Throughput& time = drive->throughput;
-    t += fmt::format("time            {:.1f} s: driving {:.1f}, stopping {:.1f}, dwelling {:.1f}; {:.1f} s below "
-                     "{:g} m/s; floor {:.1f} s ({:.2f} x); {:.0f} weeds per hour\n",
-                     time.mission_s, time.driving_s, time.stopping_s, time.dwelling_s, time.slow_s, time.slow_speed_mps,
-                     time.floor_s, time.floor_ratio(), time.weeds_per_hour());
+    t += time_line(drive->throughput, true);
     // A solve cut by the budget before its iterate was feasible is no
     // failure (the next one resumes it), but its prediction was not applied.
     const int cut_unapplied = m.solver_failures - m.trouble.solves_failed;

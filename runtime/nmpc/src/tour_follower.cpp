@@ -446,7 +446,7 @@ bool TourFollower::may_yet_be_sure(double error_m, double position_std_m, double
   const double waited_s = t_s - phase_start_s_;
   if (!(position_std_m > 0.0) || !(dwell_start_std_m_ > 0.0) || !(waited_s > 0.0))
     return error_m <= settings_.position_tolerance_m;
-  const double end_s = settings_.dwell_s + settings_.confirm_dwell_s;
+  const double end_s = longest_dwell_s();
   const double information_now = 1.0 / (position_std_m * position_std_m);
   const double rate = std::max(0.0, information_now - 1.0 / (dwell_start_std_m_ * dwell_start_std_m_)) / waited_s;
   const double std_at_end_m = 1.0 / std::sqrt(information_now + rate * (end_s - waited_s));
@@ -481,7 +481,7 @@ Event TourFollower::decide(std::span<const double> state, double t_s, double pos
         current_.treated_at_s = t_s;
         current_.final_error_m = error;
         next_segment(state, t_s);
-      } else if (t_s - phase_start_s_ < settings_.dwell_s + settings_.confirm_dwell_s &&
+      } else if (t_s - phase_start_s_ < longest_dwell_s() &&
                  may_yet_be_sure(error, position_std_m, t_s)) {
         // Likely on the weed, not yet sure: every fix of a standing robot
         // narrows the estimate, and a few seconds more cost less than the

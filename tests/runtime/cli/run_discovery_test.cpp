@@ -43,6 +43,20 @@ TEST_CASE("rumex run on a field known in part: weeds found on the way treated, f
   CHECK(m["weeds_reached"].get<int>() == 12 - m["weeds_never_seen"].get<int>());
   CHECK(m["solver_failures"] == 0);
   CHECK(m["constraint_violations"] == 0);
+  // The closed loop's own report, as for a field known from the start:
+  // what it recovered from, and where its time went.
+  CHECK(m["weeds_missed"] == 0);
+  CHECK(m["trouble"]["solves_failed"] == 0);
+  CHECK(m["trouble"]["retries"].get<int>() >= 0);
+  const json& time = m["time"];
+  const double phases_s = time["driving_s"].get<double>() + time["stopping_s"].get<double>() +
+                          time["dwelling_s"].get<double>();
+  CHECK(phases_s == Approx(time["mission_s"].get<double>()).margin(0.11));
+  CHECK(time["dwelling_s"].get<double>() >= 1.0 * m["weeds_reached"].get<int>() - 1e-6);  // the default 1 s dwell
+  CHECK(time["weeds_per_hour"].get<double>() ==
+        Approx(m["weeds_reached"].get<int>() * 3600.0 / time["mission_s"].get<double>()));
+  CHECK_FALSE(time.contains("floor_s"));  // the segments changed as it drove
+  CHECK_THAT(r.out, Catch::Contains("weeds per hour"));
 
   // The log: one line per event; the additions are the hidden weeds seen,
   // each treated afterwards, and each false weed dropped, never treated.

@@ -246,6 +246,9 @@ class TourFollower : public Driver {
   // the rest of confirm_dwell_s may still make it sure
   // (FollowerSettings::confirm_hope_sigmas).
   bool may_yet_be_sure(double error_m, double position_std_m, double t_s) const;
+  // The longest a robot stands on a weed before it is judged or retried:
+  // the dwell and the wait for a sure estimate.
+  double longest_dwell_s() const { return settings_.dwell_s + settings_.confirm_dwell_s; }
   // Before a solve: the speed limit near the fence or an obstacle
   // (FollowerSettings::near_obstacle_speed_mps) and on the approach
   // (approach_margin_sigmas), from the robot's pose, its distance to the
