@@ -93,10 +93,17 @@ std::vector<int> double_bridge(Tour& t, std::mt19937_64& rng) {
   return ends;
 }
 
-// The starting order: the Euclidean tour; for an open path, with the anchor
-// put where it lengthens the tour least, then rotated to the front.
+// The starting order: the caller's (an open path's after the anchor), else
+// the Euclidean tour; for an open path, with the anchor put where it
+// lengthens the tour least, then rotated to the front.
 std::vector<int> starting_order(const std::vector<Weed>& weeds, const std::vector<Weed>& all, int anchor,
                                 const PlanOptions& options) {
+  if (!options.start_order.empty()) {
+    std::vector<int> order;
+    if (anchor >= 0) order.push_back(anchor);
+    order.insert(order.end(), options.start_order.begin(), options.start_order.end());
+    return order;
+  }
   std::vector<int> order = detail::euclidean_order(weeds, options);
   if (anchor < 0) return order;
   const int n = static_cast<int>(order.size());
@@ -186,6 +193,7 @@ double dubins_tour_length(const std::vector<Weed>& weeds, const std::vector<int>
 Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   detail::check_field(weeds);
   detail::check_options(options);
+  if (!options.start_order.empty()) detail::check_permutation(options.start_order, weeds.size(), "start_order");
   const bool one_thread = options.threads == 1 || detail::one_core_only;  // asked, or inside a one-core planner call
   const detail::OneCore on_this_thread(one_thread);
   const auto start = std::chrono::steady_clock::now();

@@ -39,15 +39,19 @@ void check_options(const PlanOptions& o) {
     throw std::invalid_argument("planner: removal rounds must be >= 0, or -1 for 100 per weed");
 }
 
-std::vector<int> euclidean_order(const std::vector<Weed>& weeds, const PlanOptions& o) {
-  if (o.euclidean_order.empty()) return euclidean_tour(weeds).order;
-  std::vector<int> sorted = o.euclidean_order;
+void check_permutation(const std::vector<int>& order, std::size_t weeds, const char* what) {
+  std::vector<int> sorted = order;
   std::sort(sorted.begin(), sorted.end());
-  bool permutation = sorted.size() == weeds.size();
+  bool permutation = sorted.size() == weeds;
   for (std::size_t i = 0; permutation && i < sorted.size(); ++i) permutation = sorted[i] == static_cast<int>(i);
   if (!permutation)
-    throw std::invalid_argument("planner: euclidean_order must list every weed exactly once (" +
-                                std::to_string(weeds.size()) + " weeds)");
+    throw std::invalid_argument(std::string("planner: ") + what + " must list every weed exactly once (" +
+                                std::to_string(weeds) + " weeds)");
+}
+
+std::vector<int> euclidean_order(const std::vector<Weed>& weeds, const PlanOptions& o) {
+  if (o.euclidean_order.empty()) return euclidean_tour(weeds).order;
+  check_permutation(o.euclidean_order, weeds.size(), "euclidean_order");
   return o.euclidean_order;
 }
 

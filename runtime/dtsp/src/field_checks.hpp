@@ -24,4 +24,8 @@ inline double distance(const Weed& a, const Weed& b) {
 // weeds), else the Euclidean tour's order computed now.
 std::vector<int> euclidean_order(const std::vector<Weed>& weeds, const PlanOptions& o);
 
+// Throws std::invalid_argument, naming the option `what`, unless `order`
+// holds each of 0 .. weeds - 1 exactly once.
+void check_permutation(const std::vector<int>& order, std::size_t weeds, const char* what);
+
 }  // namespace rumex::dtsp::detail

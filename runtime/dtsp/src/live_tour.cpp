@@ -96,6 +96,12 @@ int LiveTour::add_weed(const Weed& weed) {
       throw std::invalid_argument("live tour: the weed is within 1 mm of weed " + std::to_string(s.id) +
                                   ", treated already");
   const int id = next_id_++;
+  insert_stop({id, weed, 0.0});
+  return id;
+}
+
+void LiveTour::insert_stop(const LiveStop& stop) {
+  const Weed& weed = stop.weed;
   const int k = options_.headings;
   auto candidate = [&](int h) { return dubins::Pose{weed.x_m, weed.y_m, grid_heading(h, k)}; };
 
@@ -104,8 +110,8 @@ int LiveTour::add_weed(const Weed& weed) {
     if (options_.end)
       for (int h = 1; h < k; ++h)
         if (edge_m(candidate(h), *options_.end) < edge_m(candidate(best), *options_.end)) best = h;
-    stops_.push_back({id, weed, grid_heading(best, k)});
-    return id;
+    stops_.push_back({stop.id, weed, grid_heading(best, k)});
+    return;
   }
 
   // The places: after position p, between stops p and p + 1 (or after the
@@ -162,10 +168,9 @@ int LiveTour::add_weed(const Weed& weed) {
       if (o.bound_m < best.bound_m) best = o;
   }
   const int at = best.after + 1;
-  stops_.insert(stops_.begin() + at, LiveStop{id, weed, grid_heading(best.heading, k)});
+  stops_.insert(stops_.begin() + at, LiveStop{stop.id, weed, grid_heading(best.heading, k)});
   repair_headings(std::max(1, at - options_.repair_reach),
                   std::min(static_cast<int>(stops_.size()) - 1, at + options_.repair_reach));
-  return id;
 }
 
 // A path DP over the stops first..last, each at K grid headings or its own,
@@ -231,6 +236,30 @@ bool LiveTour::adopt(std::vector<LiveStop> better) {
   if (length_of(better, std::nullopt) >= length_of(stops_, std::nullopt)) return false;
   stops_ = std::move(better);
   return true;
+}
+
+bool LiveTour::adopt_rebased(const std::vector<LiveStop>& earlier) {
+  if (stops_.empty() || earlier.empty() || earlier.front().id != stops_.front().id ||
+      earlier.front().heading_rad != stops_.front().heading_rad)
+    throw std::invalid_argument("live tour: a plan to adopt must keep the stop driven to now, at its heading");
+  std::vector<int> theirs;
+  for (const LiveStop& s : earlier) {
+    if (!std::isfinite(s.heading_rad)) throw std::invalid_argument("live tour: a plan to adopt has a non-finite heading");
+    theirs.push_back(s.id);
+  }
+  std::sort(theirs.begin(), theirs.end());
+  if (std::adjacent_find(theirs.begin(), theirs.end()) != theirs.end())
+    throw std::invalid_argument("live tour: a plan to adopt holds a weed twice");
+  // The earlier plan's order of the weeds still here, then the ones found
+  // since, each put in as if just seen: a copy, so that the tour is left as
+  // it was if the result is no shorter.
+  LiveTour rebased = *this;
+  rebased.stops_.clear();
+  for (const LiveStop& s : earlier)
+    if (contains(s.id)) rebased.stops_.push_back({s.id, stops_[position_of(s.id)].weed, s.heading_rad});
+  for (const LiveStop& s : stops_)
+    if (!std::binary_search(theirs.begin(), theirs.end(), s.id)) rebased.insert_stop(s);
+  return adopt(std::move(rebased.stops_));
 }
 
 }  // namespace rumex::dtsp

@@ -115,6 +115,7 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
     mission_settings.tour.free_space = std::make_shared<dtsp::FreeSpaceLengths>(planning_space(field, robot_radius_m));
   mission_settings.follower = sim_settings.follower;
   mission_settings.improve = improve;
+  mission_settings.improve_fine_headings = plan.refine_headings;
   mission_settings.wait_for_improvement = true;
 
   nmpc::NmpcController controller(model, drive_settings.nmpc);

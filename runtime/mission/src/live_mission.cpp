@@ -1,6 +1,7 @@
 #include "rumex/mission/live_mission.hpp"
 
 #include <chrono>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 
@@ -49,6 +50,8 @@ LiveMission::LiveMission(nmpc::NmpcController& controller, const std::vector<dts
   // The follower's job ends on the last weed: a tour that must drive on to
   // an end pose is not one it can keep in step.
   if (settings_.tour.end) throw std::invalid_argument("live mission: the tour ends on its last weed (no end pose)");
+  if (settings_.improve_fine_headings < 0)
+    throw std::invalid_argument("live mission: improve_fine_headings must be >= 0 (0: the search's own headings)");
   settings_.follower.turning_radius_m = settings_.tour.turning_radius_m;
   settings_.follower.tour_may_go_on = true;  // its follower sees a leg at a time
   if (tour_.empty())
@@ -169,13 +172,16 @@ void LiveMission::on_arrival(double t_s) {
     try {
       found = improvement_.get();
     } catch (const std::exception&) {
-      found.version = -1;  // a search that failed improves nothing; the drive goes on
+      found.stops.clear();  // a search that failed improves nothing; the drive goes on
     }
     const auto& stops = tour_.stops();
-    if (found.version == version_ && !stops.empty() && found.stops.front().id == stops.front().id &&
+    if (!found.stops.empty() && !stops.empty() && found.stops.front().id == stops.front().id &&
         found.stops.front().heading_rad == stops.front().heading_rad) {
+      // Weeds found or found absent while it ran are put in or left out:
+      // on the way through a field a third unmapped, a weed turns up on
+      // most legs, and a plan taken only if none had would seldom be taken.
       const double before = tour_.length_m();
-      if (tour_.adopt(std::move(found.stops))) {
+      if (tour_.adopt_rebased(found.stops)) {
         refresh_upcoming();
         log_.push_back({t_s, LiveEventKind::kImproved, tour_.stops().front().id, 1e3 * found.seconds, before,
                         tour_.length_m()});
@@ -194,15 +200,20 @@ void LiveMission::on_arrival(double t_s) {
   options.free_space = settings_.tour.free_space;
   options.open = dtsp::OpenEnds{rest.front().pose(), std::nullopt};
   options.euclidean_order.clear();  // of other weeds
+  options.start_order.resize(rest.size() - 1);
+  std::iota(options.start_order.begin(), options.start_order.end(), 0);  // the tour's order, as it stands
   options.progress = nullptr;       // not from another thread
   if (settings_.pause_improvement_while_solving)
     options.pause_point = [solving = solving_] { solving->wait(true); };
-  improvement_ = std::async(std::launch::async, [rest = std::move(rest), options, version = version_] {
+  improvement_ = std::async(std::launch::async, [rest = std::move(rest), options,
+                                                  fine = settings_.improve_fine_headings] {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<dtsp::Weed> weeds;
     for (std::size_t i = 1; i < rest.size(); ++i) weeds.push_back(rest[i].weed);
-    const dtsp::Plan plan = dtsp::plan_coupled(weeds, options);
-    Improvement found{{rest.front()}, version, 0.0};
+    dtsp::Plan plan = dtsp::plan_coupled(weeds, options);
+    if (fine > 0)
+      plan = dtsp::refine_headings(weeds, plan, fine, options.turning_radius_m, options.open, options.free_space.get());
+    Improvement found{{rest.front()}, 0.0};
     for (std::size_t i = 0; i < plan.order.size(); ++i) {
       dtsp::LiveStop stop = rest[static_cast<std::size_t>(plan.order[i]) + 1];
       stop.heading_rad = plan.headings_rad[i];
@@ -221,7 +232,6 @@ int LiveMission::add_weed(const dtsp::Weed& weed, double t_s) {
   const double before = tour_.length_m();
   const auto t0 = std::chrono::steady_clock::now();
   const int id = tour_.add_weed(weed);
-  ++version_;
   if (!idle_ && !front_dropped_) refresh_upcoming();
   const double latency_ms = milliseconds_since(t0);  // the insertion and the follower's next leg, as the loop pays them
   log_.push_back({t_s, LiveEventKind::kAdded, id, latency_ms, before, tour_.length_m()});
@@ -233,7 +243,6 @@ void LiveMission::remove_weed(int id, double t_s) {
   const bool driven_to = !idle_ && tour_.contains(id) && tour_.stops().front().id == id;
   const auto t0 = std::chrono::steady_clock::now();
   tour_.remove_weed(id);
-  ++version_;
   if (driven_to && tour_.empty())
     idle_ = true;  // nothing left: brake where it is
   else if (driven_to)

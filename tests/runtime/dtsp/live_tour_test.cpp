@@ -220,3 +220,50 @@ TEST_CASE("the live tour names what is wrong with a weed, an id or a plan to ado
   bad.turning_radius_m = 0.0;
   CHECK_THROWS_WITH(LiveTour(weeds, plan, bad), Catch::Contains("turning radius"));
 }
+
+TEST_CASE("a plan made before weeds were found or found absent is taken with them put in and left out",
+          "[dtsp][live]") {
+  // The background search plans the tour as it stood; by the time its plan
+  // is ready the camera has found a weed and found a mapped one absent.
+  const std::vector<Weed> weeds = uniform_field(10, 5.0, 5.0, 1);
+  const Plan plan = coupled_plan(weeds);
+  const std::vector<int>& o = plan.order;
+  LiveTour zigzag(weeds, Plan{{o[0], o[9], o[1], o[8], o[2], o[7], o[3], o[6], o[4], o[5]}, std::vector<double>(10, 0.0), 0.0});
+  std::vector<LiveStop> earlier;  // the search's plan of the ten: the planner's order
+  for (std::size_t i = 0; i < o.size(); ++i) earlier.push_back({o[i], weeds[o[i]], plan.headings_rad[i]});
+  earlier.front().heading_rad = 0.0;  // the stop driven to keeps its heading
+
+  const int found = zigzag.add_weed({2.5, 6.0});
+  zigzag.remove_weed(o[5]);
+  const double before_m = zigzag.length_m();
+  const std::multiset<int> ids_before = ids_of(zigzag);
+  REQUIRE(zigzag.adopt_rebased(earlier));
+  CHECK(zigzag.length_m() < before_m);
+  CHECK(ids_of(zigzag) == ids_before);  // every weed of the tour once: the found one in, the absent one out
+  CHECK(ids_of(zigzag).count(found) == 1);
+  CHECK(ids_of(zigzag).count(o[5]) == 0);
+  CHECK(zigzag.stops().front().id == o[0]);
+  // The plan's weeds come in the plan's order, the found one among them.
+  std::vector<int> planned_ids;
+  for (const LiveStop& s : zigzag.stops())
+    if (s.id != found) planned_ids.push_back(s.id);
+  std::vector<int> expected(o.begin(), o.end());
+  expected.erase(std::find(expected.begin(), expected.end(), o[5]));
+  CHECK(planned_ids == expected);
+
+  // The same plan again is no shorter: the tour stays as it is.
+  const std::vector<LiveStop> taken = zigzag.stops();
+  const double taken_m = zigzag.length_m();
+  CHECK_FALSE(zigzag.adopt_rebased(earlier));
+  CHECK(zigzag.stops().size() == taken.size());
+  CHECK(zigzag.length_m() == taken_m);
+  for (std::size_t i = 0; i < taken.size(); ++i) CHECK(zigzag.stops()[i].id == taken[i].id);
+
+  std::vector<LiveStop> wrong = earlier;
+  wrong.front().heading_rad = 1.0;
+  CHECK_THROWS_WITH(zigzag.adopt_rebased(wrong), Catch::Contains("driven to now"));
+  wrong = earlier;
+  wrong.push_back(earlier[3]);
+  CHECK_THROWS_WITH(zigzag.adopt_rebased(wrong), Catch::Contains("twice"));
+  CHECK_THROWS_WITH(zigzag.adopt_rebased({}), Catch::Contains("driven to now"));
+}

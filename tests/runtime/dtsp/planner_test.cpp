@@ -334,3 +334,33 @@ TEST_CASE("a search paused by its caller ends as one that was not: the pause is 
   o.threads = 2;
   CHECK_THROWS_WITH(plan_coupled(weeds, o), Catch::Contains("a pause point needs threads = 1"));
 }
+
+TEST_CASE("a search started from a tour's own order never ends longer than that tour", "[dtsp][coupled][start]") {
+  // What a robot's background search does: improve the tour it drives
+  // rather than start over from the straight-line order.
+  const std::vector<Weed> weeds = clustered_field(60, 8.0, 8.0, 4);
+  for (const bool open : {false, true}) {
+    INFO((open ? "open path" : "closed tour"));
+    PlanOptions strong;
+    strong.rounds = 200;
+    strong.time_limit_s = 1e6;  // ended by its rounds
+    if (open) strong.open = OpenEnds{{-1.0, 0.0, 0.0}, std::nullopt};
+    const Plan good = plan_coupled(weeds, strong);
+
+    PlanOptions quick = strong;  // the local search alone: no rounds, no kicks
+    quick.rounds = 0;
+    quick.removal_rounds = 0;
+    quick.threads = 1;
+    const Plan from_scratch = plan_coupled(weeds, quick);
+    quick.start_order = good.order;
+    const Plan from_good = plan_coupled(weeds, quick);
+    CHECK(from_good.length_m <= good.length_m + 1e-9);
+    CHECK(from_good.length_m < from_scratch.length_m);
+    std::vector<int> sorted = from_good.order;
+    std::sort(sorted.begin(), sorted.end());
+    for (int i = 0; i < 60; ++i) CHECK(sorted[i] == i);
+
+    quick.start_order.pop_back();
+    CHECK_THROWS_WITH(plan_coupled(weeds, quick), Catch::Contains("start_order must list every weed exactly once"));
+  }
+}

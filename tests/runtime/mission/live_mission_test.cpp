@@ -169,6 +169,51 @@ TEST_CASE("the background search's shorter plan of the rest is taken at a weed, 
   CHECK(drive().first == ids);
 }
 
+TEST_CASE("a shorter plan of the rest is taken though weeds were found while it was searched",
+          "[mission][live][closed-loop]") {
+  // The zigzag again, and a weed found on every leg: each search plans a
+  // tour that has changed by the time it is ready. Its plan is taken with
+  // the new weeds put in, so the drive still leaves the zigzag.
+  std::vector<dtsp::Weed> weeds;
+  for (int i = 0; i < 5; ++i) weeds.push_back({1.5 * i, 0.0}), weeds.push_back({1.5 * i, 3.0});
+  const dtsp::Plan zigzag{{0, 9, 2, 7, 4, 5, 6, 3, 8, 1}, std::vector<double>(10, 0.0), 0.0, false};
+  const std::vector<dtsp::Weed> found{{0.75, 3.0}, {2.25, 0.0}, {3.75, 3.0}, {5.25, 0.0},
+                                      {0.75, 0.0}, {2.25, 3.0}, {3.75, 0.0}, {5.25, 3.0}};
+  mission::LiveMissionSettings settings;
+  dtsp::PlanOptions search;
+  search.rounds = 20;
+  search.time_limit_s = 1e6;  // ended by its rounds
+  settings.improve = search;
+  settings.wait_for_improvement = true;
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  mission::LiveMission live(controller, weeds, zigzag, {-1.0, 0.0, 0.0}, settings);
+  std::vector<double> state(controller.layout().nx, 0.0);
+  state[0] = -1.0;
+  const double dt = controller.layout().dt_s;
+  std::size_t treated_seen = 0, next_found = 0;
+  int add_at = -1;
+  for (int k = 0; k < 8000 && !live.done(); ++k) {
+    const auto treated = static_cast<std::size_t>(std::count_if(
+        live.log().begin(), live.log().end(), [](const auto& e) { return e.kind == mission::LiveEventKind::kTreated; }));
+    if (treated > treated_seen) treated_seen = treated, add_at = k + 5;  // a few samples into the next leg
+    if (k == add_at && next_found < found.size()) live.add_weed(found[next_found++], k * dt);
+    const nmpc::DriverOutput out = live.update(state, k * dt);
+    state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
+  }
+  REQUIRE(live.done());
+  CHECK(controller.failed_solves() == 0);
+  CHECK(next_found == found.size());
+  const std::vector<int>& ids = live.visit_ids();
+  CHECK(ids.size() == weeds.size() + found.size());  // every weed once, the found ones too
+  CHECK(std::set<int>(ids.begin(), ids.end()).size() == ids.size());
+  const auto& log = live.log();
+  const auto improved =
+      std::count_if(log.begin(), log.end(), [](const auto& e) { return e.kind == mission::LiveEventKind::kImproved; });
+  CHECK(improved >= 1);
+  for (const auto& e : log)
+    if (e.kind == mission::LiveEventKind::kImproved) CHECK(e.length_after_m < e.length_before_m);
+}
+
 TEST_CASE("the follower's tour can be changed only after the segment it drives", "[mission][live]") {
   nmpc::NmpcController controller(unicycle_nlp, untimed());
   const dubins::Path first = dubins::shortest_path({0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, 0.55);

@@ -83,6 +83,15 @@ class LiveTour {
   // std::invalid_argument otherwise, and the tour is left as it was. The
   // weeds' positions are the tour's (better's are not read).
   bool adopt(std::vector<LiveStop> better);
+  // adopt for a plan made from an earlier state of the tour (a search that
+  // ran while the camera found weeds and found others absent): its weeds no
+  // longer in the tour are left out, the tour's weeds it lacks are put in
+  // as add_weed puts a new one (in the tour's order), and the result is
+  // adopted if it is shorter. Its first stop must be the tour's, at the same
+  // heading; throws std::invalid_argument otherwise, or for a plan that
+  // holds a weed twice or a non-finite heading, and the tour is left as it
+  // was.
+  bool adopt_rebased(const std::vector<LiveStop>& earlier);
 
   // The weeds still to visit, in order; front() is the one driven to now.
   const std::vector<LiveStop>& stops() const { return stops_; }
@@ -98,6 +107,9 @@ class LiveTour {
   double length_of(const std::vector<LiveStop>& stops, const std::optional<dubins::Pose>& robot) const;
   // The plain Dubins length: never more than edge_m, so a bound for it.
   double plain_m(const dubins::Pose& from, const dubins::Pose& to) const;
+  // Puts `stop` (its id and weed; its heading is chosen) where it adds
+  // least, after the first stop, and repairs the headings around it.
+  void insert_stop(const LiveStop& stop);
   // Best headings for stops [first, last] between the fixed poses around them.
   void repair_headings(int first, int last);
   std::size_t position_of(int id) const;  // throws for an id not in the tour

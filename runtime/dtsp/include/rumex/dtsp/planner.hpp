@@ -61,6 +61,13 @@ struct PlanOptions {
   // computed here. At 2000 weeds it takes 2.5 s, so callers planning
   // several ways compute it once (mission::reference_lengths does).
   std::vector<int> euclidean_order;
+  // Set: the coupled search starts from this order of the weeds (of an open
+  // plan, the path's after its start) instead of the Euclidean tour, with
+  // the headings its first DP chooses: to improve a tour that is good
+  // already (mission::LiveMission's background search, which would
+  // otherwise start over from the straight-line order). Empty: the
+  // Euclidean tour.
+  std::vector<int> start_order;
   // Called once per round of the coupled search: seconds so far, best length so far.
   std::function<void(double elapsed_s, double best_length_m)> progress;
   // Set: called at each of the search's clock reads (every kick, every 16

@@ -44,11 +44,19 @@ struct LiveMissionSettings {
   // weed, the coupled search starts on a thread of its own (one core:
   // threads is set to 1) on the rest of the tour after the next stop, an
   // open path from that stop, and the next arrival takes its plan if it is
-  // shorter and the tour has not changed since (weeds added or dropped);
-  // the leg being driven is never touched. Its turning radius, headings and
+  // shorter, with the weeds found since put in and those found absent left
+  // out (dtsp::LiveTour::adopt_rebased); the leg being driven is never
+  // touched. Its turning radius, headings and
   // free space are the tour's; its progress callback is not called. A
   // mission destroyed while a search runs waits for it to end.
   std::optional<dtsp::PlanOptions> improve;
+  // With improve: the search starts from the tour's own order (its
+  // PlanOptions::start_order), and its plan's headings are re-chosen from
+  // this many per weed (dtsp::refine_headings) as the first plan's were;
+  // 0: the search's K. A search from the straight-line order at K headings
+  // came out longer than the tour it was to improve at every arrival of a
+  // meadow run (1-8 m of some 270), and none was taken.
+  int improve_fine_headings = 0;
   // With improve: wait at the arrival for the search started at the one
   // before, so that a run depends on its seeds and the discovery sequence
   // only (simulation). False: take it only if done by then (a robot's
@@ -145,7 +153,6 @@ class LiveMission : public nmpc::Driver {
 
   struct Improvement {
     std::vector<dtsp::LiveStop> stops;  // the anchor (the stop it is for) first
-    long version = 0;                   // of the tour it was planned from
     double seconds = 0.0;
   };
 
@@ -165,7 +172,6 @@ class LiveMission : public nmpc::Driver {
   std::vector<int> visit_ids_;
   std::vector<dubins::Pose> visit_poses_;
   std::vector<LiveEvent> log_;
-  long version_ = 0;            // counts additions and drops: a search of an older tour is stale
   int arrived_on_ = -1;         // the follower segment whose arrival was handled
   // Raised while update() solves (with the pause on); the background search
   // waits while it is.
