@@ -135,6 +135,8 @@ add_library(rumex_mission STATIC
   mission/src/drive.cpp
   mission/src/live_mission.cpp
   mission/src/live_drive.cpp
+  mission/src/coverage.cpp
+  mission/src/exploration.cpp
   mission/src/half_planes.cpp
   mission/src/throughput.cpp
   mission/src/metrics.cpp)

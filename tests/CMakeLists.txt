@@ -144,7 +144,8 @@ rumex_add_test_executable(runtime_mission_tests
   SOURCES runtime/mission/drive_test.cpp runtime/mission/plan_test.cpp runtime/mission/reachability_test.cpp
     runtime/mission/half_planes_test.cpp
     runtime/mission/geometry_test.cpp runtime/mission/throughput_test.cpp runtime/mission/constraint_check_test.cpp
-    runtime/mission/bicycle_model_test.cpp runtime/mission/live_mission_test.cpp
+    runtime/mission/bicycle_model_test.cpp runtime/mission/live_mission_test.cpp runtime/mission/coverage_test.cpp
+    runtime/mission/exploration_test.cpp
   THREADS "~[bicycle]"  # the bicycle's tests plan nothing: one thread
   LIBRARIES rumex::mission rumex_generated_unicycle rumex_generated_unicycle_accel rumex_generated_bicycle)
 

@@ -65,6 +65,10 @@ struct DiscoveryArgs {
   // Kick rounds of the background search that improves the rest of the tour
   // at every weed (0: none); its remove-and-reinsert rounds are 20 per weed.
   int improve_rounds = 0;
+  // Once the tour is empty, drive to look at what the camera never saw
+  // (mission::Exploration), for at most explore_budget_m (unset: no limit).
+  bool explore = false;
+  std::optional<double> explore_budget_m;
   bool enabled() const { return known_fraction.has_value() || false_detections > 0.0; }
 };
 

@@ -48,7 +48,13 @@ LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args,
     improve->time_limit_s = kImproveLimit_s;
     improve->progress = nullptr;
   }
-  stage.live = mission::drive_live(model, plan.loaded.field, discovery(discovery_args), planning, settings, improve);
+  std::optional<mission::ExplorationSettings> explore;
+  if (discovery_args.explore) {
+    explore.emplace();
+    if (discovery_args.explore_budget_m) explore->budget_m = *discovery_args.explore_budget_m;
+  }
+  stage.live =
+      mission::drive_live(model, plan.loaded.field, discovery(discovery_args), planning, settings, improve, explore);
   progress.done();
   stage.limits = mission::input_limits(model, settings.tuning);
   // The true field's metrics: a drive whose k-th segment ends on the k-th
@@ -97,6 +103,9 @@ void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder&
                     {"false_on_map", false_on_map},
                     {"weeds_hidden", live.map.hidden.size()},
                     {"weeds_never_seen", live.never_seen},
+                    {"field_seen_fraction", live.seen_fraction},
+                    {"explored_m", live.explored_m},
+                    {"exploration_legs", live.exploration_legs},
                     {"weeds_reached", m.weeds_reached},
                     {"weeds_missed", m.weeds_missed},
                     {"false_visited", live.false_visited},
@@ -156,6 +165,12 @@ std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
                    m.max_final_error_m ? fmt::format(" (max final error {:.3f} m)", *m.max_final_error_m) : std::string(),
                    live.never_seen, live.false_visited, m.driven_length_m, m.sim_time_s,
                    m.finished ? "" : " (stopped at the time limit)");
+  t += live.exploration_legs > 0 || live.explored_m > 0.0
+           ? fmt::format("explored        {:.1f} m in {} legs to look at what the camera had not seen; {:.1f} % of "
+                         "the field seen\n",
+                         live.explored_m, live.exploration_legs, 100.0 * live.seen_fraction)
+           : fmt::format("field seen      {:.1f} % by the camera{}\n", 100.0 * live.seen_fraction,
+                         live.seen_fraction < 1.0 ? " (--explore drives to look at the rest)" : "");
   t += recovered_line(m.trouble);
   if (!plan.loaded.field.boundary.empty() || !plan.loaded.field.obstacles.empty())
     t += fmt::format("driven path     {} samples across the fence, {} within an obstacle's clearance\n",

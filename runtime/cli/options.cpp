@@ -146,6 +146,13 @@ void add_discovery_options(CLI::App& c, DiscoveryArgs& a) {
   c.add_option("--discovery-seed", a.seed, "Seed of the map: which weeds are known, where the false ones lie")
       ->check(kSeed)
       ->capture_default_str();
+  CLI::Option* explore =
+      c.add_flag("--explore", a.explore,
+                 "With a field known in part: once the tour is empty, drive to look at the parts of the field (the "
+                 "fence's inside) the camera never saw, and treat the weeds found there");
+  c.add_option("--explore-budget", a.explore_budget_m, "With --explore: at most this much driving to look, metres")
+      ->check(within(0.0, 1e6, "m"))
+      ->needs(explore);
   c.add_option("--improve-rounds", a.improve_rounds,
                "With a field known in part: kick rounds of a coupled search on the second core that improves the rest "
                "of the tour at every weed (0: none)")

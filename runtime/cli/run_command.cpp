@@ -49,6 +49,8 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
       args->planner.method = "coupled";
     } else if (args->discovery.improve_rounds > 0) {
       throw std::invalid_argument("--improve-rounds: only with a field known in part (--known-fraction, --false-detections)");
+    } else if (args->discovery.explore || args->discovery.explore_budget_m) {
+      throw std::invalid_argument("--explore: only with a field known in part (--known-fraction, --false-detections)");
     }
     PlanStage plan = plan_stage(args->field, args->planner, args->drive.robot_radius_m, progress);
     if (!plan.chosen.skipped.empty())

@@ -14,11 +14,24 @@ namespace {
 // Tries per false weed to find a place the robot could stand on.
 constexpr int kPlacementTries = 1000;
 
-bool in_view(const Discovery& d, std::span<const double> robot, const dtsp::Weed& w) {
-  const double dx = w.x_m - robot[0], dy = w.y_m - robot[1];
-  if (dx * dx + dy * dy > d.sensor_range_m * d.sensor_range_m) return false;
-  const double bearing = std::remainder(std::atan2(dy, dx) - robot[2], 2.0 * std::numbers::pi);
-  return std::abs(bearing) <= 0.5 * d.field_of_view_rad;
+// Cells of the coverage grid when no exploration asks for another size.
+constexpr double kCoverageCell_m = 0.5;
+
+bool in_view(const Camera& camera, std::span<const double> robot, const dtsp::Weed& w) {
+  return in_view(camera, dubins::Pose{robot[0], robot[1], robot[2]}, Point{w.x_m, w.y_m});
+}
+
+// Where weeds may hide: inside the fence, or (without one) the map's weeds'
+// bounding box grown by the camera's range.
+std::vector<Point> coverage_region(const Field& field, const WeedMap& map, const Camera& camera) {
+  if (field.boundary.size() >= 3) return field.boundary;
+  double x0 = map.weeds.front().x_m, x1 = x0, y0 = map.weeds.front().y_m, y1 = y0;
+  for (const dtsp::Weed& w : map.weeds) {
+    x0 = std::min(x0, w.x_m), x1 = std::max(x1, w.x_m);
+    y0 = std::min(y0, w.y_m), y1 = std::max(y1, w.y_m);
+  }
+  const double grow = std::max(camera.range_m, kCoverageCell_m);
+  return {{x0 - grow, y0 - grow}, {x1 + grow, y0 - grow}, {x1 + grow, y1 + grow}, {x0 - grow, y1 + grow}};
 }
 
 dtsp::Plan plan_of(const PlannedTour& planned) {
@@ -85,7 +98,8 @@ WeedMap weed_map(const Field& field, const Discovery& d, double robot_radius_m) 
 }
 
 LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery& discovery, const PlanSettings& plan,
-                     const DriveSettings& drive_settings, const std::optional<dtsp::PlanOptions>& improve) {
+                     const DriveSettings& drive_settings, const std::optional<dtsp::PlanOptions>& improve,
+                     const std::optional<ExplorationSettings>& explore) {
   const dubins::Pose start = drive_settings.start.value_or(dubins::Pose{field.weeds.at(0).x_m, field.weeds.at(0).y_m, 0.0});
   const double robot_radius_m = drive_settings.nmpc.robot_radius_m;
   LiveDrive live;
@@ -121,6 +135,17 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
   nmpc::NmpcController controller(model, drive_settings.nmpc);
   controller.set_tuning(drive_settings.tuning);
   LiveMission mission(controller, live.map.weeds, plan_of(live.first_plan), start, mission_settings);
+  const Camera camera{discovery.sensor_range_m, discovery.field_of_view_rad};
+  CoverageGrid coverage(coverage_region(field, live.map, camera), explore ? explore->cell_m : kCoverageCell_m);
+  std::optional<Exploration> exploration;
+  if (explore) {
+    ExplorationSettings settings = *explore;
+    settings.follower = sim_settings.follower;
+    settings.follower.turning_radius_m = plan.planner.turning_radius_m;
+    settings.free_space = mission_settings.tour.free_space;
+    exploration.emplace(mission, controller, coverage, camera, std::move(settings));
+  }
+  nmpc::Driver& driver = exploration ? static_cast<nmpc::Driver&>(*exploration) : mission;
 
   // The camera, before each sample: hidden weeds that come into view are
   // added, false ones in view dropped.
@@ -130,9 +155,10 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
   double t_s = 0.0;
   sim_settings.before_step = [&](std::span<const double> state) {
     if (nearest.needed()) nearest(state);
+    if (!exploration) coverage.see({state[0], state[1], state[2]}, camera);  // an exploration marks its own
     for (std::size_t k = 0; k < live.map.hidden.size(); ++k) {
       const dtsp::Weed& w = field.weeds[live.map.hidden[k]];
-      if (revealed[k] || !in_view(discovery, state, w)) continue;
+      if (revealed[k] || !in_view(camera, state, w)) continue;
       revealed[k] = 1;
       try {
         mission.add_weed(w, t_s);  // its id: map.weeds.size() + live.added.size()
@@ -144,7 +170,7 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
     }
     for (std::size_t i = 0; i < live.map.weeds.size(); ++i)
       if (live.map.true_index[i] < 0 && mission.tour().contains(static_cast<int>(i)) &&
-          in_view(discovery, state, live.map.weeds[i]))
+          in_view(camera, state, live.map.weeds[i]))
         mission.remove_weed(static_cast<int>(i), t_s);
   };
   sim_settings.after_step = [&](const sim::LogRow& row, int) { t_s = row.t_s + dt; };
@@ -154,11 +180,19 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
     const double length_m = live.first_plan.tour.length_m + 10.0 * static_cast<double>(live.map.hidden.size());
     const double weeds = static_cast<double>(field.weeds.size() + live.map.weeds.size());
     sim_settings.max_time_s = length_m / 0.1 + weeds * (sim_settings.follower.dwell_s + 10.0) + 60.0;
+    // And the exploration's budget, or a sweep of the whole region with the
+    // camera's range to either side, at that crawl.
+    if (explore) {
+      const double sweep_m = coverage.cells() * explore->cell_m * explore->cell_m / std::max(camera.range_m, 0.1);
+      sim_settings.max_time_s += std::min(explore->budget_m, sweep_m) / 0.1;
+    }
   }
   std::vector<double> initial(controller.layout().nx, 0.0);
   initial[0] = start.x_m, initial[1] = start.y_m, initial[2] = start.heading_rad;
-  live.result = sim::simulate(controller, mission, initial, sim_settings);
-  live.result.finished = live.result.finished && mission.done();
+  live.result = sim::simulate(controller, driver, initial, sim_settings);
+  live.result.finished = live.result.finished && driver.done();
+  live.seen_fraction = exploration ? exploration->coverage().seen_fraction() : coverage.seen_fraction();
+  if (exploration) live.explored_m = exploration->explored_m(), live.exploration_legs = exploration->legs();
 
   live.log = mission.log();
   const int on_map = static_cast<int>(live.map.weeds.size());

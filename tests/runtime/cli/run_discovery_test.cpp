@@ -98,6 +98,38 @@ TEST_CASE("a map of the first weed alone: the rest found on the way", "[cli][run
   fs::remove_all(dir);
 }
 
+TEST_CASE("rumex run with --explore: after the tour the robot looks at what its camera never saw, and treats the weeds there",
+          "[cli][run][live][exploration]") {
+  // A map of a third of the small field: two weeds lie where the tour never
+  // points the 3 m camera.
+  const fs::path dir = fresh_folder();
+  auto run = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args{"run", kSmallField.string(), "--out", (dir / name).string(), "--quiet",
+                                  "--known-fraction", "0.3", "--time-budget", "0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CommandRun r = run_rumex_command(args);
+    INFO(r.out << r.err);
+    REQUIRE(r.code == 0);
+    return json::parse(read(dir / name / "metrics.json"));
+  };
+  const json tour_only = run("tour", {});
+  REQUIRE(tour_only["weeds_never_seen"].get<int>() > 0);
+  CHECK(tour_only["field_seen_fraction"].get<double>() < 1.0);
+  CHECK(tour_only["explored_m"] == 0.0);
+  const json explored = run("explored", {"--explore"});
+  CHECK(explored["weeds_never_seen"] == 0);
+  CHECK(explored["weeds_reached"] == 12);
+  CHECK(explored["field_seen_fraction"] == 1.0);
+  CHECK(explored["explored_m"].get<double>() > 0.0);
+  CHECK(explored["exploration_legs"].get<int>() > 0);
+  CHECK(explored["solver_failures"] == 0);
+  // A budget of nothing: the tour's drive, to the tenth of a metre.
+  const json none = run("none", {"--explore", "--explore-budget", "0"});
+  CHECK(none["driven_length_m"].get<double>() == Approx(tour_only["driven_length_m"].get<double>()).margin(0.05));
+  CHECK(none["weeds_never_seen"] == tour_only["weeds_never_seen"]);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("bad discovery options: one line naming the option, non-zero exit, no output", "[cli][errors][live]") {
   const fs::path dir = fresh_folder();
   const std::string out = (dir / "out").string();
@@ -111,6 +143,9 @@ TEST_CASE("bad discovery options: one line naming the option, non-zero exit, no 
       {{"--improve-rounds", "-1"}, "--improve-rounds"},
       {{"--known-fraction", "0.5", "--improve-rounds", "20000"}, "--improve-rounds: must be within [0, 10000]"},
       {{"--improve-rounds", "5"}, "--improve-rounds: only with a field known in part"},
+      {{"--explore"}, "--explore: only with a field known in part"},
+      {{"--known-fraction", "0.5", "--explore-budget", "10"}, "--explore-budget requires --explore"},
+      {{"--known-fraction", "0.5", "--explore", "--explore-budget", "-1"}, "--explore-budget: must be within"},
       {{"--known-fraction", "0.5", "--closed"}, "--closed: a field known in part"},
       {{"--known-fraction", "0.5", "--method", "decoupled"}, "--method decoupled: a field known in part"},
   };

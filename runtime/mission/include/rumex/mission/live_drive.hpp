@@ -17,7 +17,9 @@
 #include <optional>
 #include <vector>
 
+#include "rumex/mission/coverage.hpp"
 #include "rumex/mission/drive.hpp"
+#include "rumex/mission/exploration.hpp"
 #include "rumex/mission/field.hpp"
 #include "rumex/mission/live_mission.hpp"
 #include "rumex/mission/plan.hpp"
@@ -57,6 +59,12 @@ struct LiveDrive {
   int true_treated = 0;               // true weeds treated within the tolerance (true error)
   int false_visited = 0;              // false weeds the robot stopped on
   int never_seen = 0;                 // true weeds neither on the map nor ever in view
+  // Of the fence's inside (or, without a fence, the map's bounding box grown
+  // by the camera's range): the share the camera saw, in cells of 0.5 m (or
+  // the exploration's).
+  double seen_fraction = 0.0;
+  double explored_m = 0.0;   // driven on exploration legs
+  int exploration_legs = 0;
 };
 
 // Plans the map as an open path from drive.start (default: on the field's
@@ -64,8 +72,12 @@ struct LiveDrive {
 // with a LiveMission and the camera above, the truth being `field`.
 // With `improve`, the mission improves the rest of the tour in the
 // background (LiveMissionSettings::improve), waiting for each search where
-// its result is due, so that the run depends on the seeds only.
+// its result is due, so that the run depends on the seeds only. With
+// `explore`, once the tour is empty the robot drives to look at what the
+// camera has not seen (mission::Exploration; its follower and free space
+// are set here, from `drive` and the field).
 LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery& discovery, const PlanSettings& plan,
-                     const DriveSettings& drive, const std::optional<dtsp::PlanOptions>& improve = std::nullopt);
+                     const DriveSettings& drive, const std::optional<dtsp::PlanOptions>& improve = std::nullopt,
+                     const std::optional<ExplorationSettings>& explore = std::nullopt);
 
 }  // namespace rumex::mission

@@ -46,9 +46,9 @@ struct LiveMissionSettings {
   // open path from that stop, and the next arrival takes its plan if it is
   // shorter, with the weeds found since put in and those found absent left
   // out (dtsp::LiveTour::adopt_rebased); the leg being driven is never
-  // touched. Its turning radius, headings and
-  // free space are the tour's; its progress callback is not called. A
-  // mission destroyed while a search runs waits for it to end.
+  // touched. Its turning radius, headings and free space are the tour's;
+  // its progress callback is not called. A mission destroyed while a
+  // search runs waits for it to end.
   std::optional<dtsp::PlanOptions> improve;
   // With improve: the search starts from the tour's own order (its
   // PlanOptions::start_order), and its plan's headings are re-chosen from

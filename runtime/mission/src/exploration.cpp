@@ -1,0 +1,96 @@
+#include "rumex/mission/exploration.hpp"
+
+#include <stdexcept>
+
+namespace rumex::mission {
+namespace {
+
+bool same_cell(const Point& a, const Point& b) { return a.x_m == b.x_m && a.y_m == b.y_m; }
+
+}  // namespace
+
+Exploration::Exploration(LiveMission& mission, nmpc::NmpcController& controller, CoverageGrid grid, Camera camera,
+                         ExplorationSettings settings)
+    : mission_(mission), controller_(controller), grid_(std::move(grid)), camera_(camera),
+      settings_(std::move(settings)) {
+  if (!(settings_.budget_m >= 0.0)) throw std::invalid_argument("exploration: the budget must be >= 0 metres");
+  if (settings_.max_failed_legs < 1) throw std::invalid_argument("exploration: max_failed_legs must be >= 1");
+}
+
+void Exploration::next_leg(const dubins::Pose& robot) {
+  if (leg_) past_detours_ += leg_->detours_found();
+  leg_.reset();
+  if (explored_m_ >= settings_.budget_m || failed_in_a_row_ >= settings_.max_failed_legs) {
+    exhausted_ = true;
+    return;
+  }
+  // Room to turn round at the cell: a forward-only robot that arrives
+  // facing the fence must not be held there (measured on the meadow with
+  // "can stand": the robot stood at the fence's constraint facing it for the
+  // rest of the run).
+  const double room_m = 2.0 * settings_.follower.turning_radius_m;
+  const auto wanted = [&](const Point& p) {
+    for (const Point& g : given_up_)
+      if (same_cell(g, p)) return false;
+    return !settings_.free_space ||
+           settings_.free_space->space().clearance_m(freespace::Point{p.x_m, p.y_m}) >= room_m;
+  };
+  const std::optional<Point> target = grid_.nearest_unseen({robot.x_m, robot.y_m}, wanted);
+  if (!target) {
+    exhausted_ = true;
+    return;
+  }
+  target_ = *target;
+  // Arrive facing on, the way the robot comes: what lies beyond is likely
+  // unseen too.
+  const dubins::Pose end{target_.x_m, target_.y_m, std::atan2(target_.y_m - robot.y_m, target_.x_m - robot.x_m)};
+  const double rho = settings_.follower.turning_radius_m;
+  std::vector<dubins::Path> chain;
+  if (settings_.free_space) {
+    detour::Detour around = settings_.free_space->chain(robot, end, rho);
+    if (around.found()) chain = std::move(around.paths);
+  }
+  if (chain.empty()) chain = {dubins::shortest_path(robot, end, rho)};
+  const std::vector<bool> ends(chain.size(), false);  // looked at, not stopped on
+  leg_ = std::make_unique<nmpc::TourFollower>(controller_, std::move(chain), settings_.follower, ends);
+  ++legs_;
+}
+
+nmpc::DriverOutput Exploration::update(std::span<const double> state, double t_s, bool trusted,
+                                       double position_std_m) {
+  const dubins::Pose robot{state[0], state[1], state[2]};
+  if (trusted) grid_.see(robot, camera_);
+  if (!mission_.done()) {  // weeds to drive to (found on a leg, too): the mission's
+    if (leg_) past_detours_ += leg_->detours_found();
+    leg_.reset();
+    last_position_.reset();
+    exhausted_ = false;  // what is left to see is judged again once the tour is empty
+    return mission_.update(state, t_s, trusted, position_std_m);
+  }
+  if (trusted && !exhausted_) {
+    if (!leg_) {
+      next_leg(robot);
+    } else if (leg_->done() || grid_.seen(target_)) {
+      if (grid_.seen(target_)) {
+        failed_in_a_row_ = 0;
+      } else {  // driven to and still unseen (or not reached)
+        given_up_.push_back(target_);
+        ++failed_in_a_row_;
+      }
+      next_leg(robot);
+    }
+  }
+  if (!leg_ || !trusted) {
+    nmpc::DriverOutput out;
+    out.step = controller_.brake(state);
+    out.phase = leg_ ? nmpc::Phase::kDriving : nmpc::Phase::kDone;
+    out.event = trusted ? nmpc::Event::kNone : nmpc::Event::kSafeStop;
+    return out;
+  }
+  const Point here{state[0], state[1]};
+  if (last_position_) explored_m_ += std::hypot(here.x_m - last_position_->x_m, here.y_m - last_position_->y_m);
+  last_position_ = here;
+  return leg_->update(state, t_s, trusted, position_std_m);
+}
+
+}  // namespace rumex::mission
