@@ -121,7 +121,8 @@ add_library(rumex_dtsp STATIC
   dtsp/src/synthetic_fields.cpp
   dtsp/src/neighbours.cpp
   dtsp/src/free_space_lengths.cpp
-  dtsp/src/live_tour.cpp)
+  dtsp/src/live_tour.cpp
+  dtsp/src/one_core_scope.cpp)
 target_include_directories(rumex_dtsp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dtsp/include> $<INSTALL_INTERFACE:include>)
 # Blocked edges cost their detours when a plan is given free space (PlanOptions::free_space).
 target_link_libraries(rumex_dtsp PUBLIC rumex::dubins rumex::detour PRIVATE Threads::Threads)

@@ -208,6 +208,7 @@ void LiveMission::on_arrival(double t_s) {
   improvement_ = std::async(std::launch::async, [rest = std::move(rest), options,
                                                   fine = settings_.improve_fine_headings] {
     const auto t0 = std::chrono::steady_clock::now();
+    const dtsp::OneCoreScope one_core;  // the refinement too: the controller has the other core
     std::vector<dtsp::Weed> weeds;
     for (std::size_t i = 1; i < rest.size(); ++i) weeds.push_back(rest[i].weed);
     dtsp::Plan plan = dtsp::plan_coupled(weeds, options);

@@ -364,3 +364,27 @@ TEST_CASE("a search started from a tour's own order never ends longer than that 
     CHECK_THROWS_WITH(plan_coupled(weeds, quick), Catch::Contains("start_order must list every weed exactly once"));
   }
 }
+
+TEST_CASE("under a OneCoreScope the planners keep to the calling thread", "[dtsp][coupled][one-thread]") {
+  // Seen through the coupled search: on two cores it runs a second search
+  // (seed + 1) beside the first, on one it runs the first alone.
+  const std::vector<Weed> weeds = clustered_field(40, 8.0, 8.0, 1);
+  PlanOptions o;
+  o.rounds = 30;
+  o.time_limit_s = 1e6;  // ended by its rounds
+  o.threads = 1;
+  const Plan one = plan_coupled(weeds, o);
+  o.threads = 2;
+  const Plan two = plan_coupled(weeds, o);
+  REQUIRE(two.length_m < one.length_m);  // the second search found a shorter tour on this field
+  const Plan refined = refine_headings(weeds, one, 40, o.turning_radius_m);  // its pairs on both cores
+  {
+    const OneCoreScope scope;
+    const Plan scoped = plan_coupled(weeds, o);
+    CHECK(scoped.order == one.order);
+    CHECK(scoped.length_m == one.length_m);
+    // The refinement on this thread alone: the same headings.
+    CHECK(refine_headings(weeds, one, 40, o.turning_radius_m).headings_rad == refined.headings_rad);
+  }
+  CHECK(plan_coupled(weeds, o).length_m == two.length_m);  // gone with the scope
+}

@@ -106,6 +106,22 @@ struct Plan {
   std::vector<PhaseSeconds> phases = {};
 };
 
+// While one lives, the planners called on the thread that made it (the
+// coupled search, refine_headings, the bounds) keep to that thread instead
+// of splitting their work over both cores: for planning beside a real-time
+// task that has the other core (mission::LiveMission's background search).
+// PlanOptions::threads = 1 does the same for plan_coupled alone.
+class OneCoreScope {
+ public:
+  OneCoreScope();
+  ~OneCoreScope();
+  OneCoreScope(const OneCoreScope&) = delete;
+  OneCoreScope& operator=(const OneCoreScope&) = delete;
+
+ private:
+  bool previous_;
+};
+
 // Beyond the paper: the best headings for the plan's fixed order from a much
 // finer set (fine_headings per weed, spaced 2 pi / fine_headings), by dynamic
 // programming around the cycle. The result is never longer than `plan`
