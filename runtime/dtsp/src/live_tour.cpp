@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include "cycle_dp.hpp"
 #include "field_checks.hpp"
@@ -253,10 +254,12 @@ bool LiveTour::adopt_rebased(const std::vector<LiveStop>& earlier) {
   // The earlier plan's order of the weeds still here, then the ones found
   // since, each put in as if just seen: a copy, so that the tour is left as
   // it was if the result is no shorter.
+  std::unordered_map<int, const Weed*> here;  // the tour's weeds by id
+  for (const LiveStop& s : stops_) here.emplace(s.id, &s.weed);
   LiveTour rebased = *this;
   rebased.stops_.clear();
   for (const LiveStop& s : earlier)
-    if (contains(s.id)) rebased.stops_.push_back({s.id, stops_[position_of(s.id)].weed, s.heading_rad});
+    if (const auto it = here.find(s.id); it != here.end()) rebased.stops_.push_back({s.id, *it->second, s.heading_rad});
   for (const LiveStop& s : stops_)
     if (!std::binary_search(theirs.begin(), theirs.end(), s.id)) rebased.insert_stop(s);
   return adopt(std::move(rebased.stops_));

@@ -33,11 +33,12 @@ CoverageGrid::CoverageGrid(const std::vector<Point>& region, double cell_m) : ce
     origin_ = {std::min(origin_.x_m, p.x_m), std::min(origin_.y_m, p.y_m)};
     x_max = std::max(x_max, p.x_m), y_max = std::max(y_max, p.y_m);
   }
-  const double columns = std::ceil((x_max - origin_.x_m) / cell_m), rows = std::ceil((y_max - origin_.y_m) / cell_m);
+  const double columns = std::max(1.0, std::ceil((x_max - origin_.x_m) / cell_m)),
+               rows = std::max(1.0, std::ceil((y_max - origin_.y_m) / cell_m));
   if (!(columns * rows <= kMostCells))
-    throw std::invalid_argument("coverage: more than 10 million cells; take larger ones");
-  columns_ = std::max(1, static_cast<int>(columns));
-  rows_ = std::max(1, static_cast<int>(rows));
+    throw std::invalid_argument("coverage: the region's bounding box holds more than 10 million cells; take larger ones");
+  columns_ = static_cast<int>(columns);
+  rows_ = static_cast<int>(rows);
   index_.assign(static_cast<std::size_t>(columns_) * rows_, -1);
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < columns_; ++c) {
@@ -62,12 +63,17 @@ bool CoverageGrid::seen(const Point& p) const {
 }
 
 void CoverageGrid::see(const dubins::Pose& robot, const Camera& camera) {
-  // Only the squares of the camera's range around the robot.
+  if (!(std::isfinite(camera.range_m) && camera.range_m >= 0.0 && camera.field_of_view_rad >= 0.0))
+    throw std::invalid_argument("coverage: the camera's range and field of view must be finite and >= 0");
+  if (!std::isfinite(robot.x_m) || !std::isfinite(robot.y_m) || !std::isfinite(robot.heading_rad)) return;
+  // Only the squares of the camera's range around the robot, clamped to the
+  // grid before they become integers.
   const double reach = camera.range_m;
-  const int c0 = std::max(0, static_cast<int>(std::floor((robot.x_m - reach - origin_.x_m) / cell_m_)));
-  const int c1 = std::min(columns_ - 1, static_cast<int>(std::floor((robot.x_m + reach - origin_.x_m) / cell_m_)));
-  const int r0 = std::max(0, static_cast<int>(std::floor((robot.y_m - reach - origin_.y_m) / cell_m_)));
-  const int r1 = std::min(rows_ - 1, static_cast<int>(std::floor((robot.y_m + reach - origin_.y_m) / cell_m_)));
+  auto square = [&](double v, double origin, int count) {
+    return static_cast<int>(std::clamp(std::floor((v - origin) / cell_m_), 0.0, static_cast<double>(count - 1)));
+  };
+  const int c0 = square(robot.x_m - reach, origin_.x_m, columns_), c1 = square(robot.x_m + reach, origin_.x_m, columns_);
+  const int r0 = square(robot.y_m - reach, origin_.y_m, rows_), r1 = square(robot.y_m + reach, origin_.y_m, rows_);
   for (int r = r0; r <= r1; ++r)
     for (int c = c0; c <= c1; ++c) {
       const int cell = index_[static_cast<std::size_t>(r) * columns_ + c];

@@ -24,10 +24,8 @@ void Exploration::next_leg(const dubins::Pose& robot) {
     exhausted_ = true;
     return;
   }
-  // Room to turn round at the cell: a forward-only robot that arrives
-  // facing the fence must not be held there (measured on the meadow with
-  // "can stand": the robot stood at the fence's constraint facing it for the
-  // rest of the run).
+  // Room to turn round at the cell: a forward-only robot that arrives facing
+  // the fence is held at the fence's constraint, unable to turn away.
   const double room_m = 2.0 * settings_.follower.turning_radius_m;
   const auto wanted = [&](const Point& p) {
     for (const Point& g : given_up_)
@@ -67,10 +65,18 @@ nmpc::DriverOutput Exploration::update(std::span<const double> state, double t_s
     exhausted_ = false;  // what is left to see is judged again once the tour is empty
     return mission_.update(state, t_s, trusted, position_std_m);
   }
-  if (trusted && !exhausted_) {
-    if (!leg_) {
+  if (trusted) {
+    const Point here{state[0], state[1]};
+    if (leg_ && last_position_)
+      explored_m_ += std::hypot(here.x_m - last_position_->x_m, here.y_m - last_position_->y_m);
+    last_position_ = here;
+    if (explored_m_ >= settings_.budget_m) {  // the budget ends a leg in progress too
+      if (leg_) past_detours_ += leg_->detours_found();
+      leg_.reset();
+      exhausted_ = true;
+    } else if (!exhausted_ && !leg_) {
       next_leg(robot);
-    } else if (leg_->done() || grid_.seen(target_)) {
+    } else if (leg_ && (leg_->done() || grid_.seen(target_))) {
       if (grid_.seen(target_)) {
         failed_in_a_row_ = 0;
       } else {  // driven to and still unseen (or not reached)
@@ -80,17 +86,13 @@ nmpc::DriverOutput Exploration::update(std::span<const double> state, double t_s
       next_leg(robot);
     }
   }
-  if (!leg_ || !trusted) {
-    nmpc::DriverOutput out;
-    out.step = controller_.brake(state);
-    out.phase = leg_ ? nmpc::Phase::kDriving : nmpc::Phase::kDone;
-    out.event = trusted ? nmpc::Event::kNone : nmpc::Event::kSafeStop;
-    return out;
-  }
-  const Point here{state[0], state[1]};
-  if (last_position_) explored_m_ += std::hypot(here.x_m - last_position_->x_m, here.y_m - last_position_->y_m);
-  last_position_ = here;
-  return leg_->update(state, t_s, trusted, position_std_m);
+  // Untrusted, a leg's follower brakes and stops its clocks itself.
+  if (leg_) return leg_->update(state, t_s, trusted, position_std_m);
+  nmpc::DriverOutput out;
+  out.step = controller_.brake(state);
+  out.phase = exhausted_ ? nmpc::Phase::kDone : nmpc::Phase::kDriving;
+  out.event = trusted ? nmpc::Event::kNone : nmpc::Event::kSafeStop;
+  return out;
 }
 
 }  // namespace rumex::mission

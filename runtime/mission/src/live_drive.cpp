@@ -14,8 +14,20 @@ namespace {
 // Tries per false weed to find a place the robot could stand on.
 constexpr int kPlacementTries = 1000;
 
-// Cells of the coverage grid when no exploration asks for another size.
+// Cells of the coverage grid when no exploration asks for another size, and
+// the most cells a grid is given: on a larger field the cells grow (at
+// 1e6, 0.5 m cells up to a square of 500 m).
 constexpr double kCoverageCell_m = 0.5;
+constexpr double kMostCoverageCells = 1e6;
+
+double coverage_cell_m(const std::vector<Point>& region, double wanted_m) {
+  double x0 = region.front().x_m, x1 = x0, y0 = region.front().y_m, y1 = y0;
+  for (const Point& p : region) {
+    x0 = std::min(x0, p.x_m), x1 = std::max(x1, p.x_m);
+    y0 = std::min(y0, p.y_m), y1 = std::max(y1, p.y_m);
+  }
+  return std::max(wanted_m, std::sqrt((x1 - x0) * (y1 - y0) / kMostCoverageCells));
+}
 
 bool in_view(const Camera& camera, std::span<const double> robot, const dtsp::Weed& w) {
   return in_view(camera, dubins::Pose{robot[0], robot[1], robot[2]}, Point{w.x_m, w.y_m});
@@ -136,7 +148,8 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
   controller.set_tuning(drive_settings.tuning);
   LiveMission mission(controller, live.map.weeds, plan_of(live.first_plan), start, mission_settings);
   const Camera camera{discovery.sensor_range_m, discovery.field_of_view_rad};
-  CoverageGrid coverage(coverage_region(field, live.map, camera), explore ? explore->cell_m : kCoverageCell_m);
+  const std::vector<Point> region = coverage_region(field, live.map, camera);
+  CoverageGrid coverage(region, coverage_cell_m(region, explore ? explore->cell_m : kCoverageCell_m));
   std::optional<Exploration> exploration;
   if (explore) {
     ExplorationSettings settings = *explore;
@@ -180,10 +193,11 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
     const double length_m = live.first_plan.tour.length_m + 10.0 * static_cast<double>(live.map.hidden.size());
     const double weeds = static_cast<double>(field.weeds.size() + live.map.weeds.size());
     sim_settings.max_time_s = length_m / 0.1 + weeds * (sim_settings.follower.dwell_s + 10.0) + 60.0;
-    // And the exploration's budget, or a sweep of the whole region with the
-    // camera's range to either side, at that crawl.
+    // And the exploration's budget, or a sweep of the whole region seeing
+    // the camera's range to either side, at that crawl.
     if (explore) {
-      const double sweep_m = coverage.cells() * explore->cell_m * explore->cell_m / std::max(camera.range_m, 0.1);
+      const double cell_m = coverage_cell_m(region, explore->cell_m);
+      const double sweep_m = coverage.cells() * cell_m * cell_m / std::max(2.0 * camera.range_m, 0.1);
       sim_settings.max_time_s += std::min(explore->budget_m, sweep_m) / 0.1;
     }
   }

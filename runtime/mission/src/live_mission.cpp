@@ -212,8 +212,13 @@ void LiveMission::on_arrival(double t_s) {
     std::vector<dtsp::Weed> weeds;
     for (std::size_t i = 1; i < rest.size(); ++i) weeds.push_back(rest[i].weed);
     dtsp::Plan plan = dtsp::plan_coupled(weeds, options);
-    if (fine > 0)
-      plan = dtsp::refine_headings(weeds, plan, fine, options.turning_radius_m, options.open, options.free_space.get());
+    if (fine > 0) {
+      const double limit_s = std::min(options.time_limit_s, 1e7);  // a duration in nanoseconds must not overflow
+      const auto deadline =
+          t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(limit_s));
+      plan = dtsp::refine_headings(weeds, plan, fine, options.turning_radius_m, options.open, options.free_space.get(),
+                                   deadline);
+    }
     Improvement found{{rest.front()}, 0.0};
     for (std::size_t i = 0; i < plan.order.size(); ++i) {
       dtsp::LiveStop stop = rest[static_cast<std::size_t>(plan.order[i]) + 1];

@@ -265,5 +265,11 @@ TEST_CASE("a plan made before weeds were found or found absent is taken with the
   wrong = earlier;
   wrong.push_back(earlier[3]);
   CHECK_THROWS_WITH(zigzag.adopt_rebased(wrong), Catch::Contains("twice"));
+  wrong = earlier;
+  wrong.back().heading_rad = std::nan("");
+  CHECK_THROWS_WITH(zigzag.adopt_rebased(wrong), Catch::Contains("non-finite heading"));
   CHECK_THROWS_WITH(zigzag.adopt_rebased({}), Catch::Contains("driven to now"));
+  // Refused plans leave the tour as it was.
+  CHECK(zigzag.length_m() == taken_m);
+  for (std::size_t i = 0; i < taken.size(); ++i) CHECK(zigzag.stops()[i].id == taken[i].id);
 }

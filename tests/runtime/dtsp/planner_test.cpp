@@ -377,14 +377,11 @@ TEST_CASE("under a OneCoreScope the planners keep to the calling thread", "[dtsp
   o.threads = 2;
   const Plan two = plan_coupled(weeds, o);
   REQUIRE(two.length_m < one.length_m);  // the second search found a shorter tour on this field
-  const Plan refined = refine_headings(weeds, one, 40, o.turning_radius_m);  // its pairs on both cores
   {
     const OneCoreScope scope;
     const Plan scoped = plan_coupled(weeds, o);
     CHECK(scoped.order == one.order);
     CHECK(scoped.length_m == one.length_m);
-    // The refinement on this thread alone: the same headings.
-    CHECK(refine_headings(weeds, one, 40, o.turning_radius_m).headings_rad == refined.headings_rad);
   }
   CHECK(plan_coupled(weeds, o).length_m == two.length_m);  // gone with the scope
 }

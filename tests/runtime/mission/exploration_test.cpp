@@ -91,6 +91,15 @@ TEST_CASE("an exploration with no budget ends with the tour, and the weed beside
   CHECK(o.explored_m == 0.0);
 }
 
+TEST_CASE("an exploration's budget ends a leg in progress", "[mission][live][exploration][closed-loop]") {
+  // 1 m: ended in the middle of a leg; the robot drives 5 cm a sample at most.
+  const Outcome o = drive(1.0);
+  CHECK(o.explored_m >= 1.0);
+  CHECK(o.explored_m <= 1.0 + 0.06);
+  CHECK(o.legs >= 1);
+  CHECK(o.visit_ids.size() == kRow.size());
+}
+
 TEST_CASE("an exploration refuses a budget below zero", "[mission][exploration][errors]") {
   nmpc::NmpcController controller(unicycle_nlp, untimed());
   mission::LiveMission live(controller, kRow, kRowPlan, {0.0, 0.0, 0.0}, {});

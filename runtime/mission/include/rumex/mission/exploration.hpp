@@ -31,7 +31,9 @@
 namespace rumex::mission {
 
 struct ExplorationSettings {
-  double cell_m = 0.5;         // of the coverage grid
+  // Of the coverage grid drive_live builds (larger on a field of more than
+  // a million such cells); an Exploration uses the grid it is given.
+  double cell_m = 0.5;
   double budget_m = INFINITY;  // at most this much driven on exploration legs
   // The follower's for the legs (their ends are passed, not stopped on);
   // its turning_radius_m is the legs' radius.

@@ -52,10 +52,10 @@ struct LiveMissionSettings {
   std::optional<dtsp::PlanOptions> improve;
   // With improve: the search starts from the tour's own order (its
   // PlanOptions::start_order), and its plan's headings are re-chosen from
-  // this many per weed (dtsp::refine_headings) as the first plan's were;
-  // 0: the search's K. A search from the straight-line order at K headings
-  // came out longer than the tour it was to improve at every arrival of a
-  // meadow run (1-8 m of some 270), and none was taken.
+  // this many per weed (dtsp::refine_headings, within the search's
+  // time_limit_s, on its thread; it does not pause while update() solves)
+  // as the first plan's were; 0: the search's K. Without both, a plan can
+  // seldom beat a tour whose headings were refined.
   int improve_fine_headings = 0;
   // With improve: wait at the arrival for the search started at the one
   // before, so that a run depends on its seeds and the discovery sequence
@@ -67,11 +67,11 @@ struct LiveMissionSettings {
   // PlanOptions::pause_point waits on a flag update() raises around the
   // follower's step), so it does not compute beside a solve. In a 10 Hz
   // loop that solves for 2 ms the search still has 98 % of its core. It
-  // cuts only part of the slowdown: on the meadow the controller's median
-  // and p99 stayed 20-50 % above a run without the search, the pause taking
-  // 12-16 % off the median and 5 % off the p99 (benchmarks/RESULTS.md,
-  // "Weeds found on the way"): the search's set-up does not pause, and what
-  // it does between solves still costs them.
+  // cuts only part of the slowdown (session 21 on the meadow: the median
+  // unchanged, the p99 5-10 % above a run without the search;
+  // benchmarks/RESULTS.md, "Weeds found on the way"): the search's set-up
+  // and its heading refinement do not pause, and what it does between
+  // solves still costs them.
   bool pause_improvement_while_solving = true;
 };
 
