@@ -28,6 +28,27 @@ nmpc::NmpcSettings untimed() {
 const std::vector<dtsp::Weed> kRow{{2.0, 0.0}, {4.0, 0.5}, {6.0, 0.0}};
 const dtsp::Plan kRowPlan{{0, 1, 2}, {0.0, 0.0, 0.0}, 0.0, false};
 
+// Ten weeds in two rows 3 m apart, planned in a zigzag that crosses the
+// field each time, for a robot at (-1, 0) facing them.
+std::vector<dtsp::Weed> two_rows() {
+  std::vector<dtsp::Weed> weeds;
+  for (int i = 0; i < 5; ++i) weeds.push_back({1.5 * i, 0.0}), weeds.push_back({1.5 * i, 3.0});
+  return weeds;
+}
+const dtsp::Plan kZigzag{{0, 9, 2, 7, 4, 5, 6, 3, 8, 1}, std::vector<double>(10, 0.0), 0.0, false};
+
+// A background search ended by its rounds, waited for at each weed: the
+// same run every time.
+mission::LiveMissionSettings improving() {
+  mission::LiveMissionSettings settings;
+  dtsp::PlanOptions search;
+  search.rounds = 20;
+  search.time_limit_s = 1e6;
+  settings.improve = search;
+  settings.wait_for_improvement = true;
+  return settings;
+}
+
 }  // namespace
 
 TEST_CASE("a robot loop on a live mission: a weed dropped while driven to is skipped, one added is treated",
@@ -131,16 +152,9 @@ TEST_CASE("a live mission refuses what it cannot drive", "[mission][live]") {
 
 TEST_CASE("the background search's shorter plan of the rest is taken at a weed, the same on every run",
           "[mission][live][closed-loop]") {
-  // Ten weeds in two rows, planned in a zigzag that crosses the field each time.
-  std::vector<dtsp::Weed> weeds;
-  for (int i = 0; i < 5; ++i) weeds.push_back({1.5 * i, 0.0}), weeds.push_back({1.5 * i, 3.0});
-  const dtsp::Plan zigzag{{0, 9, 2, 7, 4, 5, 6, 3, 8, 1}, std::vector<double>(10, 0.0), 0.0, false};
-  mission::LiveMissionSettings settings;
-  dtsp::PlanOptions search;
-  search.rounds = 20;
-  search.time_limit_s = 1e6;  // ended by its rounds
-  settings.improve = search;
-  settings.wait_for_improvement = true;
+  const std::vector<dtsp::Weed> weeds = two_rows();
+  const dtsp::Plan& zigzag = kZigzag;
+  const mission::LiveMissionSettings settings = improving();
   auto drive = [&] {
     nmpc::NmpcController controller(unicycle_nlp, untimed());
     mission::LiveMission live(controller, weeds, zigzag, {-1.0, 0.0, 0.0}, settings);
@@ -174,19 +188,11 @@ TEST_CASE("a shorter plan of the rest is taken though weeds were found while it 
   // The zigzag again, and a weed found on every leg: each search plans a
   // tour that has changed by the time it is ready. Its plan is taken with
   // the new weeds put in, so the drive still leaves the zigzag.
-  std::vector<dtsp::Weed> weeds;
-  for (int i = 0; i < 5; ++i) weeds.push_back({1.5 * i, 0.0}), weeds.push_back({1.5 * i, 3.0});
-  const dtsp::Plan zigzag{{0, 9, 2, 7, 4, 5, 6, 3, 8, 1}, std::vector<double>(10, 0.0), 0.0, false};
+  const std::vector<dtsp::Weed> weeds = two_rows();
   const std::vector<dtsp::Weed> found{{0.75, 3.0}, {2.25, 0.0}, {3.75, 3.0}, {5.25, 0.0},
                                       {0.75, 0.0}, {2.25, 3.0}, {3.75, 0.0}, {5.25, 3.0}};
-  mission::LiveMissionSettings settings;
-  dtsp::PlanOptions search;
-  search.rounds = 20;
-  search.time_limit_s = 1e6;  // ended by its rounds
-  settings.improve = search;
-  settings.wait_for_improvement = true;
   nmpc::NmpcController controller(unicycle_nlp, untimed());
-  mission::LiveMission live(controller, weeds, zigzag, {-1.0, 0.0, 0.0}, settings);
+  mission::LiveMission live(controller, weeds, kZigzag, {-1.0, 0.0, 0.0}, improving());
   std::vector<double> state(controller.layout().nx, 0.0);
   state[0] = -1.0;
   const double dt = controller.layout().dt_s;
