@@ -17,9 +17,13 @@ Exploration::Exploration(LiveMission& mission, nmpc::NmpcController& controller,
   if (settings_.max_failed_legs < 1) throw std::invalid_argument("exploration: max_failed_legs must be >= 1");
 }
 
-void Exploration::next_leg(const dubins::Pose& robot) {
+void Exploration::drop_leg() {
   if (leg_) past_detours_ += leg_->detours_found();
   leg_.reset();
+}
+
+void Exploration::next_leg(const dubins::Pose& robot) {
+  drop_leg();
   if (explored_m_ >= settings_.budget_m || failed_in_a_row_ >= settings_.max_failed_legs) {
     exhausted_ = true;
     return;
@@ -42,13 +46,8 @@ void Exploration::next_leg(const dubins::Pose& robot) {
   // Arrive facing on, the way the robot comes: what lies beyond is likely
   // unseen too.
   const dubins::Pose end{target_.x_m, target_.y_m, std::atan2(target_.y_m - robot.y_m, target_.x_m - robot.x_m)};
-  const double rho = settings_.follower.turning_radius_m;
-  std::vector<dubins::Path> chain;
-  if (settings_.free_space) {
-    detour::Detour around = settings_.free_space->chain(robot, end, rho);
-    if (around.found()) chain = std::move(around.paths);
-  }
-  if (chain.empty()) chain = {dubins::shortest_path(robot, end, rho)};
+  std::vector<dubins::Path> chain =
+      drivable_leg(settings_.free_space.get(), robot, end, settings_.follower.turning_radius_m);
   const std::vector<bool> ends(chain.size(), false);  // looked at, not stopped on
   leg_ = std::make_unique<nmpc::TourFollower>(controller_, std::move(chain), settings_.follower, ends);
   ++legs_;
@@ -59,8 +58,7 @@ nmpc::DriverOutput Exploration::update(std::span<const double> state, double t_s
   const dubins::Pose robot{state[0], state[1], state[2]};
   if (trusted) grid_.see(robot, camera_);
   if (!mission_.done()) {  // weeds to drive to (found on a leg, too): the mission's
-    if (leg_) past_detours_ += leg_->detours_found();
-    leg_.reset();
+    drop_leg();
     last_position_.reset();
     exhausted_ = false;  // what is left to see is judged again once the tour is empty
     return mission_.update(state, t_s, trusted, position_std_m);
@@ -71,8 +69,7 @@ nmpc::DriverOutput Exploration::update(std::span<const double> state, double t_s
       explored_m_ += std::hypot(here.x_m - last_position_->x_m, here.y_m - last_position_->y_m);
     last_position_ = here;
     if (explored_m_ >= settings_.budget_m) {  // the budget ends a leg in progress too
-      if (leg_) past_detours_ += leg_->detours_found();
-      leg_.reset();
+      drop_leg();
       exhausted_ = true;
     } else if (!exhausted_ && !leg_) {
       next_leg(robot);

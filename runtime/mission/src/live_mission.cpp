@@ -60,15 +60,17 @@ LiveMission::LiveMission(nmpc::NmpcController& controller, const std::vector<dts
     restart(robot);
 }
 
-std::vector<dubins::Path> LiveMission::leg(const dubins::Pose& from, const dubins::Pose& to) const {
-  const double rho = settings_.tour.turning_radius_m;
-  if (settings_.tour.free_space) {
-    detour::Detour around = settings_.tour.free_space->chain(from, to, rho);
+std::vector<dubins::Path> drivable_leg(const dtsp::FreeSpaceLengths* free_space, const dubins::Pose& from,
+                                       const dubins::Pose& to, double turning_radius_m) {
+  if (free_space) {
+    detour::Detour around = free_space->chain(from, to, turning_radius_m);
     if (around.found()) return std::move(around.paths);
   }
-  // Free, or no detour found: the plain path, and the controller's
-  // constraints keep the robot clear.
-  return {dubins::shortest_path(from, to, rho)};
+  return {dubins::shortest_path(from, to, turning_radius_m)};
+}
+
+std::vector<dubins::Path> LiveMission::leg(const dubins::Pose& from, const dubins::Pose& to) const {
+  return drivable_leg(settings_.tour.free_space.get(), from, to, settings_.tour.turning_radius_m);
 }
 
 void LiveMission::restart(const dubins::Pose& robot) {

@@ -74,6 +74,8 @@ class Exploration : public nmpc::Driver {
  private:
   // A leg from `robot` toward the nearest unseen cell, or none (exhausted).
   void next_leg(const dubins::Pose& robot);
+  // Ends the leg being driven, keeping the count of its detours.
+  void drop_leg();
 
   LiveMission& mission_;
   nmpc::NmpcController& controller_;

@@ -75,6 +75,13 @@ struct LiveMissionSettings {
   bool pause_improvement_while_solving = true;
 };
 
+// What the robot drives from one pose to the next: the detour chain round
+// what blocks the Dubins path through `free_space`, or (free, no detour
+// found, or no free space) the plain path, the controller's constraints
+// keeping the robot clear.
+std::vector<dubins::Path> drivable_leg(const dtsp::FreeSpaceLengths* free_space, const dubins::Pose& from,
+                                       const dubins::Pose& to, double turning_radius_m);
+
 enum class LiveEventKind {
   kAdded,    // a weed found on the way, inserted
   kDropped,  // a weed of the map found not there, taken out
