@@ -3,6 +3,7 @@
 // window_reorder).
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -204,23 +205,25 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   std::vector<Weed> all = weeds;
   const int anchor = options.open ? static_cast<int>(weeds.size()) : -1;
   if (options.open) all.push_back({options.open->start.x_m, options.open->start.y_m});
-  const auto near = detail::planning_neighbours(all, options.turning_radius_m);
-  clock.end("neighbour lists");
-  const DubinsCosts costs(all, options.headings, options.turning_radius_m, near, options.open,
-                          options.free_space.get());
-  clock.end("Dubins costs");
-
   // The search's clock: time since the start, less what the caller's pause
   // point blocked (one thread then: check_options).
   std::chrono::steady_clock::duration paused{};
+  const std::function<void()> pause = [&] {
+    if (!options.pause_point) return;
+    const auto before = std::chrono::steady_clock::now();
+    options.pause_point();
+    paused += std::chrono::steady_clock::now() - before;
+  };
   auto seconds_so_far = [&] {
-    if (options.pause_point) {
-      const auto before = std::chrono::steady_clock::now();
-      options.pause_point();
-      paused += std::chrono::steady_clock::now() - before;
-    }
+    pause();
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start - paused).count();
   };
+
+  const auto near = detail::planning_neighbours(all, options.turning_radius_m);
+  clock.end("neighbour lists");
+  const DubinsCosts costs(all, options.headings, options.turning_radius_m, near, options.open,
+                          options.free_space.get(), pause);
+  clock.end("Dubins costs");
   auto within_limit = [&] { return seconds_so_far() <= options.time_limit_s; };
 
   const double first_search_from_s = seconds_so_far();

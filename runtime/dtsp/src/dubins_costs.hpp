@@ -23,6 +23,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -41,9 +42,12 @@ class DubinsCosts {
   // the path's anchor: edges out of it start at open->start (whatever its
   // heading index), edges into it end at open->end, or cost nothing.
   // `free_space` (may be null; must outlive the costs): blocked edges cost their detours.
+  // `pause` (may be empty) is called on the calling thread between weeds'
+  // lengths and between blocks of the matrix's first fill, where a caller
+  // that shares the machine may hold the set-up (PlanOptions::pause_point).
   DubinsCosts(const std::vector<Weed>& weeds, int headings, double turning_radius_m,
               const std::vector<std::vector<int>>& near, const std::optional<OpenEnds>& open = std::nullopt,
-              const FreeSpaceLengths* free_space = nullptr);
+              const FreeSpaceLengths* free_space = nullptr, const std::function<void()>& pause = {});
 
   int headings() const { return k_; }
   // No path from weed a to weed b, whatever the headings, is shorter than

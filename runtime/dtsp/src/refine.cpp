@@ -50,8 +50,8 @@ using Clock = std::chrono::steady_clock;
 class EdgeStretch {
  public:
   using Length = std::function<double(int i, int a, int b)>;
-  EdgeStretch(int n, int k, Length length)
-      : n_(n), k_(k), length_(std::move(length)), values_(static_cast<std::size_t>(kStretch) * k * k) {}
+  EdgeStretch(int n, int k, Length length, const std::function<void()>& pause)
+      : n_(n), k_(k), length_(std::move(length)), pause_(pause), values_(static_cast<std::size_t>(kStretch) * k * k) {}
   bool holds(int i) const { return i >= first_ && i < first_ + kStretch; }
   // False if `deadline` came first (the stretch is then incomplete).
   bool fill_from(int i, const std::optional<Clock::time_point>& deadline) {
@@ -60,6 +60,7 @@ class EdgeStretch {
     std::atomic<bool> late{false};
     detail::on_two_cores([&](int start, int stride) {
       for (int p = i + start; p < last && !late; p += stride) {
+        if (pause_ && start == 0) pause_();  // the calling thread's share only
         if (deadline && Clock::now() >= *deadline) late = true;
         for (int a = 0; a < k_; ++a)
           for (int b = 0; b < k_; ++b) values_[(static_cast<std::size_t>(p - i) * k_ + a) * k_ + b] = length_(p, a, b);
@@ -76,6 +77,7 @@ class EdgeStretch {
  private:
   int n_, k_;
   Length length_;
+  const std::function<void()>& pause_;
   std::vector<double> values_;
   int first_ = -kStretch - 1;
 };
@@ -84,7 +86,8 @@ class EdgeStretch {
 
 Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine, double rho,
                      const std::optional<OpenEnds>& open, const FreeSpaceLengths* free_space,
-                     std::optional<std::chrono::steady_clock::time_point> deadline) {
+                     std::optional<std::chrono::steady_clock::time_point> deadline,
+                     const std::function<void()>& pause_point) {
   detail::check_field(weeds);
   if (fine < 1) throw std::invalid_argument("refine_headings: fine_headings must be at least 1");
   const int n = static_cast<int>(plan.order.size());
@@ -159,7 +162,7 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
   EdgeStretch stretch(n, k, [&](int i, int a, int b) {
     const int j = (i + 1) % n;
     return pair_length(pose(i, a), pose(j, b), clearance[i], clearance[j], a == fine && b == fine);
-  });
+  }, pause_point);
   bool cut = false;
   auto edge_cost = [&](int i, int a, int b) {
     if (!stretch.holds(i) && !cut) cut = !stretch.fill_from(i, deadline);
@@ -172,6 +175,7 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
     std::atomic<bool> late{false};
     detail::on_two_cores([&](int first, int stride) {
       for (int i = first; i < n && !late; i += stride) {
+        if (pause_point && first == 0) pause_point();
         if (deadline && now() >= *deadline) late = true;
         for (int a = 0; a < k; ++a)
           for (int b = 0; b < k; ++b) edge[i][a * k + b] = stretch.length(i, a, b);

@@ -219,7 +219,7 @@ void LiveMission::on_arrival(double t_s) {
       const auto deadline =
           t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(limit_s));
       plan = dtsp::refine_headings(weeds, plan, fine, options.turning_radius_m, options.open, options.free_space.get(),
-                                   deadline);
+                                   deadline, options.pause_point);
     }
     Improvement found{{rest.front()}, 0.0};
     for (std::size_t i = 0; i < plan.order.size(); ++i) {

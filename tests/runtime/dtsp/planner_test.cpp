@@ -335,6 +335,37 @@ TEST_CASE("a search paused by its caller ends as one that was not: the pause is 
   CHECK_THROWS_WITH(plan_coupled(weeds, o), Catch::Contains("a pause point needs threads = 1"));
 }
 
+TEST_CASE("the set-up's Dubins lengths and the heading refinement pause where their caller may hold them",
+          "[dtsp][coupled][one-thread]") {
+  // A robot's background search stands still while the controller solves:
+  // its set-up (the lengths to every weed's neighbours, a matrix of 18 MB at
+  // 150 weeds) and its refinement too, not only its kicks.
+  const std::vector<Weed> weeds = uniform_field(200, 20.0, 20.0, 3);
+  PlanOptions o;
+  o.rounds = 0;  // the set-up and the first local search, no kicks
+  o.removal_rounds = 0;
+  o.threads = 1;
+  o.time_limit_s = 1e6;
+  int calls = 0;
+  o.pause_point = [&calls] { ++calls; };
+  const Plan plan = plan_coupled(weeds, o);
+  // At least once a weed in the set-up; the search's own clock reads of a
+  // local search without kicks are some tens.
+  CHECK(calls >= 200);
+
+  // The refinement: before each weed's pair lengths, closed and open.
+  const OneCoreScope one_core;  // all of them on this thread
+  for (const bool open : {false, true}) {
+    INFO((open ? "open" : "closed"));
+    calls = 0;
+    const std::optional<OpenEnds> ends = open ? std::optional{OpenEnds{{-1.0, 0.0, 0.0}, std::nullopt}} : std::nullopt;
+    const Plan refined = refine_headings(weeds, plan, 20, o.turning_radius_m, ends, nullptr, std::nullopt,
+                                         [&calls] { ++calls; });
+    CHECK(calls == 200);
+    CHECK(refined.order == plan.order);
+  }
+}
+
 TEST_CASE("a search started from a tour's own order never ends longer than that tour", "[dtsp][coupled][start]") {
   // What a robot's background search does: improve the tour it drives
   // rather than start over from the straight-line order.

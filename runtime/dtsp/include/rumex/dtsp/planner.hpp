@@ -76,8 +76,8 @@ struct PlanOptions {
   // a search paused by its caller ends as one that was not. For a search
   // that shares the machine with a real-time task and lets it run alone (the
   // background search of mission::LiveMission waits while the controller
-  // solves). The set-up before the search (neighbour lists, Dubins costs) does
-  // not pause. Needs threads = 1.
+  // solves). The Dubins costs of the set-up pause too, between weeds (the
+  // neighbour lists do not). Needs threads = 1.
   std::function<void()> pause_point;
   // Unset: every edge costs its plain Dubins length (the paper's). Set: an
   // edge whose Dubins path is blocked costs its detour (searched when the
@@ -139,9 +139,13 @@ class OneCoreScope {
 // (timed on the first pairs), the plan's own headings stay candidates, and
 // where the deadline comes anyway the plan is returned as it is;
 // Plan::fine_headings says what was used.
+// `pause_point` (may be empty) is called before each weed's pair lengths on
+// the calling thread, as PlanOptions::pause_point is in the search, and may
+// block; the deadline is wall time and counts what it blocked.
 Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine_headings, double turning_radius_m,
                      const std::optional<OpenEnds>& open = std::nullopt, const FreeSpaceLengths* free_space = nullptr,
-                     std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+                     std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt,
+                     const std::function<void()>& pause_point = {});
 
 // Closed Dubins tour length through the given poses; with `free_space`
 // (may be null), blocked edges count their detours.

@@ -53,8 +53,8 @@ struct LiveMissionSettings {
   // With improve: the search starts from the tour's own order (its
   // PlanOptions::start_order), and its plan's headings are re-chosen from
   // this many per weed (dtsp::refine_headings, within the search's
-  // time_limit_s, on its thread; it does not pause while update() solves)
-  // as the first plan's were; 0: the search's K. Without both, a plan can
+  // time_limit_s, on its thread, pausing as the search does) as the first
+  // plan's were; 0: the search's K. Without both, a plan can
   // seldom beat a tour whose headings were refined.
   int improve_fine_headings = 0;
   // With improve: wait at the arrival for the search started at the one
@@ -66,12 +66,13 @@ struct LiveMissionSettings {
   // With improve: the search stands still while update() solves (its
   // PlanOptions::pause_point waits on a flag update() raises around the
   // follower's step), so it does not compute beside a solve. In a 10 Hz
-  // loop that solves for 2 ms the search still has 98 % of its core. It
-  // cuts only part of the slowdown (session 21 on the meadow: the median
-  // unchanged, the p99 5-10 % above a run without the search;
-  // benchmarks/RESULTS.md, "Weeds found on the way"): the search's set-up
-  // and its heading refinement do not pause, and what it does between
-  // solves still costs them.
+  // loop that solves for 2 ms the search still has 98 % of its core. Its
+  // set-up's Dubins costs and its heading refinement pause too, between
+  // weeds. It cuts only part of the slowdown (session 21 on the meadow: the
+  // median unchanged, the p99 5-10 % above a run without the search; on a
+  // noisier VM in session 22, p99 17-58 % above; benchmarks/RESULTS.md,
+  // "Weeds found on the way"): what the search does between solves still
+  // costs them.
   bool pause_improvement_while_solving = true;
 };
 
