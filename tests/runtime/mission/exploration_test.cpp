@@ -39,19 +39,20 @@ struct Outcome {
 };
 
 // The robot's loop with a camera that finds kHidden once it is in view.
-Outcome drive(double budget_m) {
+Outcome drive(double budget_m, const mission::Camera& camera = kCamera, int max_failed_legs = 10) {
   nmpc::NmpcController controller(unicycle_nlp, untimed());
   mission::LiveMission live(controller, kRow, kRowPlan, {0.0, 0.0, 0.0}, {});
   mission::ExplorationSettings settings;
   settings.budget_m = budget_m;
   settings.follower.turning_radius_m = 0.55;
-  mission::Exploration explore(live, controller, mission::CoverageGrid(kField, 0.5), kCamera, settings);
+  settings.max_failed_legs = max_failed_legs;
+  mission::Exploration explore(live, controller, mission::CoverageGrid(kField, 0.5), camera, settings);
   std::vector<double> state(controller.layout().nx, 0.0);
   const double dt = controller.layout().dt_s;
   Outcome o;
   for (int k = 0; k < 20000 && !explore.done(); ++k) {
     const dubins::Pose pose{state[0], state[1], state[2]};
-    if (o.hidden_id < 0 && mission::in_view(kCamera, pose, {kHidden.x_m, kHidden.y_m})) {
+    if (o.hidden_id < 0 && mission::in_view(camera, pose, {kHidden.x_m, kHidden.y_m})) {
       o.hidden_id = live.add_weed(kHidden, k * dt);
       o.visits_when_seen = live.visits().size();
     }
@@ -100,6 +101,19 @@ TEST_CASE("an exploration's budget ends a leg in progress", "[mission][live][exp
   CHECK(o.visit_ids.size() == kRow.size());
 }
 
+TEST_CASE("an exploration whose legs never bring their cell into view gives up after so many in a row",
+          "[mission][live][exploration][closed-loop]") {
+  // A camera that sees nothing (no range): every leg ends with its cell
+  // unseen, and the robot must stop rather than drive on for ever.
+  const mission::Camera blind{0.0, 2.0 * std::numbers::pi / 3.0};
+  const Outcome o = drive(INFINITY, blind, 3);
+  CHECK(o.legs == 3);
+  CHECK(o.unseen > 0);
+  CHECK(o.visit_ids.size() == kRow.size());  // the tour itself is driven as ever
+  CHECK(o.explored_m > 0.0);
+  CHECK(o.failed_solves == 0);
+}
+
 TEST_CASE("an exploration refuses a budget below zero", "[mission][exploration][errors]") {
   nmpc::NmpcController controller(unicycle_nlp, untimed());
   mission::LiveMission live(controller, kRow, kRowPlan, {0.0, 0.0, 0.0}, {});
@@ -107,4 +121,13 @@ TEST_CASE("an exploration refuses a budget below zero", "[mission][exploration][
   settings.budget_m = -1.0;
   CHECK_THROWS_WITH(mission::Exploration(live, controller, mission::CoverageGrid(kField, 0.5), kCamera, settings),
                     Catch::Contains("budget"));
+}
+
+TEST_CASE("an exploration refuses to give up after fewer than one failed leg", "[mission][exploration][errors]") {
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  mission::LiveMission live(controller, kRow, kRowPlan, {0.0, 0.0, 0.0}, {});
+  mission::ExplorationSettings settings;
+  settings.max_failed_legs = 0;
+  CHECK_THROWS_WITH(mission::Exploration(live, controller, mission::CoverageGrid(kField, 0.5), kCamera, settings),
+                    Catch::Contains("max_failed_legs must be >= 1"));
 }
