@@ -22,10 +22,6 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
       nodes_(static_cast<int>(weeds.size()) * headings) {
   const int n = static_cast<int>(weeds.size());
   m_ = near.empty() ? 0 : static_cast<int>(near[0].size());
-  // Only the calling thread's share of the work pauses (with one core, all of it).
-  auto may_pause = [&](int first) {
-    if (pause && first == 0) pause();
-  };
   if (nodes_ <= kFullMatrixNodes) {
     full_ = std::vector<std::atomic<double>>(static_cast<std::size_t>(nodes_) * nodes_);
     // 18 MB at 150 weeds and K = 10, written in blocks of 512 kB with a
@@ -33,12 +29,12 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
     // controller beside it solves.
     constexpr std::size_t kSlotsPerBlock = std::size_t{1} << 16;
     for (std::size_t from = 0; from < full_.size(); from += kSlotsPerBlock) {
-      may_pause(0);
+      pause_on_caller(pause, 0);
       for (std::size_t i = from; i < std::min(full_.size(), from + kSlotsPerBlock); ++i)
         full_[i].store(-1.0, std::memory_order_relaxed);
     }
     auto fill_weeds = [&](int first, int stride) {
-      for (int a = first; a < n; a += stride, may_pause(first))
+      for (int a = first; a < n; a += stride, pause_on_caller(pause, first))
         for (int b : near[a])
           for (int ha = 0; ha < k_; ++ha)
             for (int hb = 0; hb < k_; ++hb) (*this)(a, ha, b, hb);  // computes and keeps it
@@ -52,7 +48,7 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
   for (int a = 0; a < n; ++a)
     for (int b : near[a]) keep_within_m_[a] = std::max(keep_within_m_[a], kKeptReach * distance(weeds[a], weeds[b]));
   auto fill_weeds = [&](int first, int stride) {
-    for (int a = first; a < n; a += stride, may_pause(first))
+    for (int a = first; a < n; a += stride, pause_on_caller(pause, first))
       for (int c = 0; c < m_; ++c)
         for (int ha = 0; ha < k_; ++ha)
           for (int hb = 0; hb < k_; ++hb)

@@ -60,7 +60,7 @@ class EdgeStretch {
     std::atomic<bool> late{false};
     detail::on_two_cores([&](int start, int stride) {
       for (int p = i + start; p < last && !late; p += stride) {
-        if (pause_ && start == 0) pause_();  // the calling thread's share only
+        detail::pause_on_caller(pause_, start);
         if (deadline && Clock::now() >= *deadline) late = true;
         for (int a = 0; a < k_; ++a)
           for (int b = 0; b < k_; ++b) values_[(static_cast<std::size_t>(p - i) * k_ + a) * k_ + b] = length_(p, a, b);
@@ -175,7 +175,7 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
     std::atomic<bool> late{false};
     detail::on_two_cores([&](int first, int stride) {
       for (int i = first; i < n && !late; i += stride) {
-        if (pause_point && first == 0) pause_point();
+        detail::pause_on_caller(pause_point, first);
         if (deadline && now() >= *deadline) late = true;
         for (int a = 0; a < k; ++a)
           for (int b = 0; b < k; ++b) edge[i][a * k + b] = stretch.length(i, a, b);

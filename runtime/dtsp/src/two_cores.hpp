@@ -4,6 +4,7 @@
 // controller, which has the other core).
 #pragma once
 
+#include <functional>
 #include <thread>
 
 namespace rumex::dtsp::detail {
@@ -38,6 +39,14 @@ void on_two_cores(Work&& work) {
   std::thread other([&] { work(1, 2); });
   work(0, 2);
   other.join();
+}
+
+// Inside on_two_cores' work(first, stride): calls `pause` (if set) on the
+// calling thread's share only (first == 0; under a OneCore guard, all of
+// the work), where a caller that shares the machine may hold it
+// (PlanOptions::pause_point).
+inline void pause_on_caller(const std::function<void()>& pause, int first) {
+  if (pause && first == 0) pause();
 }
 
 }  // namespace rumex::dtsp::detail
