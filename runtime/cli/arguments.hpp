@@ -65,6 +65,7 @@ struct DiscoveryArgs {
   // Kick rounds of the background search that improves the rest of the tour
   // at every weed (0: none); its remove-and-reinsert rounds are 20 per weed.
   int improve_rounds = 0;
+  int improve_every = 1;  // a search at every improve_every-th weed
   // Once the tour is empty, drive to look at what the camera never saw
   // (mission::Exploration), for at most explore_budget_m (unset: no limit).
   bool explore = false;

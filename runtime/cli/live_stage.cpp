@@ -29,6 +29,24 @@ std::vector<double> latencies_ms(const mission::LiveDrive& live, mission::LiveEv
   return ms;
 }
 
+// The wall times of the control steps that solved, of the samples a
+// background search ran beside (or did not): the same run's two halves.
+struct StepTimes {
+  std::size_t count = 0;
+  double median_ms = 0.0, p99_ms = 0.0;
+};
+StepTimes step_times(const mission::LiveDrive& live, bool beside_search) {
+  std::vector<double> ms;
+  for (std::size_t i = 0; i < live.result.log.size(); ++i)
+    if (live.result.log[i].iterations > 0 && live.beside_search.at(i) == beside_search)
+      ms.push_back(1e3 * live.result.log[i].step_time_s);
+  return {ms.size(), percentile(ms, 0.5), percentile(ms, 0.99)};
+}
+
+ordered_json step_times_json(const StepTimes& times) {
+  return {{"steps", times.count}, {"median_ms", times.median_ms}, {"p99_ms", times.p99_ms}};
+}
+
 }  // namespace
 
 LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args, const DriveArgs& drive_args,
@@ -38,15 +56,16 @@ LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args,
   const rumex_nlp& model = model_named(drive_args.model);
   progress.show("driving a field known in part, re-planning on the way", true);
   LiveStage stage;
-  std::optional<dtsp::PlanOptions> improve;
+  std::optional<mission::BackgroundSearch> improve;
   if (discovery_args.improve_rounds > 0) {
-    improve = planning.planner;
-    improve->rounds = discovery_args.improve_rounds;
-    improve->removal_rounds = 20 * static_cast<int>(plan.loaded.field.weeds.size());
+    improve.emplace(planning.planner, discovery_args.improve_every);
+    dtsp::PlanOptions& search = improve->options;
+    search.rounds = discovery_args.improve_rounds;
+    search.removal_rounds = 20 * static_cast<int>(plan.loaded.field.weeds.size());
     // Ended by its rounds, so that the run stays seeded (each search is
     // waited for at a weed); the limit only keeps a slow machine moving.
-    improve->time_limit_s = kImproveLimit_s;
-    improve->progress = nullptr;
+    search.time_limit_s = kImproveLimit_s;
+    search.progress = nullptr;
   }
   std::optional<mission::ExplorationSettings> explore;
   if (discovery_args.explore) {
@@ -122,6 +141,8 @@ void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder&
                     {"max_final_error_m", m.max_final_error_m ? ordered_json(*m.max_final_error_m) : ordered_json()},
                     {"solve_median_ms", m.solve_median_ms},
                     {"solve_p99_ms", m.solve_p99_ms},
+                    {"steps_beside_search", step_times_json(step_times(live, true))},
+                    {"steps_without_search", step_times_json(step_times(live, false))},
                     {"solver_failures", m.solver_failures},
                     {"constraint_violations", m.constraint_violations},
                     {"geofence_breaches", m.fence_breaches},
@@ -178,6 +199,12 @@ std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
   t += time_line(stage.throughput, false);
   t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed\n", m.solve_median_ms, m.solve_p99_ms,
                    m.trouble.solves_failed);
+  if (const StepTimes beside = step_times(live, true); beside.count > 0) {
+    const StepTimes without = step_times(live, false);
+    t += fmt::format("control steps   {} beside the background search: median {:.2f} ms, p99 {:.2f} ms; {} "
+                     "without it: median {:.2f} ms, p99 {:.2f} ms\n",
+                     beside.count, beside.median_ms, beside.p99_ms, without.count, without.median_ms, without.p99_ms);
+  }
   t += fmt::format("constraints     {}\n", m.constraint_violations == 0
                                                ? std::string("violations: none")
                                                : fmt::format("violated at {} samples", m.constraint_violations));

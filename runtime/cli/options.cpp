@@ -158,6 +158,11 @@ void add_discovery_options(CLI::App& c, DiscoveryArgs& a) {
                "of the tour at every weed (0: none)")
       ->check(within(0, 10000, "rounds"))
       ->capture_default_str();
+  c.add_option("--improve-every", a.improve_every,
+               "With --improve-rounds: start the search at every N-th weed only (2: legs alternate with and without "
+               "it, which the summary's solve times compare)")
+      ->check(within(1, 100000, "weeds"))
+      ->capture_default_str();
 }
 
 void add_skip_option(CLI::App& c, PlannerArgs& a) {

@@ -110,7 +110,7 @@ WeedMap weed_map(const Field& field, const Discovery& d, double robot_radius_m) 
 }
 
 LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery& discovery, const PlanSettings& plan,
-                     const DriveSettings& drive_settings, const std::optional<dtsp::PlanOptions>& improve,
+                     const DriveSettings& drive_settings, const std::optional<BackgroundSearch>& improve,
                      const std::optional<ExplorationSettings>& explore) {
   const dubins::Pose start = drive_settings.start.value_or(dubins::Pose{field.weeds.at(0).x_m, field.weeds.at(0).y_m, 0.0});
   const double robot_radius_m = drive_settings.nmpc.robot_radius_m;
@@ -140,7 +140,7 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
   if (!field.obstacles.empty() || !field.boundary.empty())
     mission_settings.tour.free_space = std::make_shared<dtsp::FreeSpaceLengths>(planning_space(field, robot_radius_m));
   mission_settings.follower = sim_settings.follower;
-  mission_settings.improve = improve;
+  if (improve) mission_settings.improve = improve->options, mission_settings.improve_every = improve->every;
   mission_settings.improve_fine_headings = plan.refine_headings;
   mission_settings.wait_for_improvement = true;
 
@@ -167,6 +167,7 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
   const double dt = controller.layout().dt_s;
   double t_s = 0.0;
   sim_settings.before_step = [&](std::span<const double> state) {
+    live.beside_search.push_back(mission.improving());
     if (nearest.needed()) nearest(state);
     if (!exploration) coverage.see({state[0], state[1], state[2]}, camera);  // an exploration marks its own
     for (std::size_t k = 0; k < live.map.hidden.size(); ++k) {

@@ -52,6 +52,8 @@ LiveMission::LiveMission(nmpc::NmpcController& controller, const std::vector<dts
   if (settings_.tour.end) throw std::invalid_argument("live mission: the tour ends on its last weed (no end pose)");
   if (settings_.improve_fine_headings < 0)
     throw std::invalid_argument("live mission: improve_fine_headings must be >= 0 (0: the search's own headings)");
+  if (settings_.improve_every < 1)
+    throw std::invalid_argument("live mission: improve_every must be >= 1 (1: a search at every arrival)");
   settings_.follower.turning_radius_m = settings_.tour.turning_radius_m;
   settings_.follower.tour_may_go_on = true;  // its follower sees a leg at a time
   if (tour_.empty())
@@ -193,7 +195,8 @@ void LiveMission::on_arrival(double t_s) {
   // The next search: the rest after the stop that comes next, which is
   // fixed once the robot leaves this weed.
   const auto& stops = tour_.stops();
-  if (improvement_.valid() || stops.size() < 4) return;
+  const bool due = arrivals_++ % settings_.improve_every == 0;
+  if (!due || improvement_.valid() || stops.size() < 4) return;
   std::vector<dtsp::LiveStop> rest(stops.begin() + 1, stops.end());
   dtsp::PlanOptions options = *settings_.improve;
   options.threads = 1;
@@ -233,6 +236,10 @@ void LiveMission::on_arrival(double t_s) {
 }
 
 bool LiveMission::done() const { return idle_ && tour_.empty(); }
+
+bool LiveMission::improving() const {
+  return improvement_.valid() && improvement_.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+}
 
 int LiveMission::detours_found() const { return past_detours_ + (follower_ ? follower_->detours_found() : 0); }
 

@@ -57,6 +57,10 @@ TEST_CASE("rumex run on a field known in part: weeds found on the way treated, f
         Approx(m["weeds_reached"].get<int>() * 3600.0 / time["mission_s"].get<double>()));
   CHECK_FALSE(time.contains("floor_s"));  // the segments changed as it drove
   CHECK_THAT(r.out, Catch::Contains("weeds per hour"));
+  // No background search: every step that solved had the machine alone.
+  CHECK(m["steps_beside_search"]["steps"] == 0);
+  CHECK(m["steps_without_search"]["steps"].get<int>() > 0);
+  CHECK_THAT(r.out, !Catch::Contains("beside the background search"));
 
   // The log: one line per event; the additions are the hidden weeds seen,
   // each treated afterwards, and each false weed dropped, never treated.
@@ -81,6 +85,30 @@ TEST_CASE("rumex run on a field known in part: weeds found on the way treated, f
   for (const std::string& w : added) CHECK(treated.count(w) == 1);
   CHECK(treated.count("false") == 0);
   CHECK(dropped.size() == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("rumex run --improve-every 2: legs with and without the background search, their control steps compared",
+          "[cli][run][live]") {
+  const fs::path dir = fresh_folder();
+  const fs::path out = dir / "out";
+  const CommandRun r = run_rumex_command({"run", kSmallField.string(), "--out", out.string(), "--quiet",
+                                          "--known-fraction", "0.6", "--discovery-seed", "4", "--time-budget", "0",
+                                          "--improve-rounds", "5", "--improve-every", "2"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const json m = json::parse(read(out / "metrics.json"));
+  CHECK(m["weeds_reached"].get<int>() == 12 - m["weeds_never_seen"].get<int>());
+  // A search starts at the first weed and is done by the second, where
+  // none starts: both halves of the run have steps.
+  const json &beside = m["steps_beside_search"], &without = m["steps_without_search"];
+  CHECK(beside["steps"].get<int>() > 0);
+  CHECK(without["steps"].get<int>() > 0);
+  for (const json* half : {&beside, &without}) {
+    CHECK((*half)["median_ms"].get<double>() > 0.0);
+    CHECK((*half)["p99_ms"].get<double>() >= (*half)["median_ms"].get<double>());
+  }
+  CHECK_THAT(r.out, Catch::Contains("beside the background search"));
   fs::remove_all(dir);
 }
 
@@ -143,6 +171,9 @@ TEST_CASE("bad discovery options: one line naming the option, non-zero exit, no 
       {{"--improve-rounds", "-1"}, "--improve-rounds"},
       {{"--known-fraction", "0.5", "--improve-rounds", "20000"}, "--improve-rounds: must be within [0, 10000]"},
       {{"--improve-rounds", "5"}, "--improve-rounds: only with a field known in part"},
+      {{"--known-fraction", "0.5", "--improve-rounds", "5", "--improve-every", "0"},
+       "--improve-every: must be within [1, 100000] weeds"},
+      {{"--known-fraction", "0.5", "--improve-every", "2"}, "--improve-every: only with --improve-rounds"},
       {{"--explore"}, "--explore: only with a field known in part"},
       {{"--known-fraction", "0.5", "--explore-budget", "10"}, "--explore-budget requires --explore"},
       {{"--known-fraction", "0.5", "--explore", "--explore-budget", "-1"}, "--explore-budget: must be within"},

@@ -132,6 +132,10 @@ TEST_CASE("a live mission refuses what it cannot drive", "[mission][live]") {
   with_end.tour.end = dubins::Pose{0.0, 0.0, 0.0};
   CHECK_THROWS_WITH(mission::LiveMission(controller, weeds, plan, {0.0, 0.0, 0.0}, with_end),
                     Catch::Contains("no end pose"));
+  mission::LiveMissionSettings never = improving();
+  never.improve_every = 0;
+  CHECK_THROWS_WITH(mission::LiveMission(controller, weeds, plan, {0.0, 0.0, 0.0}, never),
+                    Catch::Contains("improve_every must be >= 1"));
   mission::LiveMission live(controller, weeds, plan, {0.0, 0.0, 0.0}, {});
   CHECK_THROWS_WITH(live.remove_weed(7, 0.0), Catch::Contains("no weed with id 7"));
   CHECK_THROWS_WITH(live.add_weed({NAN, 1.0}, 0.0), Catch::Contains("finite"));
@@ -181,6 +185,35 @@ TEST_CASE("the background search's shorter plan of the rest is taken at a weed, 
   CHECK(ids != std::vector<int>(zigzag.order.begin(), zigzag.order.end()));
   // Seeded and waited for: the same visits on a second run.
   CHECK(drive().first == ids);
+}
+
+TEST_CASE("improve_every: a background search starts at every so many arrivals only", "[mission][live][closed-loop]") {
+  // improving() after each sample, by the weeds treated before it: with a
+  // search at every arrival one is under way on later legs; with one at
+  // every thousandth, only the first arrival starts one, and the second
+  // takes its plan (waited for), after which none is under way.
+  auto under_way_after_two_weeds = [](int every) {
+    mission::LiveMissionSettings settings = improving();
+    settings.improve_every = every;
+    nmpc::NmpcController controller(unicycle_nlp, untimed());
+    mission::LiveMission live(controller, two_rows(), kZigzag, {-1.0, 0.0, 0.0}, settings);
+    std::vector<double> state(controller.layout().nx, 0.0);
+    state[0] = -1.0;
+    const double dt = controller.layout().dt_s;
+    int samples = 0;
+    for (int k = 0; k < 6000 && !live.done(); ++k) {
+      const nmpc::DriverOutput out = live.update(state, k * dt);
+      state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
+      const auto treated = std::count_if(live.log().begin(), live.log().end(),
+                                         [](const auto& e) { return e.kind == mission::LiveEventKind::kTreated; });
+      if (treated >= 2 && live.improving()) ++samples;
+    }
+    REQUIRE(live.done());
+    CHECK(live.visit_ids().size() == 10);
+    return samples;
+  };
+  CHECK(under_way_after_two_weeds(1) > 0);
+  CHECK(under_way_after_two_weeds(1000) == 0);
 }
 
 TEST_CASE("a shorter plan of the rest is taken though weeds were found while it was searched",

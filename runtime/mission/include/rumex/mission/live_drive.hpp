@@ -56,6 +56,11 @@ struct LiveDrive {
   std::vector<int> visited_true;      // per visit: the field index of its weed, -1 for a false one
   std::vector<int> added;             // per weed added on the way (mission id map.weeds.size() + k): its field index
   sim::SimulationResult result;
+  // Per row of result.log: a background search was under way when the
+  // sample's step began (LiveMission::improving), so that one run compares
+  // the solves beside the search with those without it, at the same hour
+  // of a machine whose speed drifts.
+  std::vector<bool> beside_search;
   int true_treated = 0;               // true weeds treated within the tolerance (true error)
   int false_visited = 0;              // false weeds the robot stopped on
   int never_seen = 0;                 // true weeds neither on the map nor ever in view
@@ -65,6 +70,13 @@ struct LiveDrive {
   double seen_fraction = 0.0;
   double explored_m = 0.0;   // driven on exploration legs
   int exploration_legs = 0;
+};
+
+// The background search of drive_live: its options, and at which arrivals
+// it starts (LiveMissionSettings::improve, improve_every).
+struct BackgroundSearch {
+  dtsp::PlanOptions options;
+  int every = 1;
 };
 
 // Plans the map as an open path from drive.start (default: on the field's
@@ -77,7 +89,7 @@ struct LiveDrive {
 // camera has not seen (mission::Exploration; its follower and free space
 // are set here, from `drive` and the field).
 LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery& discovery, const PlanSettings& plan,
-                     const DriveSettings& drive, const std::optional<dtsp::PlanOptions>& improve = std::nullopt,
+                     const DriveSettings& drive, const std::optional<BackgroundSearch>& improve = std::nullopt,
                      const std::optional<ExplorationSettings>& explore = std::nullopt);
 
 }  // namespace rumex::mission

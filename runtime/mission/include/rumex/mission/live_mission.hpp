@@ -63,6 +63,11 @@ struct LiveMissionSettings {
   // real-time loop, where a search that takes longer than a leg waits for
   // the next arrival).
   bool wait_for_improvement = false;
+  // With improve: a search starts at every improve_every-th arrival only
+  // (1: at each). Fewer searches leave the other core idle for longer (a
+  // robot that saves power, or shares the core); and legs that alternate
+  // with and without a search show, in one run, what it costs the solves.
+  int improve_every = 1;
   // With improve: the search stands still while update() solves (its
   // PlanOptions::pause_point waits on a flag update() raises around the
   // follower's step), so it does not compute beside a solve. In a 10 Hz
@@ -140,6 +145,10 @@ class LiveMission : public nmpc::Driver {
 
   const dtsp::LiveTour& tour() const { return tour_; }
   const std::vector<LiveEvent>& log() const { return log_; }
+  // A background search is under way (started at an arrival, its plan not
+  // yet done): what a loop reads to tell the solves that ran beside the
+  // search from those that had the machine to themselves.
+  bool improving() const;
 
  private:
   // What the robot drives from one pose to the next: the Dubins path, or
@@ -181,6 +190,7 @@ class LiveMission : public nmpc::Driver {
   std::vector<dubins::Pose> visit_poses_;
   std::vector<LiveEvent> log_;
   int arrived_on_ = -1;         // the follower segment whose arrival was handled
+  long arrivals_ = 0;           // handled, for improve_every
   // Raised while update() solves (with the pause on); the background search
   // waits while it is.
   std::shared_ptr<std::atomic<bool>> solving_ = std::make_shared<std::atomic<bool>>(false);
