@@ -73,11 +73,11 @@ struct LiveMissionSettings {
   // follower's step), so it does not compute beside a solve. In a 10 Hz
   // loop that solves for 2 ms the search still has 98 % of its core. Its
   // set-up's Dubins costs and its heading refinement pause too, between
-  // weeds. It cuts only part of the slowdown (session 21 on the meadow: the
-  // median unchanged, the p99 5-10 % above a run without the search; on a
-  // noisier VM in session 22, p99 17-58 % above; benchmarks/RESULTS.md,
-  // "Weeds found on the way"): what the search does between solves still
-  // costs them.
+  // weeds. Measured in one run whose legs alternate with and without a
+  // search (improve_every 2, the meadow, five seeds; benchmarks/RESULTS.md,
+  // "Weeds found on the way"): with the pause the control steps beside the
+  // search are as fast as those without it, median and p99; without it
+  // their median is up to a fifth slower.
   bool pause_improvement_while_solving = true;
 };
 
