@@ -92,6 +92,7 @@ LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args,
                                    drive_args.tolerance_m, drive_args.robot_radius_m);
   stage.throughput = mission::measure_throughput(model, as_driven, stage.limits, drive_args.dwell_s);
   stage.offline_plan_m = plan.tours.front().tour.length_m;
+  stage.background_search = improve.has_value();
   return stage;
 }
 
@@ -199,8 +200,8 @@ std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
   t += time_line(stage.throughput, false);
   t += fmt::format("solves          median {:.2f} ms, p99 {:.2f} ms, {} failed\n", m.solve_median_ms, m.solve_p99_ms,
                    m.trouble.solves_failed);
-  if (const StepTimes beside = step_times(live, true); beside.count > 0) {
-    const StepTimes without = step_times(live, false);
+  if (stage.background_search) {
+    const StepTimes beside = step_times(live, true), without = step_times(live, false);
     t += fmt::format("control steps   {} beside the background search: median {:.2f} ms, p99 {:.2f} ms; {} "
                      "without it: median {:.2f} ms, p99 {:.2f} ms\n",
                      beside.count, beside.median_ms, beside.p99_ms, without.count, without.median_ms, without.p99_ms);

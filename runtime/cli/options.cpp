@@ -160,7 +160,7 @@ void add_discovery_options(CLI::App& c, DiscoveryArgs& a) {
       ->capture_default_str();
   c.add_option("--improve-every", a.improve_every,
                "With --improve-rounds: start the search at every N-th weed only (2: legs alternate with and without "
-               "it, which the summary's solve times compare)")
+               "it, and the summary's control-step times of the two compare)")
       ->check(within(1, 100000, "weeds"))
       ->capture_default_str();
 }

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,6 +31,24 @@ inline std::string read(const std::filesystem::path& file) {
   std::stringstream text;
   text << std::ifstream(file).rdbuf();
   return text.str();
+}
+
+// Rows of a CSV file with a header, as maps from column name to text.
+inline std::vector<std::map<std::string, std::string>> csv_rows(const std::filesystem::path& file) {
+  std::istringstream in(read(file));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream h(line);
+  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::map<std::string, std::string> row;
+    for (const auto& name : header) std::getline(cells, row[name], ',');
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 struct CommandRun {

@@ -208,14 +208,15 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   // The search's clock: time since the start, less what the caller's pause
   // point blocked (one thread then: check_options).
   std::chrono::steady_clock::duration paused{};
-  const std::function<void()> pause = [&] {
-    if (!options.pause_point) return;
-    const auto before = std::chrono::steady_clock::now();
-    options.pause_point();
-    paused += std::chrono::steady_clock::now() - before;
-  };
+  std::function<void()> pause;  // empty without a pause point
+  if (options.pause_point)
+    pause = [&] {
+      const auto before = std::chrono::steady_clock::now();
+      options.pause_point();
+      paused += std::chrono::steady_clock::now() - before;
+    };
   auto seconds_so_far = [&] {
-    pause();
+    if (pause) pause();
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start - paused).count();
   };
 

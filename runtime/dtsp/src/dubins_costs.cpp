@@ -29,15 +29,17 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
     // controller beside it solves.
     constexpr std::size_t kSlotsPerBlock = std::size_t{1} << 16;
     for (std::size_t from = 0; from < full_.size(); from += kSlotsPerBlock) {
-      pause_on_caller(pause, 0);
+      if (pause) pause();  // on the calling thread: the fill is not shared
       for (std::size_t i = from; i < std::min(full_.size(), from + kSlotsPerBlock); ++i)
         full_[i].store(-1.0, std::memory_order_relaxed);
     }
     auto fill_weeds = [&](int first, int stride) {
-      for (int a = first; a < n; a += stride, pause_on_caller(pause, first))
+      for (int a = first; a < n; a += stride) {
+        pause_on_caller(pause, first);
         for (int b : near[a])
           for (int ha = 0; ha < k_; ++ha)
             for (int hb = 0; hb < k_; ++hb) (*this)(a, ha, b, hb);  // computes and keeps it
+      }
     };
     on_two_cores(fill_weeds);
     return;
@@ -48,11 +50,13 @@ DubinsCosts::DubinsCosts(const std::vector<Weed>& weeds, int headings, double rh
   for (int a = 0; a < n; ++a)
     for (int b : near[a]) keep_within_m_[a] = std::max(keep_within_m_[a], kKeptReach * distance(weeds[a], weeds[b]));
   auto fill_weeds = [&](int first, int stride) {
-    for (int a = first; a < n; a += stride, pause_on_caller(pause, first))
+    for (int a = first; a < n; a += stride) {
+      pause_on_caller(pause, first);
       for (int c = 0; c < m_; ++c)
         for (int ha = 0; ha < k_; ++ha)
           for (int hb = 0; hb < k_; ++hb)
             candidates_[((static_cast<std::size_t>(a) * m_ + c) * k_ + ha) * k_ + hb] = compute(a, ha, near[a][c], hb);
+    }
   };
   on_two_cores(fill_weeds);
 }

@@ -43,7 +43,7 @@ class DubinsCosts {
   // heading index), edges into it end at open->end, or cost nothing.
   // `free_space` (may be null; must outlive the costs): blocked edges cost their detours.
   // `pause` (may be empty) is called on the calling thread between weeds'
-  // lengths and between blocks of the matrix's first fill, where a caller
+  // lengths and between blocks of 512 kB of the matrix's first fill, where a caller
   // that shares the machine may hold the set-up (PlanOptions::pause_point).
   DubinsCosts(const std::vector<Weed>& weeds, int headings, double turning_radius_m,
               const std::vector<std::vector<int>>& near, const std::optional<OpenEnds>& open = std::nullopt,

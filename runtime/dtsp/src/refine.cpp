@@ -50,8 +50,9 @@ using Clock = std::chrono::steady_clock;
 class EdgeStretch {
  public:
   using Length = std::function<double(int i, int a, int b)>;
-  EdgeStretch(int n, int k, Length length, const std::function<void()>& pause)
-      : n_(n), k_(k), length_(std::move(length)), pause_(pause), values_(static_cast<std::size_t>(kStretch) * k * k) {}
+  EdgeStretch(int n, int k, Length length, std::function<void()> pause_point)
+      : n_(n), k_(k), length_(std::move(length)), pause_point_(std::move(pause_point)),
+        values_(static_cast<std::size_t>(kStretch) * k * k) {}
   bool holds(int i) const { return i >= first_ && i < first_ + kStretch; }
   // False if `deadline` came first (the stretch is then incomplete).
   bool fill_from(int i, const std::optional<Clock::time_point>& deadline) {
@@ -60,7 +61,7 @@ class EdgeStretch {
     std::atomic<bool> late{false};
     detail::on_two_cores([&](int start, int stride) {
       for (int p = i + start; p < last && !late; p += stride) {
-        detail::pause_on_caller(pause_, start);
+        detail::pause_on_caller(pause_point_, start);
         if (deadline && Clock::now() >= *deadline) late = true;
         for (int a = 0; a < k_; ++a)
           for (int b = 0; b < k_; ++b) values_[(static_cast<std::size_t>(p - i) * k_ + a) * k_ + b] = length_(p, a, b);
@@ -77,7 +78,7 @@ class EdgeStretch {
  private:
   int n_, k_;
   Length length_;
-  const std::function<void()>& pause_;
+  std::function<void()> pause_point_;
   std::vector<double> values_;
   int first_ = -kStretch - 1;
 };
@@ -90,6 +91,9 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
                      const std::function<void()>& pause_point) {
   detail::check_field(weeds);
   if (fine < 1) throw std::invalid_argument("refine_headings: fine_headings must be at least 1");
+  // On two cores only the calling thread's share would stand still.
+  if (pause_point && !detail::one_core_only)
+    throw std::invalid_argument("refine_headings: a pause point needs one core (inside a dtsp::OneCoreScope)");
   const int n = static_cast<int>(plan.order.size());
   for (int i : plan.order) (void)weeds.at(i);  // an index out of range throws here, not on a thread
   if (plan.headings_rad.size() != plan.order.size())
@@ -125,13 +129,15 @@ Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine,
   if (deadline) {
     const Clock::time_point started = now();
     int pairs = 0;
-    for (int i = 0; i < std::min(n, kProbeWeeds); ++i)
+    for (int i = 0; i < std::min(n, kProbeWeeds); ++i) {
+      if (pause_point) pause_point();
       for (int h = 0; h < fine; h += std::max(1, fine / 8), ++pairs) {
         const Weed& a = weeds[plan.order[i]];
         const Weed& b = weeds[plan.order[(i + 1) % n]];
         (void)pair_length({a.x_m, a.y_m, 0.0}, {b.x_m, b.y_m, 2.0 * std::numbers::pi * h / fine}, clearance[i],
                           clearance[(i + 1) % n], false);
       }
+    }
     const double per_pair_s = std::chrono::duration<double>(now() - started).count() / pairs;
     const double left_s = std::chrono::duration<double>(*deadline - now()).count();
     // n k^2 pairs on two cores, and the DP after them.

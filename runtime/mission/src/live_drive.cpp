@@ -140,7 +140,10 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
   if (!field.obstacles.empty() || !field.boundary.empty())
     mission_settings.tour.free_space = std::make_shared<dtsp::FreeSpaceLengths>(planning_space(field, robot_radius_m));
   mission_settings.follower = sim_settings.follower;
-  if (improve) mission_settings.improve = improve->options, mission_settings.improve_every = improve->every;
+  if (improve) {
+    mission_settings.improve = improve->options;
+    mission_settings.improve_every = improve->every;
+  }
   mission_settings.improve_fine_headings = plan.refine_headings;
   mission_settings.wait_for_improvement = true;
 
@@ -167,7 +170,7 @@ LiveDrive drive_live(const rumex_nlp& model, const Field& field, const Discovery
   const double dt = controller.layout().dt_s;
   double t_s = 0.0;
   sim_settings.before_step = [&](std::span<const double> state) {
-    live.beside_search.push_back(mission.improving());
+    live.beside_search.push_back(mission.search_under_way());
     if (nearest.needed()) nearest(state);
     if (!exploration) coverage.see({state[0], state[1], state[2]}, camera);  // an exploration marks its own
     for (std::size_t k = 0; k < live.map.hidden.size(); ++k) {

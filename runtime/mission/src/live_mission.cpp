@@ -210,6 +210,7 @@ void LiveMission::on_arrival(double t_s) {
   options.progress = nullptr;       // not from another thread
   if (settings_.pause_improvement_while_solving)
     options.pause_point = [solving = solving_] { solving->wait(true); };
+  ++searches_started_;
   improvement_ = std::async(std::launch::async, [rest = std::move(rest), options,
                                                   fine = settings_.improve_fine_headings] {
     const auto t0 = std::chrono::steady_clock::now();
@@ -237,7 +238,7 @@ void LiveMission::on_arrival(double t_s) {
 
 bool LiveMission::done() const { return idle_ && tour_.empty(); }
 
-bool LiveMission::improving() const {
+bool LiveMission::search_under_way() const {
   return improvement_.valid() && improvement_.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
 }
 

@@ -21,24 +21,6 @@ namespace {
 
 const fs::path kSmallField = fs::path(RUMEX_SOURCE_DIR) / "data" / "small_field.csv";
 
-// Rows of a CSV with a header, as maps from column name to text.
-std::vector<std::map<std::string, std::string>> csv_rows(const fs::path& file) {
-  std::istringstream in(read(file));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream h(line);
-  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream cells(line);
-    std::map<std::string, std::string> row;
-    for (const auto& name : header) std::getline(cells, row[name], ',');
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 std::vector<rumex::dtsp::Weed> field_weeds() {
   std::vector<rumex::dtsp::Weed> weeds;
   for (const auto& row : csv_rows(kSmallField)) weeds.push_back({std::stod(row.at("x")), std::stod(row.at("y"))});

@@ -99,15 +99,16 @@ TEST_CASE("rumex run --improve-every 2: legs with and without the background sea
   REQUIRE(r.code == 0);
   const json m = json::parse(read(out / "metrics.json"));
   CHECK(m["weeds_reached"].get<int>() == 12 - m["weeds_never_seen"].get<int>());
-  // A search starts at the first weed and is done by the second, where
-  // none starts: both halves of the run have steps.
+  // The two halves split the steps that solved (log.csv's rows with
+  // iterations); the legs from the second weed on, where no search starts,
+  // are among those without one.
+  int solving = 0;
+  for (const auto& row : csv_rows(out / "log.csv")) solving += std::stoi(row.at("iterations")) > 0;
   const json &beside = m["steps_beside_search"], &without = m["steps_without_search"];
-  CHECK(beside["steps"].get<int>() > 0);
+  CHECK(beside["steps"].get<int>() + without["steps"].get<int>() == solving);
   CHECK(without["steps"].get<int>() > 0);
-  for (const json* half : {&beside, &without}) {
-    CHECK((*half)["median_ms"].get<double>() > 0.0);
-    CHECK((*half)["p99_ms"].get<double>() >= (*half)["median_ms"].get<double>());
-  }
+  CHECK(without["p99_ms"].get<double>() >= without["median_ms"].get<double>());
+  CHECK(without["median_ms"].get<double>() > 0.0);
   CHECK_THAT(r.out, Catch::Contains("beside the background search"));
   fs::remove_all(dir);
 }

@@ -349,21 +349,30 @@ TEST_CASE("the set-up's Dubins lengths and the heading refinement pause where th
   int calls = 0;
   o.pause_point = [&calls] { ++calls; };
   const Plan plan = plan_coupled(weeds, o);
-  // At least once a weed in the set-up; the search's own clock reads of a
-  // local search without kicks are some tens.
-  CHECK(calls >= 200);
+  // Once a weed, and once for each 512 kB of the length matrix's first
+  // fill ((200 K)^2 doubles); the search's own clock reads of a local
+  // search without kicks come on top.
+  const long matrix_bytes = 8L * (200L * o.headings) * (200L * o.headings);
+  const long blocks = (matrix_bytes + 512 * 1024 - 1) / (512 * 1024);
+  CHECK(calls >= 200 + blocks);
 
-  // The refinement: before each weed's pair lengths, closed and open.
+  // The refinement: before each weed's pair lengths, closed and open, and
+  // with a deadline before each weed of its timing probe too.
+  const auto far_off = std::chrono::steady_clock::now() + std::chrono::hours(24);
+  CHECK_THROWS_WITH(refine_headings(weeds, plan, 20, o.turning_radius_m, std::nullopt, nullptr, std::nullopt, [] {}),
+                    Catch::Contains("a pause point needs one core"));
   const OneCoreScope one_core;  // all of them on this thread
-  for (const bool open : {false, true}) {
-    INFO((open ? "open" : "closed"));
-    calls = 0;
-    const std::optional<OpenEnds> ends = open ? std::optional{OpenEnds{{-1.0, 0.0, 0.0}, std::nullopt}} : std::nullopt;
-    const Plan refined = refine_headings(weeds, plan, 20, o.turning_radius_m, ends, nullptr, std::nullopt,
-                                         [&calls] { ++calls; });
-    CHECK(calls == 200);
-    CHECK(refined.order == plan.order);
-  }
+  for (const bool open : {false, true})
+    for (const bool with_deadline : {false, true}) {
+      INFO((open ? "open" : "closed") << (with_deadline ? ", with a deadline" : ""));
+      calls = 0;
+      const std::optional<OpenEnds> ends = open ? std::optional{OpenEnds{{-1.0, 0.0, 0.0}, std::nullopt}} : std::nullopt;
+      const auto deadline = with_deadline ? std::optional{far_off} : std::nullopt;
+      const Plan refined = refine_headings(weeds, plan, 20, o.turning_radius_m, ends, nullptr, deadline,
+                                           [&calls] { ++calls; });
+      CHECK(calls == (with_deadline ? 400 : 200));
+      CHECK(refined.order == plan.order);
+    }
 }
 
 TEST_CASE("a search started from a tour's own order never ends longer than that tour", "[dtsp][coupled][start]") {

@@ -39,7 +39,8 @@ struct Outcome {
 };
 
 // The robot's loop with a camera that finds kHidden once it is in view.
-Outcome drive(double budget_m, const mission::Camera& camera = kCamera, int max_failed_legs = 10) {
+Outcome drive(double budget_m, const mission::Camera& camera = kCamera,
+              int max_failed_legs = mission::ExplorationSettings{}.max_failed_legs) {
   nmpc::NmpcController controller(unicycle_nlp, untimed());
   mission::LiveMission live(controller, kRow, kRowPlan, {0.0, 0.0, 0.0}, {});
   mission::ExplorationSettings settings;
@@ -105,7 +106,8 @@ TEST_CASE("an exploration whose legs never bring their cell into view gives up a
           "[mission][live][exploration][closed-loop]") {
   // A camera that sees nothing (no range): every leg ends with its cell
   // unseen, and the robot must stop rather than drive on for ever.
-  const mission::Camera blind{0.0, 2.0 * std::numbers::pi / 3.0};
+  mission::Camera blind = kCamera;
+  blind.range_m = 0.0;
   const Outcome o = drive(INFINITY, blind, 3);
   CHECK(o.legs == 3);
   CHECK(o.unseen > 0);

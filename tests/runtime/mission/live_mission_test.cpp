@@ -3,8 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "rumex/dtsp/synthetic_fields.hpp"
@@ -39,7 +41,7 @@ const dtsp::Plan kZigzag{{0, 9, 2, 7, 4, 5, 6, 3, 8, 1}, std::vector<double>(10,
 
 // A background search ended by its rounds, waited for at each weed: the
 // same run every time.
-mission::LiveMissionSettings improving() {
+mission::LiveMissionSettings improving_settings() {
   mission::LiveMissionSettings settings;
   dtsp::PlanOptions search;
   search.rounds = 20;
@@ -132,7 +134,7 @@ TEST_CASE("a live mission refuses what it cannot drive", "[mission][live]") {
   with_end.tour.end = dubins::Pose{0.0, 0.0, 0.0};
   CHECK_THROWS_WITH(mission::LiveMission(controller, weeds, plan, {0.0, 0.0, 0.0}, with_end),
                     Catch::Contains("no end pose"));
-  mission::LiveMissionSettings never = improving();
+  mission::LiveMissionSettings never = improving_settings();
   never.improve_every = 0;
   CHECK_THROWS_WITH(mission::LiveMission(controller, weeds, plan, {0.0, 0.0, 0.0}, never),
                     Catch::Contains("improve_every must be >= 1"));
@@ -158,7 +160,7 @@ TEST_CASE("the background search's shorter plan of the rest is taken at a weed, 
           "[mission][live][closed-loop]") {
   const std::vector<dtsp::Weed> weeds = two_rows();
   const dtsp::Plan& zigzag = kZigzag;
-  const mission::LiveMissionSettings settings = improving();
+  const mission::LiveMissionSettings settings = improving_settings();
   auto drive = [&] {
     nmpc::NmpcController controller(unicycle_nlp, untimed());
     mission::LiveMission live(controller, weeds, zigzag, {-1.0, 0.0, 0.0}, settings);
@@ -188,32 +190,62 @@ TEST_CASE("the background search's shorter plan of the rest is taken at a weed, 
 }
 
 TEST_CASE("improve_every: a background search starts at every so many arrivals only", "[mission][live][closed-loop]") {
-  // improving() after each sample, by the weeds treated before it: with a
-  // search at every arrival one is under way on later legs; with one at
-  // every thousandth, only the first arrival starts one, and the second
-  // takes its plan (waited for), after which none is under way.
-  auto under_way_after_two_weeds = [](int every) {
-    mission::LiveMissionSettings settings = improving();
+  // The zigzag's ten weeds: a search starts at each arrival while four
+  // stops or more are left, or at every other one of those, or at the first.
+  auto searches = [](int every) {
+    mission::LiveMissionSettings settings = improving_settings();
     settings.improve_every = every;
     nmpc::NmpcController controller(unicycle_nlp, untimed());
     mission::LiveMission live(controller, two_rows(), kZigzag, {-1.0, 0.0, 0.0}, settings);
     std::vector<double> state(controller.layout().nx, 0.0);
     state[0] = -1.0;
     const double dt = controller.layout().dt_s;
-    int samples = 0;
     for (int k = 0; k < 6000 && !live.done(); ++k) {
       const nmpc::DriverOutput out = live.update(state, k * dt);
       state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
-      const auto treated = std::count_if(live.log().begin(), live.log().end(),
-                                         [](const auto& e) { return e.kind == mission::LiveEventKind::kTreated; });
-      if (treated >= 2 && live.improving()) ++samples;
     }
     REQUIRE(live.done());
     CHECK(live.visit_ids().size() == 10);
-    return samples;
+    CHECK_FALSE(live.search_under_way());  // the last was taken at its arrival
+    return live.searches_started();
   };
-  CHECK(under_way_after_two_weeds(1) > 0);
-  CHECK(under_way_after_two_weeds(1000) == 0);
+  const int at_each = searches(1);
+  CHECK(at_each >= 5);
+  CHECK(searches(2) == (at_each + 1) / 2);
+  CHECK(searches(1000) == 1);
+}
+
+TEST_CASE("search_under_way: from the arrival that starts a search until its plan is done",
+          "[mission][live][closed-loop]") {
+  // A search the loop holds at its pause points (the mission's own pause
+  // off, so that it keeps the caller's) and does not wait for: under way on
+  // every sample after the first arrival, however fast the machine.
+  auto held = std::make_shared<std::atomic<bool>>(true);
+  mission::LiveMissionSettings settings = improving_settings();
+  settings.wait_for_improvement = false;
+  settings.pause_improvement_while_solving = false;
+  settings.improve->pause_point = [held] { held->wait(true); };
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  mission::LiveMission live(controller, two_rows(), kZigzag, {-1.0, 0.0, 0.0}, settings);
+  std::vector<double> state(controller.layout().nx, 0.0);
+  state[0] = -1.0;
+  const double dt = controller.layout().dt_s;
+  int before = 0, after = 0;
+  for (int k = 0; k < 6000 && after < 50; ++k) {
+    const nmpc::DriverOutput out = live.update(state, k * dt);
+    state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
+    if (live.searches_started() == 0) {
+      ++before;
+      CHECK_FALSE(live.search_under_way());
+    } else {
+      ++after;
+      CHECK(live.search_under_way());
+    }
+  }
+  CHECK(before > 0);
+  CHECK(after == 50);
+  held->store(false);
+  held->notify_all();  // the mission, destroyed, waits for the search to end
 }
 
 TEST_CASE("a shorter plan of the rest is taken though weeds were found while it was searched",
@@ -225,7 +257,7 @@ TEST_CASE("a shorter plan of the rest is taken though weeds were found while it 
   const std::vector<dtsp::Weed> found{{0.75, 3.0}, {2.25, 0.0}, {3.75, 3.0}, {5.25, 0.0},
                                       {0.75, 0.0}, {2.25, 3.0}, {3.75, 0.0}, {5.25, 3.0}};
   nmpc::NmpcController controller(unicycle_nlp, untimed());
-  mission::LiveMission live(controller, weeds, kZigzag, {-1.0, 0.0, 0.0}, improving());
+  mission::LiveMission live(controller, weeds, kZigzag, {-1.0, 0.0, 0.0}, improving_settings());
   std::vector<double> state(controller.layout().nx, 0.0);
   state[0] = -1.0;
   const double dt = controller.layout().dt_s;

@@ -139,9 +139,12 @@ class OneCoreScope {
 // (timed on the first pairs), the plan's own headings stay candidates, and
 // where the deadline comes anyway the plan is returned as it is;
 // Plan::fine_headings says what was used.
-// `pause_point` (may be empty) is called before each weed's pair lengths on
-// the calling thread, as PlanOptions::pause_point is in the search, and may
-// block; the deadline is wall time and counts what it blocked.
+// `pause_point` (may be empty) is called before each weed's pair lengths
+// (and, with a deadline, before each weed of the timing probe), as
+// PlanOptions::pause_point is in the search, and may block; the deadline is
+// wall time and counts what it blocked. With a pause point the refinement
+// must run on one core (inside a OneCoreScope; std::invalid_argument
+// otherwise), so that all of it stands still.
 Plan refine_headings(const std::vector<Weed>& weeds, const Plan& plan, int fine_headings, double turning_radius_m,
                      const std::optional<OpenEnds>& open = std::nullopt, const FreeSpaceLengths* free_space = nullptr,
                      std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt,

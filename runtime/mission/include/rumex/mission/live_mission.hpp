@@ -73,11 +73,11 @@ struct LiveMissionSettings {
   // follower's step), so it does not compute beside a solve. In a 10 Hz
   // loop that solves for 2 ms the search still has 98 % of its core. Its
   // set-up's Dubins costs and its heading refinement pause too, between
-  // weeds. Measured in one run whose legs alternate with and without a
-  // search (improve_every 2, the meadow, five seeds; benchmarks/RESULTS.md,
-  // "Weeds found on the way"): with the pause the control steps beside the
-  // search are as fast as those without it, median and p99; without it
-  // their median is up to a fifth slower.
+  // weeds. Measured in runs whose legs alternate with and without a search
+  // (improve_every 2; benchmarks/RESULTS.md, "Weeds found on the way"):
+  // with the pause the control steps beside the search are as fast as those
+  // without it, median and p99; without it, slower. Off, the search keeps
+  // improve->pause_point, the caller's own.
   bool pause_improvement_while_solving = true;
 };
 
@@ -148,7 +148,9 @@ class LiveMission : public nmpc::Driver {
   // A background search is under way (started at an arrival, its plan not
   // yet done): what a loop reads to tell the solves that ran beside the
   // search from those that had the machine to themselves.
-  bool improving() const;
+  bool search_under_way() const;
+  // Background searches started so far (at most one an arrival).
+  int searches_started() const { return searches_started_; }
 
  private:
   // What the robot drives from one pose to the next: the Dubins path, or
@@ -191,6 +193,7 @@ class LiveMission : public nmpc::Driver {
   std::vector<LiveEvent> log_;
   int arrived_on_ = -1;         // the follower segment whose arrival was handled
   long arrivals_ = 0;           // handled, for improve_every
+  int searches_started_ = 0;
   // Raised while update() solves (with the pause on); the background search
   // waits while it is.
   std::shared_ptr<std::atomic<bool>> solving_ = std::make_shared<std::atomic<bool>>(false);
