@@ -93,6 +93,7 @@ LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args,
   stage.throughput = mission::measure_throughput(model, as_driven, stage.limits, drive_args.dwell_s);
   stage.offline_plan_m = plan.tours.front().tour.length_m;
   stage.background_search = improve.has_value();
+  stage.exploration = explore.has_value();
   return stage;
 }
 
@@ -187,7 +188,7 @@ std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
                    m.max_final_error_m ? fmt::format(" (max final error {:.3f} m)", *m.max_final_error_m) : std::string(),
                    live.never_seen, live.false_visited, m.driven_length_m, m.sim_time_s,
                    m.finished ? "" : " (stopped at the time limit)");
-  t += live.exploration_legs > 0 || live.explored_m > 0.0
+  t += stage.exploration
            ? fmt::format("explored        {:.1f} m in {} legs to look at what the camera had not seen; {:.1f} % of "
                          "the field seen\n",
                          live.explored_m, live.exploration_legs, 100.0 * live.seen_fraction)

@@ -23,6 +23,7 @@ struct LiveStage {
   mission::Throughput throughput;  // where the time went (no floor: the segments changed as it drove)
   double offline_plan_m = 0.0;  // the coupled plan of the whole true field (plan.tours[0])
   bool background_search = false;  // --improve-rounds: the summary compares the steps beside it and without
+  bool exploration = false;        // --explore: the summary says what it explored, if nothing
 };
 
 // `plan` is the true field's (plan_stage): its reference and its coupled

@@ -1,4 +1,6 @@
 // `rumex run FIELD --out DIR`: plan, drive, and every file of both.
+#include <algorithm>
+#include <array>
 #include <memory>
 
 #include "commands.hpp"
@@ -16,6 +18,8 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     DiscoveryArgs discovery;
     CommonArgs common;
   };
+  // The camera of a field known in part: meaningless without one.
+  static constexpr std::array kCameraOptions{"--sensor-range", "--field-of-view", "--discovery-seed"};
   auto args = std::make_shared<Args>();
   args->planner.method = "both";
   CLI::App* c = app.add_subcommand("run", "Plan the tour through a field and drive it with the NMPC, closed loop");
@@ -49,6 +53,11 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
         throw std::invalid_argument("--closed: a field known in part (--known-fraction, --false-detections) ends on its "
                                     "last weed");
       args->planner.method = "coupled";
+    } else if (const auto camera = std::find_if(
+                   kCameraOptions.begin(), kCameraOptions.end(), [&](const char* name) { return c->count(name) > 0; });
+               camera != kCameraOptions.end()) {
+      throw std::invalid_argument(std::string(*camera) +
+                                  ": only with a field known in part (--known-fraction, --false-detections)");
     } else if (args->discovery.improve_rounds > 0) {
       throw std::invalid_argument("--improve-rounds: only with a field known in part (--known-fraction, --false-detections)");
     } else if (args->discovery.explore || args->discovery.explore_budget_m) {

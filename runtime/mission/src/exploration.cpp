@@ -24,10 +24,21 @@ void Exploration::drop_leg() {
 
 void Exploration::next_leg(const dubins::Pose& robot) {
   drop_leg();
-  if (explored_m_ >= settings_.budget_m || failed_in_a_row_ >= settings_.max_failed_legs) {
-    exhausted_ = true;
-    return;
+  for (;;) {
+    if (explored_m_ >= settings_.budget_m || failed_in_a_row_ >= settings_.max_failed_legs) {
+      exhausted_ = true;
+      return;
+    }
+    if (start_leg(robot)) return;
+    // No way there through free space (the robot stopped facing the fence
+    // at its last weed, say): a failed leg, not driven, since the
+    // controller would only be held at the fence's constraint.
+    given_up_.push_back(target_);
+    ++failed_in_a_row_;
   }
+}
+
+bool Exploration::start_leg(const dubins::Pose& robot) {
   // Room to turn round at the cell: a forward-only robot that arrives facing
   // the fence is held at the fence's constraint, unable to turn away.
   const double room_m = 2.0 * settings_.follower.turning_radius_m;
@@ -40,17 +51,20 @@ void Exploration::next_leg(const dubins::Pose& robot) {
   const std::optional<Point> target = grid_.nearest_unseen({robot.x_m, robot.y_m}, wanted);
   if (!target) {
     exhausted_ = true;
-    return;
+    return true;
   }
   target_ = *target;
   // Arrive facing on, the way the robot comes: what lies beyond is likely
   // unseen too.
   const dubins::Pose end{target_.x_m, target_.y_m, std::atan2(target_.y_m - robot.y_m, target_.x_m - robot.x_m)};
-  std::vector<dubins::Path> chain =
-      drivable_leg(settings_.free_space.get(), robot, end, settings_.follower.turning_radius_m);
+  const double rho = settings_.follower.turning_radius_m;
+  if (settings_.free_space && settings_.free_space->length_m(robot, end, rho) >= dtsp::FreeSpaceLengths::kNoWay_m)
+    return false;
+  std::vector<dubins::Path> chain = drivable_leg(settings_.free_space.get(), robot, end, rho);
   const std::vector<bool> ends(chain.size(), false);  // looked at, not stopped on
   leg_ = std::make_unique<nmpc::TourFollower>(controller_, std::move(chain), settings_.follower, ends);
   ++legs_;
+  return true;
 }
 
 nmpc::DriverOutput Exploration::update(std::span<const double> state, double t_s, bool trusted,

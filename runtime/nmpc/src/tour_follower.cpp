@@ -353,9 +353,12 @@ Event TourFollower::replan(std::span<const double> state, double t_s, bool as_re
   const bool out_of_bounds = as_retry ? ++tries_ > settings_.max_tries : ++rejoins_ > settings_.max_rejoins;
   if (out_of_bounds) {
     tries_ = std::min(tries_, settings_.max_tries);
-    current_.missed = true;
+    // Only a weed is missed; a via point given up is passed for what it led
+    // to (an exploration's legs end on none).
+    const bool on_weed = ends_on_weed_now();
+    if (on_weed) current_.missed = true, current_.treated_at_s = t_s;
     next_segment(state, t_s);
-    return Event::kMissed;
+    return on_weed ? Event::kMissed : Event::kNone;
   }
   start_chain(path_from_robot(state, as_retry), t_s, state[2]);
   return as_retry ? Event::kRetry : Event::kRejoin;

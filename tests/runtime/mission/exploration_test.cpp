@@ -116,6 +116,42 @@ TEST_CASE("an exploration whose legs never bring their cell into view gives up a
   CHECK(o.failed_solves == 0);
 }
 
+TEST_CASE("an exploration from a robot that stopped facing the fence drives no leg into it",
+          "[mission][live][exploration][closed-loop]") {
+  // The tour's one weed 0.4 m from the east fence, reached facing it: a
+  // forward-only robot at a 0.55 m radius cannot turn away inside the
+  // fence, so every leg would leave it (the controller here has no fence
+  // rows to hold it). No leg has a way through free space: each counts as
+  // failed, none is driven, and the exploration ends where the robot stands.
+  const std::vector<dtsp::Weed> by_the_fence{{6.6, 0.0}};
+  const dtsp::Plan plan{{0}, {0.0}, 0.0, false};
+  freespace::FieldShapes fence;
+  fence.boundary = freespace::Polygon{};
+  for (const mission::Point& p : kField) fence.boundary->corners.push_back({p.x_m, p.y_m});
+  constexpr double kRobotRadius_m = 0.3;
+  nmpc::NmpcController controller(unicycle_nlp, untimed());
+  mission::LiveMission live(controller, by_the_fence, plan, {0.0, 0.0, 0.0}, {});
+  mission::ExplorationSettings settings;
+  settings.follower.turning_radius_m = 0.55;
+  settings.free_space =
+      std::make_shared<const dtsp::FreeSpaceLengths>(freespace::FreeSpace(fence, kRobotRadius_m));
+  mission::Exploration explore(live, controller, mission::CoverageGrid(kField, 0.5), kCamera, settings);
+  std::vector<double> state(controller.layout().nx, 0.0);
+  const double dt = controller.layout().dt_s;
+  double easternmost_m = 0.0;
+  for (int k = 0; k < 20000 && !explore.done(); ++k) {
+    const nmpc::DriverOutput out = explore.update(state, k * dt);
+    state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
+    easternmost_m = std::max(easternmost_m, state[0]);
+  }
+  REQUIRE(explore.done());
+  CHECK(live.visit_ids().size() == 1);
+  CHECK(explore.legs() == 0);
+  CHECK(explore.explored_m() == 0.0);
+  CHECK(explore.coverage().unseen() > 0);
+  CHECK(easternmost_m <= 7.0 - kRobotRadius_m);  // the disc stayed inside the fence
+}
+
 TEST_CASE("an exploration refuses a budget below zero", "[mission][exploration][errors]") {
   nmpc::NmpcController controller(unicycle_nlp, untimed());
   mission::LiveMission live(controller, kRow, kRowPlan, {0.0, 0.0, 0.0}, {});

@@ -188,10 +188,31 @@ TEST_CASE("a weed no approach can reach is reported missed after the tries, and 
     CHECK(v.tries == 2);
   }
   CHECK(r.trouble.weeds_missed == 2);
+  // Each says when it was given up, the second after the first.
+  CHECK(r.visits[0].treated_at_s > 0.0);
+  CHECK(r.visits[1].treated_at_s > r.visits[0].treated_at_s);
+  CHECK(r.visits[1].treated_at_s <= r.log.back().t_s);
   // It went on to the second weed and stopped on it, as far as the paper asks.
   const dubins::Pose second = tour[1].end();
   CHECK(std::hypot(r.log.back().state[0] - second.x_m, r.log.back().state[1] - second.y_m) < 0.05);
   check_applied_inputs(r);
+}
+
+TEST_CASE("a via point given up after a push is not counted as a weed missed", "[sim][recovery]") {
+  // The first segment ends on a via point (as a detour's or an exploration's
+  // legs do). Half a metre of slip on it with no rejoin allowed gives it
+  // up; the follower goes on to the weed it led to, and only weeds count.
+  sim::SimulationSettings settings = with_fault(sim::FaultKind::kPoseJump, kFaultAt_s, 0.0);
+  settings.follower.max_rejoins = 0;
+  const auto tour = fixed_tour();
+  settings.ends_on_weed.assign(tour.size(), true);
+  settings.ends_on_weed[0] = false;
+  const auto r = run(settings, tour);
+  REQUIRE(r.finished);
+  CHECK(r.visits.size() == tour.size() - 1);
+  const auto missed = std::count_if(r.visits.begin(), r.visits.end(), [](const auto& v) { return v.missed; });
+  CHECK(r.trouble.weeds_missed == missed);
+  CHECK(r.visits.front().segment == 1);
 }
 
 TEST_CASE("a robot trapped at an obstacle's edge gives its weeds up in bounded time instead of stalling",

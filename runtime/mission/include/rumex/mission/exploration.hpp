@@ -72,8 +72,12 @@ class Exploration : public nmpc::Driver {
   int legs() const { return legs_; }                 // targets driven toward
 
  private:
-  // A leg from `robot` toward the nearest unseen cell, or none (exhausted).
+  // A leg from `robot` toward the nearest unseen cell, or none (exhausted);
+  // a cell with no way there through free space counts as a failed leg.
   void next_leg(const dubins::Pose& robot);
+  // The leg toward the nearest unseen cell not given up (none left:
+  // exhausted); false, with target_ set, if there is no way there.
+  bool start_leg(const dubins::Pose& robot);
   // Ends the leg being driven, keeping the count of its detours.
   void drop_leg();
 

@@ -28,7 +28,7 @@ const char* to_string(Event event);
 struct WeedVisit {
   int segment = 0;              // the weed ends this segment
   double reached_at_s = 0.0;    // first within tolerance (of the try that succeeded)
-  double treated_at_s = 0.0;    // end of the dwell
+  double treated_at_s = 0.0;    // end of the dwell; for a missed weed, when it was given up
   double final_error_m = 0.0;   // distance to the weed at the end of the dwell (as the follower saw it)
   int tries = 1;                // approaches it took
   bool missed = false;          // given up: never treated
