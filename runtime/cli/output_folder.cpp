@@ -99,6 +99,24 @@ fs::path OutputFolder::sibling(const std::string& tag) const {
 void OutputFolder::check_replaceable() const {
   const std::string dir = dir_.string();
   if (dir_.empty()) throw io::InputError("--out: an output folder is needed");
+  // Checked before the work rather than found after it: the folder is
+  // written beside itself and renamed into place, so it must not hold the
+  // folder rumex runs in, and the nearest folder above it that exists must
+  // take a new folder (tried with one, removed at once).
+  const fs::path target = fs::weakly_canonical(fs::absolute(dir_));
+  if (const fs::path inside = fs::current_path().lexically_relative(target);
+      !inside.empty() && *inside.begin() != "..")
+    throw io::InputError(dir + ": --out is the current folder or holds it; give a folder of its own");
+  fs::path above = target.parent_path();
+  while (!fs::exists(above) && above.has_parent_path() && above != above.parent_path()) above = above.parent_path();
+  if (!fs::is_directory(above))
+    throw io::InputError(fmt::format("{}: --out cannot be made: {} is not a folder", dir, above.string()));
+  const fs::path trial = above / fmt::format(".rumex-trial-{}", getpid());
+  std::error_code error;
+  if (!fs::create_directory(trial, error) || error)
+    throw io::InputError(fmt::format("{}: --out cannot be written: no folder can be made in {} ({})", dir,
+                                     above.string(), error ? error.message() : "it exists"));
+  fs::remove(trial, error);
   const fs::file_status status = fs::symlink_status(dir_);
   if (!fs::exists(status)) return;
   if (fs::is_symlink(status))

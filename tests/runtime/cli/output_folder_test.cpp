@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <stdlib.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -49,7 +50,8 @@ TEST_CASE("a failure while writing leaves the earlier folder as it was and no te
 
   OutputFolder second(dir / "out");
   second.add("plan.json", "{\"run\": 2}\n");          // written first (names in order) ...
-  second.add(std::string(300, 'z') + ".csv", "x\n");  // ... then a name no file system takes
+  const std::string too_long = std::string(300, 'z').append(".csv");
+  second.add(too_long, "x\n");  // ... then a name no file system takes
   CHECK_THROWS_WITH(second.write_all(warnings), Catch::Contains("cannot write the file") &&
                                                     Catch::Contains("is left as it was"));
   CHECK(contents(dir / "out") == before);
@@ -160,5 +162,32 @@ TEST_CASE("the temporary folder of a rumex killed before its swap is removed by 
   CHECK_FALSE(fs::exists(stale));
   CHECK(fs::exists(dir / ".other.rumex-new-99999999"));
   CHECK(fs::exists(dir / "out" / "plan.json"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("an output folder that cannot be made is refused before any work and the message names --out", "[cli][output][errors]") {
+  const fs::path dir = fresh_folder();
+  const fs::path small_field = fs::path(RUMEX_SOURCE_DIR) / "data" / "small_field.csv";
+  write(dir, "afile", "not a folder\n");
+  const fs::path rumex_folder = dir / "earlier";
+  const CommandRun earlier = run_rumex_command({"plan", small_field.string(), "--out", rumex_folder.string(), "--quiet"});
+  REQUIRE(earlier.code == 0);
+  const fs::path cwd = fs::current_path();
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {(dir / "afile" / "sub").string(), "is not a folder"},
+      {"/proc/rumex-out", "cannot be written"},
+      {rumex_folder.string(), "the current folder or holds it"},
+      {dir.string(), "the current folder or holds it"}};
+  for (const auto& [out, message] : cases) {
+    INFO(out);
+    fs::current_path(rumex_folder);  // rumex run from inside an earlier output folder
+    const CommandRun r = run_rumex_command({"run", small_field.string(), "--out", out, "--quiet"});
+    fs::current_path(cwd);
+    CHECK(r.code != 0);
+    CHECK_THAT(r.err, Catch::Contains("--out") && Catch::Contains(message));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.out.empty());  // refused before the plan: no summary
+  }
+  CHECK(fs::exists(rumex_folder / "plan.json"));  // the earlier run's folder as it was
   fs::remove_all(dir);
 }
