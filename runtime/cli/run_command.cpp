@@ -41,7 +41,7 @@ Action add_run_command(CLI::App& app, std::ostream& out, std::ostream& err) {
     folder.check_replaceable();
     Progress progress(err, args->common.quiet);
     if (args->discovery.improve_every != 1 && args->discovery.improve_rounds == 0)
-      throw std::invalid_argument("--improve-every: only with --improve-rounds");
+      throw std::invalid_argument("--improve-every: only with --improve-rounds above 0");
     if (args->discovery.enabled()) {
       // A field known in part is planned and re-planned by the coupled
       // search and ends on its last weed; the whole field's coupled plan is
