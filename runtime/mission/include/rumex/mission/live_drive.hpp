@@ -57,9 +57,9 @@ struct LiveDrive {
   std::vector<int> added;             // per weed added on the way (mission id map.weeds.size() + k): its field index
   sim::SimulationResult result;
   // Per row of result.log: a background search was under way when the
-  // sample's step began (LiveMission::improving), so that one run compares
-  // the solves beside the search with those without it, at the same hour
-  // of a machine whose speed drifts.
+  // sample's step began (LiveMission::search_under_way), so that one run
+  // compares the control steps beside the search with those without it, at
+  // the same minutes of a machine whose speed drifts.
   std::vector<bool> beside_search;
   int true_treated = 0;               // true weeds treated within the tolerance (true error)
   int false_visited = 0;              // false weeds the robot stopped on
