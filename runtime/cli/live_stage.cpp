@@ -58,7 +58,7 @@ LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args,
   LiveStage stage;
   std::optional<mission::BackgroundSearch> improve;
   if (discovery_args.improve_rounds > 0) {
-    improve.emplace(planning.planner, discovery_args.improve_every);
+    improve = mission::BackgroundSearch{planning.planner, discovery_args.improve_every};
     dtsp::PlanOptions& search = improve->options;
     search.rounds = discovery_args.improve_rounds;
     search.removal_rounds = 20 * static_cast<int>(plan.loaded.field.weeds.size());
