@@ -39,6 +39,18 @@ std::vector<dtsp::Weed> two_rows() {
 }
 const dtsp::Plan kZigzag{{0, 9, 2, 7, 4, 5, 6, 3, 8, 1}, std::vector<double>(10, 0.0), 0.0, false};
 
+// The robot's loop on `live` from (-1, 0) facing the rows, without noise,
+// until the tour is done (at most 6000 samples).
+void drive_to_the_end(nmpc::NmpcController& controller, mission::LiveMission& live) {
+  std::vector<double> state(controller.layout().nx, 0.0);
+  state[0] = -1.0;
+  const double dt = controller.layout().dt_s;
+  for (int k = 0; k < 6000 && !live.done(); ++k) {
+    const nmpc::DriverOutput out = live.update(state, k * dt);
+    state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
+  }
+}
+
 // A background search ended by its rounds, waited for at each weed: the
 // same run every time.
 mission::LiveMissionSettings improving_settings() {
@@ -164,13 +176,7 @@ TEST_CASE("the background search's shorter plan of the rest is taken at a weed, 
   auto drive = [&] {
     nmpc::NmpcController controller(unicycle_nlp, untimed());
     mission::LiveMission live(controller, weeds, zigzag, {-1.0, 0.0, 0.0}, settings);
-    std::vector<double> state(controller.layout().nx, 0.0);
-    state[0] = -1.0;
-    const double dt = controller.layout().dt_s;
-    for (int k = 0; k < 6000 && !live.done(); ++k) {
-      const nmpc::DriverOutput out = live.update(state, k * dt);
-      state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
-    }
+    drive_to_the_end(controller, live);
     REQUIRE(live.done());
     CHECK(controller.failed_solves() == 0);
     return std::make_pair(live.visit_ids(), live.log());
@@ -197,13 +203,7 @@ TEST_CASE("improve_every: a background search starts at every so many arrivals o
     settings.improve_every = every;
     nmpc::NmpcController controller(unicycle_nlp, untimed());
     mission::LiveMission live(controller, two_rows(), kZigzag, {-1.0, 0.0, 0.0}, settings);
-    std::vector<double> state(controller.layout().nx, 0.0);
-    state[0] = -1.0;
-    const double dt = controller.layout().dt_s;
-    for (int k = 0; k < 6000 && !live.done(); ++k) {
-      const nmpc::DriverOutput out = live.update(state, k * dt);
-      state = sim::integrate(unicycle_nlp, state, out.step.input, dt, 10);
-    }
+    drive_to_the_end(controller, live);
     REQUIRE(live.done());
     CHECK(live.visit_ids().size() == 10);
     CHECK_FALSE(live.search_under_way());  // the last was taken at its arrival
