@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "loop_report.hpp"
@@ -45,6 +46,16 @@ StepTimes step_times(const mission::LiveDrive& live, bool beside_search) {
 
 ordered_json step_times_json(const StepTimes& times) {
   return {{"steps", times.count}, {"median_ms", times.median_ms}, {"p99_ms", times.p99_ms}};
+}
+
+// True weeds the robot knew of (on the map or seen on the way) and never
+// stopped on: the run ended first (its time limit), or the robot could not
+// stand there. With the visited and the never seen they make up the field.
+int weeds_not_visited(const mission::LiveDrive& live) {
+  std::set<int> visited;
+  for (int index : live.visited_true)
+    if (index >= 0) visited.insert(index);
+  return live.result.weeds_total - static_cast<int>(visited.size()) - live.never_seen;
 }
 
 }  // namespace
@@ -124,6 +135,7 @@ void add_live_files(const PlanStage& plan, const LiveStage& stage, OutputFolder&
                     {"false_on_map", false_on_map},
                     {"weeds_hidden", live.map.hidden.size()},
                     {"weeds_never_seen", live.never_seen},
+                    {"weeds_not_visited", weeds_not_visited(live)},
                     {"field_seen_fraction", live.seen_fraction},
                     {"explored_m", live.explored_m},
                     {"exploration_legs", live.exploration_legs},
@@ -183,10 +195,12 @@ std::string live_summary(const PlanStage& plan, const LiveStage& stage) {
                    "better plans of the rest taken from the background search\n",
                    count(mission::LiveEventKind::kAdded), percentile(add_ms, 0.5), percentile(add_ms, 0.99),
                    count(mission::LiveEventKind::kDropped), count(mission::LiveEventKind::kImproved));
-  t += fmt::format("closed loop     {}/{} weeds reached{}, {} never seen, {} false visited, driven {:.1f} m in {:.1f} s{}\n",
+  const int not_visited = weeds_not_visited(live);
+  t += fmt::format("closed loop     {}/{} weeds reached{}, {} never seen{}, {} false visited, driven {:.1f} m in {:.1f} s{}\n",
                    m.weeds_reached, m.weeds_total,
                    m.max_final_error_m ? fmt::format(" (max final error {:.3f} m)", *m.max_final_error_m) : std::string(),
-                   live.never_seen, live.false_visited, m.driven_length_m, m.sim_time_s,
+                   live.never_seen, not_visited > 0 ? fmt::format(", {} known but not visited", not_visited) : "",
+                   live.false_visited, m.driven_length_m, m.sim_time_s,
                    m.finished ? "" : " (stopped at the time limit)");
   t += stage.exploration
            ? fmt::format("explored        {:.1f} m in {} legs to look at what the camera had not seen; {:.1f} % of "

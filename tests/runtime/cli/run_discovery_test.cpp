@@ -41,6 +41,7 @@ TEST_CASE("rumex run on a field known in part: weeds found on the way treated, f
   CHECK(m["weeds_hidden"] == 5);
   CHECK(m["false_visited"] == 0);
   CHECK(m["weeds_reached"].get<int>() == 12 - m["weeds_never_seen"].get<int>());
+  CHECK(m["weeds_not_visited"] == 0);
   CHECK(m["solver_failures"] == 0);
   CHECK(m["constraint_violations"] == 0);
   // The closed loop's own report, as for a field known from the start:
@@ -110,6 +111,27 @@ TEST_CASE("rumex run --improve-every 2: legs with and without the background sea
   CHECK(without["p99_ms"].get<double>() >= without["median_ms"].get<double>());
   CHECK(without["median_ms"].get<double>() > 0.0);
   CHECK_THAT(r.out, Catch::Contains("beside the background search"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a live run stopped at its time limit counts the weeds it knew of and never visited", "[cli][run][live]") {
+  // The tour takes about 70 s; stopped at 30 s, the weeds still ahead are
+  // neither reached, nor missed, nor never seen.
+  const fs::path dir = fresh_folder();
+  const fs::path out = dir / "out";
+  const CommandRun r = run_rumex_command({"run", kSmallField.string(), "--out", out.string(), "--quiet",
+                                          "--known-fraction", "0.6", "--discovery-seed", "4", "--time-budget", "0",
+                                          "--max-time", "30"});
+  INFO(r.out << r.err);
+  CHECK(r.code == 3);
+  CHECK_THAT(r.err, Catch::Contains("stopped at the time limit"));
+  const json m = json::parse(read(out / "metrics.json"));
+  CHECK_FALSE(m["finished"].get<bool>());
+  const int not_visited = m["weeds_not_visited"].get<int>();
+  CHECK(not_visited > 0);
+  CHECK(m["weeds_reached"].get<int>() + m["weeds_missed"].get<int>() + m["weeds_never_seen"].get<int>() + not_visited ==
+        12);
+  CHECK_THAT(r.out, Catch::Contains("known but not visited"));
   fs::remove_all(dir);
 }
 
