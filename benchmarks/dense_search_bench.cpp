@@ -5,6 +5,7 @@
 //
 //   dense_search_bench [--json FILE] [--seeds 1,2,3] [--radii 0.5,1] [--headings 10,16]
 //                      [--long-seeds 2] [--long-factor 5] [--long-limit 90] [--time-limit 20]
+//                      [--population N]
 //
 // Fields: 150 weeds in patches on 10 m x 15 m (issue 15's dense clustered
 // field), one per seed. "default" is plan_coupled with rumex plan's options
@@ -12,6 +13,8 @@
 // with --long-factor times the kick and remove-and-reinsert rounds each,
 // each search given --long-limit seconds (the kicks stop after so many in a
 // row without improvement, which on these fields can take minutes).
+// --population sets PlanOptions::population for both (default: the
+// planner's).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -43,6 +46,7 @@ int main(int argc, char** argv) try {
   std::vector<double> radii{0.5, 1.0};
   int long_seeds = 2, long_factor = 5;
   double time_limit_s = 20.0, long_limit_s = 90.0;
+  int population = PlanOptions{}.population;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
@@ -55,6 +59,7 @@ int main(int argc, char** argv) try {
     else if (arg == "--long-factor") long_factor = std::stoi(value);
     else if (arg == "--time-limit") time_limit_s = std::stod(value);
     else if (arg == "--long-limit") long_limit_s = std::stod(value);
+    else if (arg == "--population") population = std::stoi(value);
     else throw std::invalid_argument("unknown option " + arg);
   }
   std::cout << "| seed | rho m | K | default m | default s | longest m | longest s (all seeds) | default / longest | "
@@ -70,6 +75,7 @@ int main(int argc, char** argv) try {
         o.turning_radius_m = rho;
         o.headings = k;
         o.time_limit_s = time_limit_s;
+        o.population = population;
         auto t0 = std::chrono::steady_clock::now();
         const Plan plan = plan_coupled(weeds, o);
         const double default_s = seconds_since(t0);

@@ -115,6 +115,8 @@ add_library(rumex_dtsp STATIC
   dtsp/src/exact.cpp
   dtsp/src/tour.cpp
   dtsp/src/local_search.cpp
+  dtsp/src/kicks.cpp
+  dtsp/src/population.cpp
   dtsp/src/remove_reinsert.cpp
   dtsp/src/window_reorder.cpp
   dtsp/src/refine.cpp

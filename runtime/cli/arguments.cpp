@@ -41,6 +41,8 @@ mission::PlanSettings plan_settings(const PlannerArgs& a) {
   s.planner.seed = a.seed;
   s.planner.rounds = a.rounds;
   s.planner.removal_rounds = a.removal_rounds;
+  s.planner.population = a.population;
+  s.planner.generations = a.generations;
   s.planner.time_limit_s = a.time_limit_s;
   s.refine_headings = a.refine;
   if (a.open) {

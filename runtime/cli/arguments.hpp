@@ -21,6 +21,8 @@ struct PlannerArgs {
   std::uint64_t seed = 1;
   int rounds = dtsp::PlanOptions{}.rounds;
   int removal_rounds = -1;
+  int population = dtsp::PlanOptions{}.population;
+  int generations = dtsp::PlanOptions{}.generations;
   // The whole plan's (every phase bounded, see stages.hpp): enough for a
   // field of a few hundred weeds among obstacles to finish its search by its
   // rounds (the bundled paddock's set-up alone, detours included, takes 8 s).

@@ -66,6 +66,8 @@ const CLI::Validator kSeed = seed_text();
 const CLI::Validator kHeadings = within(1, 360, "headings");
 const CLI::Validator kRounds = within(0, 1e7, "rounds");
 const CLI::Validator kRemovalRounds = within(-1, 1e9, "rounds");
+const CLI::Validator kPopulation = within(0, 1000, "tours");
+const CLI::Validator kGenerations = within(1, 1e7, "children");
 const CLI::Validator kTimeLimit = within(0.001, 3600.0, "s");
 const CLI::Validator kRefine = within(0, 720, "headings");
 const CLI::Validator kStartPosition = within(-dtsp::kMaxCoordinate_m, dtsp::kMaxCoordinate_m, "m");
@@ -104,6 +106,14 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
   c.add_option("--removal-rounds", a.removal_rounds,
                "Remove-and-reinsert rounds of the coupled search, before the kicks (-1: 100 per weed, at least 10000)")
       ->check(kRemovalRounds)
+      ->capture_default_str();
+  c.add_option("--population", a.population,
+               "Tours the coupled search keeps and recombines instead of kicking one (0 or 1: one tour, ended by --rounds)")
+      ->check(kPopulation)
+      ->capture_default_str();
+  c.add_option("--generations", a.generations,
+               "With --population: the search ends after this many children in a row left its shortest tour as it was")
+      ->check(kGenerations)
       ->capture_default_str();
   c.add_option("--time-limit", a.time_limit_s,
                "Seconds the whole plan may take, from reading the field to the written files (below what a field's set-up takes, that set-up's time: rumex says so)")

@@ -12,8 +12,10 @@
 #include "dubins_costs.hpp"
 #include "edge_length.hpp"
 #include "field_checks.hpp"
+#include "kicks.hpp"
 #include "local_search.hpp"
 #include "neighbours.hpp"
+#include "population.hpp"
 #include "remove_reinsert.hpp"
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/dtsp/planner.hpp"
@@ -25,6 +27,7 @@ namespace rumex::dtsp {
 namespace {
 
 using detail::DubinsCosts;
+using detail::LengthedTour;
 using detail::Tour;
 using detail::length;
 using detail::best_headings;
@@ -54,6 +57,13 @@ long kicks_per_round(int weeds) { return std::max(1, (weeds + kWeedsPerKick - 1)
 // limit is less than this many of them away (or than a polish).
 constexpr long kKicksPerProgress = 64;
 constexpr double kKicksOfMargin = 2.0;
+// With a population (PlanOptions::population): each new member and child
+// is kicked until this many rounds in a row found nothing (210 kicks at 150
+// weeds), and set apart from the first member by 10 double bridges at
+// once. On the dense clustered fields 100 and 400 kicks a child were within
+// the runs' spread of this (benchmarks/RESULTS.md).
+constexpr long kRoundsPerChild = 7;
+constexpr int kBridgesApart = 10;
 
 // Exact re-ordering of short stretches, then the local search again, while
 // either improves (one pass at least, more while time is left).
@@ -65,33 +75,6 @@ void polish(const DubinsCosts& c, const std::vector<std::vector<int>>& near, Tou
     local_search(c, near, t, time_left);
     if (length(c, t) >= before - 1e-9 || !time_left()) return;
   }
-}
-
-// Double bridge: cut the tour in four and reconnect A C B D. Returns the
-// weeds at the ends of the three new edges (none for a swap kick on a tiny
-// tour or a kick that did nothing).
-std::vector<int> double_bridge(Tour& t, std::mt19937_64& rng) {
-  const int n = static_cast<int>(t.order.size());
-  if (n < 8) {
-    std::uniform_int_distribution<int> pick(t.anchor < 0 ? 0 : 1, n - 1);  // an anchor stays at 0
-    std::swap(t.order[pick(rng)], t.order[pick(rng)]);
-    return {};
-  }
-  std::uniform_int_distribution<int> pick(1, n - 1);
-  std::array<int, 3> cut{pick(rng), pick(rng), pick(rng)};
-  std::sort(cut.begin(), cut.end());
-  if (cut[0] == cut[1] || cut[1] == cut[2]) return {};
-  Tour next;
-  next.anchor = t.anchor;
-  for (auto [from, to] : {std::pair{0, cut[0]}, {cut[1], cut[2]}, {cut[0], cut[1]}, {cut[2], n}}) {
-    next.order.insert(next.order.end(), t.order.begin() + from, t.order.begin() + to);
-    next.heading.insert(next.heading.end(), t.heading.begin() + from, t.heading.begin() + to);
-  }
-  t = next;
-  const int c_end = cut[0] + cut[2] - cut[1];  // where B starts now
-  std::vector<int> ends;
-  for (int p : {cut[0], c_end, cut[2]}) ends.insert(ends.end(), {t.order[p - 1], t.order[p % n]});
-  return ends;
 }
 
 // The starting order: the caller's (an open path's after the anchor), else
@@ -241,20 +224,17 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
   // Two independent searches from the same local optimum, one per core, with
   // seeds `seed` and `seed + 1`; the shorter wins (the first on a tie), so
   // the result depends on the seed only (and on the speed, with a time limit).
-  struct Search {
-    Tour best;
-    double length = 0.0;
-  };
   auto search = [&](std::uint64_t seed, bool report) {
     std::mt19937_64 rng(seed);
     // Phases, cheapest per weed first: remove-and-reinsert rounds (up to
     // 60 % of the time the set-up left), exact stretch re-ordering, then
-    // double-bridge kicks of the whole tour, each searched where it cut, and
-    // a last re-ordering with full local searches. Each phase stops at its
-    // share of the limit or after its rounds. (Kicks inside short stretches
-    // were tried: 580 us a round at 150 weeds for 0.3 % on one field of
-    // eight; kicks cut close together in the tour, 10 or 30 positions, found
-    // longer plans than cuts anywhere on the dense fields.)
+    // double-bridge kicks of the whole tour, each searched where it cut (of
+    // one tour, or of a population's members and children), and a last
+    // re-ordering with full local searches. Each phase stops at its share of
+    // the limit or after its rounds. (Kicks inside short stretches were
+    // tried: 580 us a round at 150 weeds for 0.3 % on one field of eight;
+    // kicks cut close together in the tour, 10 or 30 positions, found longer
+    // plans than cuts anywhere on the dense fields.)
     Tour tour = start_tour;
     detail::RemovalSettings removal;
     removal.rounds = options.removal_rounds >= 0
@@ -278,7 +258,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     // Run to the limit, at 2000 weeds they cost the refinement after the
     // search its share; on the paddock the turning bound its.
     const double reserve_s = std::max(seconds_so_far() - polish_from_s, first_search_s);
-    Search out{tour, length(costs, tour)};
+    LengthedTour out{tour, length(costs, tour)};
     // Kicks until options.rounds rounds in a row found nothing: a count, not
     // the clock, so that the plan depends on the seed, and a run of failures
     // rather than a total, since on dense clustered fields improvements
@@ -287,44 +267,48 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     // of the whole tour, which is what a kick was searched with until
     // session 14: at the same time limit those found 0.5-2 % longer plans on
     // the dense clustered fields (benchmarks/RESULTS.md).
-    const long kicks_in_a_row = static_cast<long>(options.rounds) * kicks_per_round(static_cast<int>(all.size()));
+    const long kicks_per_round_here = kicks_per_round(static_cast<int>(all.size()));
     const double kicks_from_s = seconds_so_far();
-    bool kicks_improved = false;
     long kicks = 0;
-    for (long since_improved = 0; since_improved < kicks_in_a_row; ++since_improved, ++kicks) {
-      const double elapsed_s = seconds_so_far();
-      if (report && options.progress && kicks % kKicksPerProgress == 0) options.progress(elapsed_s, out.length);
+    double shown_m = out.length_m;  // the shortest tour so far, for the progress line
+    auto room_for_a_kick = [&](double elapsed_s) {
       const double per_kick_s = kicks > 0 ? (elapsed_s - kicks_from_s) / static_cast<double>(kicks) : 0.0;
-      if (elapsed_s + std::max(kKicksOfMargin * per_kick_s, reserve_s) > options.time_limit_s) break;
-      Tour candidate = out.best;
-      const std::vector<int> cut_ends = double_bridge(candidate, rng);
-      // A tiny tour's swap, or two cuts at one place (one kick in 50 at 150
-      // weeds): the local search of the whole tour, now and then a polish.
-      if (cut_ends.empty()) {
-        best_headings(costs, candidate);
-        local_search(costs, near, candidate, within_limit);
-      } else {
-        detail::local_search_around(costs, near, candidate, cut_ends);
-      }
-      const double l = length(costs, candidate);
-      if (l < out.length - 1e-9) {
-        out.best = std::move(candidate);
-        out.length = l;
-        kicks_improved = true;
-        since_improved = -1;
-      }
+      return elapsed_s + std::max(kKicksOfMargin * per_kick_s, reserve_s) <= options.time_limit_s;
+    };
+    auto before_kick = [&] {
+      const double elapsed_s = seconds_so_far();
+      if (report && options.progress && kicks % kKicksPerProgress == 0) options.progress(elapsed_s, shown_m);
+      if (!room_for_a_kick(elapsed_s)) return false;
+      ++kicks;
+      return true;
+    };
+    bool improved = false;
+    if (options.population >= 2) {
+      const detail::PopulationSettings settings{options.population, kBridgesApart, options.generations};
+      auto improve = [&](LengthedTour& t) {
+        detail::kick_until_stuck(costs, near, t, kRoundsPerChild * kicks_per_round_here, rng, before_kick,
+                                 within_limit);
+        shown_m = std::min(shown_m, t.length_m);
+      };
+      LengthedTour best = detail::evolve(costs, near, out, settings, rng, improve,
+                                         [&] { return room_for_a_kick(seconds_so_far()); }, within_limit);
+      improved = best.length_m < out.length_m - 1e-9;
+      if (improved) out = std::move(best);
+    } else {
+      improved = detail::kick_until_stuck(costs, near, out, static_cast<long>(options.rounds) * kicks_per_round_here,
+                                          rng, before_kick, within_limit);
     }
     // The stretches of an unchanged tour are re-ordered already.
-    if (kicks_improved) polish(costs, near, out.best, within_limit);
-    out.length = length(costs, out.best);
+    if (improved) polish(costs, near, out.tour, within_limit);
+    out.length_m = length(costs, out.tour);
     return out;
   };
-  Search second{{}, std::numeric_limits<double>::infinity()};  // with one thread, no second search
+  LengthedTour second{{}, std::numeric_limits<double>::infinity()};  // with one thread, no second search
   std::thread other;
   if (!one_thread) other = std::thread([&] { second = search(options.seed + 1, false); });
-  Search first = search(options.seed, true);
+  LengthedTour first = search(options.seed, true);
   if (other.joinable()) other.join();
-  const Tour& best = second.length < first.length - 1e-9 ? second.best : first.best;
+  const Tour& best = second.length_m < first.length_m - 1e-9 ? second.tour : first.tour;
   Plan plan = detail::to_plan(weeds, costs, best, options.turning_radius_m, options.open);
   clock.end("search");
   plan.phases = clock.phases();

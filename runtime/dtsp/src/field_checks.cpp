@@ -33,6 +33,8 @@ void check_options(const PlanOptions& o) {
     throw std::invalid_argument("planner: turning radius must be a positive number of metres");
   if (o.headings < 1) throw std::invalid_argument("planner: headings (K) must be at least 1");
   if (o.rounds < 0) throw std::invalid_argument("planner: rounds must be >= 0");
+  if (o.population < 0) throw std::invalid_argument("planner: population must be >= 0 (0 or 1: one tour)");
+  if (o.generations < 1) throw std::invalid_argument("planner: generations must be >= 1");
   if (o.threads != 1 && o.threads != 2) throw std::invalid_argument("planner: threads must be 1 or 2");
   if (o.pause_point && o.threads != 1) throw std::invalid_argument("planner: a pause point needs threads = 1");
   if (o.removal_rounds < -1)

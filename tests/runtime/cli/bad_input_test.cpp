@@ -171,6 +171,8 @@ const std::vector<Case> kCases = {
     {"--headings 1e300", "f.csv", kCsv, {"plan", "FILE", "--headings", "1e300"}, "--headings: must be within [1, 360]"},
     {"--rounds -1", "f.csv", kCsv, {"plan", "FILE", "--rounds", "-1"}, "--rounds: must be within [0, 1e+07]"},
     {"--removal-rounds -2", "f.csv", kCsv, {"plan", "FILE", "--removal-rounds", "-2"}, "--removal-rounds: must be within"},
+    {"--population -1", "f.csv", kCsv, {"plan", "FILE", "--population", "-1"}, "--population: must be within"},
+    {"--generations 0", "f.csv", kCsv, {"plan", "FILE", "--generations", "0"}, "--generations: must be within"},
     {"--seed ''", "f.csv", kCsv, {"plan", "FILE", "--seed", ""}, "--seed: must be a whole number in [0, 2^64 - 1], got ''"},
     {"--seed -1", "f.csv", kCsv, {"plan", "FILE", "--seed", "-1"}, "--seed: must be a whole number"},
     {"--seed 2^64", "f.csv", kCsv, {"plan", "FILE", "--seed", "18446744073709551616"}, "--seed: must be a whole number"},

@@ -43,7 +43,7 @@ namespace {
 // more than 0.1 % above the optimum. One test case per K, so that ctest runs
 // them side by side: under the sanitizers the K = 16 tables are minutes
 // (there three seeds: 100 s of the ASan step's 600 for ten).
-void check_coupled_reaches_optimum(int k) {
+void check_coupled_reaches_optimum(int k, int population = 0) {
   const int seeds = rumex::test::cases(10, 3);
   int found = 0;
   for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
@@ -55,8 +55,11 @@ void check_coupled_reaches_optimum(int k) {
     // 200 kicks in a row without improvement (the default's 1000 cost the
     // sanitizer builds minutes here; 200 in all already reached these optima).
     o.rounds = 200;
+    o.population = population;
+    o.generations = 50;
     const double coupled = plan_coupled(w, o).length_m;
-    INFO("K " << k << ", seed " << seed << ": coupled " << coupled << ", optimum " << optimum);
+    INFO("K " << k << ", population " << population << ", seed " << seed << ": coupled " << coupled << ", optimum "
+              << optimum);
     CHECK(coupled >= optimum - 1e-9);  // the exact plan is never beaten
     CHECK(coupled <= optimum * 1.001);
     found += coupled <= optimum + 1e-9;
@@ -77,6 +80,11 @@ TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 1
 
 TEST_CASE("the coupled search reaches the exact optimum on clustered fields of 12 weeds, K = 16", "[dtsp][exact][optimum][long]") {
   check_coupled_reaches_optimum(16);
+}
+
+TEST_CASE("a population search reaches the exact optimum on clustered fields of 12 weeds, K = 10",
+          "[dtsp][exact][optimum][population][long]") {
+  check_coupled_reaches_optimum(10, 8);
 }
 
 TEST_CASE("the exact planner refuses fields beyond its table and bad input", "[dtsp][exact][errors]") {

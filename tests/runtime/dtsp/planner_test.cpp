@@ -75,10 +75,15 @@ TEST_CASE("same field, options and seed give the same plan", "[dtsp][determinism
   PlanOptions o;
   o.rounds = 30;
   o.time_limit_s = 60;
-  const Plan a = plan_coupled(w, o), b = plan_coupled(w, o);
-  CHECK(a.order == b.order);
-  CHECK(a.headings_rad == b.headings_rad);
-  CHECK(a.length_m == b.length_m);
+  for (int population : {0, 6}) {
+    o.population = population;
+    o.generations = 20;  // ended by its children, not the clock
+    const Plan a = plan_coupled(w, o), b = plan_coupled(w, o);
+    INFO("population " << population);
+    CHECK(a.order == b.order);
+    CHECK(a.headings_rad == b.headings_rad);
+    CHECK(a.length_m == b.length_m);
+  }
 }
 
 TEST_CASE("the Held-Karp bound is exact when the best 1-tree is a tour", "[dtsp][bound]") {
@@ -172,6 +177,12 @@ TEST_CASE("the planners refuse bad fields and options", "[dtsp][errors]") {
   o.headings = 4;
   o.removal_rounds = -2;
   CHECK_THROWS_WITH(plan_coupled({{0, 0}, {1, 1}}, o), Catch::Contains("removal rounds"));
+  o.removal_rounds = -1;
+  o.population = -1;
+  CHECK_THROWS_WITH(plan_coupled({{0, 0}, {1, 1}}, o), Catch::Contains("population"));
+  o.population = 8;
+  o.generations = 0;
+  CHECK_THROWS_WITH(plan_coupled({{0, 0}, {1, 1}}, o), Catch::Contains("generations"));
 }
 
 TEST_CASE("coordinates beyond 1e7 m are refused, not planned with infinite distances", "[dtsp][errors]") {
@@ -269,15 +280,17 @@ TEST_CASE("tiny fields and few headings: every phase of the coupled search copes
   // removal of up to twelve), with K odd (no reversal) and K = 1.
   for (int n = 2; n <= 9; ++n) {
     for (int k : {1, 2, 3}) {
-      for (bool open : {false, true}) {
+      for (const auto& [open, population] : {std::pair{false, 0}, {true, 0}, {false, 4}, {true, 4}}) {
         const auto w = uniform_field(n, 2.0, 2.0, static_cast<std::uint64_t>(10 * n + k));
         PlanOptions o;
         o.headings = k;
         o.rounds = 5;
+        o.population = population;
+        o.generations = 5;
         o.time_limit_s = 60;
         if (open) o.open = OpenEnds{{-1.0, -1.0, 0.0}, std::nullopt};
         const Plan p = plan_coupled(w, o);
-        INFO("n " << n << ", K " << k << (open ? ", open" : ", closed"));
+        INFO("n " << n << ", K " << k << (open ? ", open" : ", closed") << ", population " << population);
         std::vector<int> sorted = p.order;
         std::sort(sorted.begin(), sorted.end());
         for (int i = 0; i < n; ++i) CHECK(sorted[i] == i);

@@ -8,8 +8,10 @@
 
 #include "dubins_costs.hpp"
 #include "held_karp.hpp"
+#include "kicks.hpp"
 #include "local_search.hpp"
 #include "neighbours.hpp"
+#include "population.hpp"
 #include "remove_reinsert.hpp"
 #include "rumex/dubins/dubins.hpp"
 #include "rumex/dtsp/synthetic_fields.hpp"
@@ -283,4 +285,92 @@ TEST_CASE("the search's neighbour lists: the 12 nearest on sparse fields, up to 
   // Past kDenseNeighboursUpTo weeds, 12 whatever the density: the Dubins costs grow with m.
   const auto many = clustered_field(static_cast<int>(kDenseNeighboursUpTo) + 1, 40.0, 60.0, 2);
   CHECK(planning_neighbours(many, 1.0)[0].size() == static_cast<std::size_t>(kPlanningNeighbours));
+}
+
+namespace {
+
+// True if `child` is a stretch of `first` (from the child's first weed after
+// an anchor) followed by the other weeds in the order `second` visits them
+// after the stretch's last weed: what an order crossover makes.
+bool is_order_crossover(const Tour& child, const Tour& first, const Tour& second) {
+  const int n = child.size(), from = child.anchor < 0 ? 0 : 1;
+  const std::vector<int> in_first = positions(first), in_second = positions(second);
+  for (int stretch = 1; from + stretch <= n; ++stretch) {
+    const int start = in_first[child.order[from]];
+    bool ok = start + stretch <= n;
+    for (int i = 0; ok && i < stretch; ++i)
+      ok = child.order[from + i] == first.order[start + i] && child.heading[from + i] == first.heading[start + i];
+    // The rest: at positions of `second` that rise, counted round the tour
+    // from the stretch's last weed.
+    const int last = ok ? in_second[child.order[from + stretch - 1]] : 0;
+    for (int i = from + stretch, previous = 0; ok && i < n; ++i) {
+      const int at = in_second[child.order[i]], offset = (at - last + n) % n;
+      ok = offset > previous && child.heading[i] == second.heading[at];
+      previous = offset;
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("an order crossover: a stretch of one tour, the other weeds in the other's order, each weed once",
+          "[dtsp][search][population]") {
+  for (bool open : {false, true}) {
+    Tour first = scrambled_tour(30, 8, 1), second = scrambled_tour(30, 8, 2);
+    if (open) {  // weed 7 the anchor of both, at position 0
+      for (Tour* t : {&first, &second}) {
+        std::swap(t->order[0], *std::find(t->order.begin(), t->order.end(), 7));
+        t->anchor = 7;
+      }
+    }
+    std::mt19937_64 rng(3);
+    for (int child_number = 0; child_number < 50; ++child_number) {
+      const Tour child = order_crossover(first, second, rng);
+      INFO((open ? "open" : "closed") << ", child " << child_number);
+      CHECK(visits_each_once(child, 30));
+      CHECK(child.anchor == first.anchor);
+      if (open) CHECK(child.order[0] == 7);
+      CHECK(is_order_crossover(child, first, second));
+    }
+  }
+}
+
+TEST_CASE("a population of tours: never longer than its first, shorter on a dense field, the same for the same seed",
+          "[dtsp][search][population]") {
+  const auto weeds = clustered_field(60, 5.0, 6.0, 4);  // most weeds closer than 2 rho
+  const auto near = nearest_weeds(weeds, 12);
+  const DubinsCosts c(weeds, 10, 0.5, near);
+  Tour start = scrambled_tour(60, 10, 5);
+  local_search(c, near, start);
+  const LengthedTour first{start, length(c, start)};
+  PopulationSettings settings;
+  settings.members = 6;
+  settings.generations_in_a_row = 30;
+  auto evolved = [&](std::uint64_t seed, int* children) {
+    std::mt19937_64 rng(seed);
+    auto improve = [&](LengthedTour& t) {
+      kick_until_stuck(c, near, t, 60, rng, [] { return true; }, [] { return true; });
+    };
+    auto count = [children] { return ++*children, true; };
+    return evolve(c, near, first, settings, rng, improve, count, [] { return true; });
+  };
+  int asked = 0;
+  const LengthedTour a = evolved(11, &asked), b = evolved(11, &asked);
+  CHECK(visits_each_once(a.tour, 60));
+  CHECK(a.length_m == Approx(length(c, a.tour)).epsilon(1e-12));
+  CHECK(a.length_m < first.length_m - 1e-6);  // a local search's optimum is far from the best here
+  CHECK(a.tour.order == b.tour.order);
+  CHECK(a.tour.heading == b.tour.heading);
+  // Asked before each of the five new members and each child: at least the
+  // members and the 30 children in a row that end it.
+  CHECK(asked >= 2 * (5 + 30));
+
+  // Told to stop at once: the first, as it was.
+  std::mt19937_64 rng(1);
+  const LengthedTour kept =
+      evolve(c, near, first, settings, rng, [](LengthedTour&) {}, [] { return false; }, [] { return true; });
+  CHECK(kept.tour.order == first.tour.order);
+  CHECK(kept.length_m == first.length_m);
 }

@@ -45,6 +45,18 @@ struct PlanOptions {
   // clustered fields improvements still come after thousands of failed
   // kicks, on sparse ones the search ends soon after its last one.
   int rounds = 1000;
+  // Beyond the paper: instead of one tour's kicks, a population of this
+  // many tours (memetic search): the first the tour the rounds above start
+  // from, the others kicked apart from it, then children of two members
+  // (a stretch of one, the rest in the other's order) searched and kicked
+  // for a few rounds each, a child replacing the longest member when it is
+  // shorter. On dense clustered fields one tour's kicks end in a funnel that
+  // a population leaves (benchmarks/RESULTS.md, "The search on dense
+  // clustered fields"). 0 or 1: one tour, ended by `rounds`.
+  int population = 0;
+  // With a population: the search ends after this many children in a row
+  // left the shortest member as it was (or at the time limit).
+  int generations = 200;
   // Remove-and-reinsert rounds before them (-1: 100 per weed, at least
   // 10 000); they stop at 60 % of what the set-up left of the time limit.
   int removal_rounds = -1;

@@ -1,0 +1,83 @@
+// A small population of tours recombined by order crossover, each child
+// searched and kicked before it may replace the longest member.
+#include "population.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "local_search.hpp"
+
+namespace rumex::dtsp::detail {
+
+Tour order_crossover(const Tour& first, const Tour& second, std::mt19937_64& rng) {
+  const int n = first.size();
+  const int from = first.anchor < 0 ? 0 : 1;
+  Tour child;
+  child.anchor = first.anchor;
+  if (n <= from) return first;
+  std::vector<char> taken(n, 0);
+  if (first.anchor >= 0) {
+    child.order.push_back(first.anchor);
+    child.heading.push_back(first.heading[0]);
+    taken[first.anchor] = 1;
+  }
+  std::uniform_int_distribution<int> pick(from, n - 1);
+  int a = pick(rng), b = pick(rng);
+  if (a > b) std::swap(a, b);
+  for (int i = a; i <= b; ++i) {
+    child.order.push_back(first.order[i]);
+    child.heading.push_back(first.heading[i]);
+    taken[first.order[i]] = 1;
+  }
+  const std::vector<int> in_second = positions(second);
+  const int last = in_second[first.order[b]];
+  for (int step = 1; step < n; ++step) {
+    const int i = (last + step) % n;
+    if (taken[second.order[i]]) continue;
+    taken[second.order[i]] = 1;
+    child.order.push_back(second.order[i]);
+    child.heading.push_back(second.heading[i]);
+  }
+  return child;
+}
+
+LengthedTour evolve(const DubinsCosts& c, const std::vector<std::vector<int>>& near, LengthedTour first,
+                    const PopulationSettings& settings, std::mt19937_64& rng,
+                    const std::function<void(LengthedTour&)>& improve, const std::function<bool()>& keep_going,
+                    const std::function<bool()>& time_left) {
+  auto searched = [&](Tour t) {
+    local_search(c, near, t, time_left);
+    LengthedTour out{std::move(t), 0.0};
+    out.length_m = length(c, out.tour);
+    improve(out);
+    return out;
+  };
+  std::vector<LengthedTour> members{std::move(first)};
+  while (static_cast<int>(members.size()) < settings.members && keep_going()) {
+    Tour apart = members.front().tour;
+    for (int b = 0; b < settings.bridges_apart; ++b) double_bridge(apart, rng);
+    best_headings(c, apart);
+    members.push_back(searched(std::move(apart)));
+  }
+  const auto shorter = [](const LengthedTour& x, const LengthedTour& y) { return x.length_m < y.length_m; };
+  double best_m = std::min_element(members.begin(), members.end(), shorter)->length_m;
+  if (members.size() < 2) return members.front();
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(members.size()) - 1);
+  for (long since_improved = 0; since_improved < settings.generations_in_a_row && keep_going(); ++since_improved) {
+    const int a = pick(rng);
+    const int b = (a + 1 + pick(rng) % (static_cast<int>(members.size()) - 1)) % static_cast<int>(members.size());
+    LengthedTour child = searched(order_crossover(members[a].tour, members[b].tour, rng));
+    const bool known = std::any_of(members.begin(), members.end(), [&](const LengthedTour& m) {
+      return std::abs(m.length_m - child.length_m) < 1e-7;
+    });
+    auto longest = std::max_element(members.begin(), members.end(), shorter);
+    if (known || child.length_m >= longest->length_m - 1e-9) continue;
+    *longest = std::move(child);
+    const double now_m = std::min_element(members.begin(), members.end(), shorter)->length_m;
+    if (now_m < best_m - 1e-9) best_m = now_m, since_improved = -1;
+  }
+  return *std::min_element(members.begin(), members.end(), shorter);
+}
+
+}  // namespace rumex::dtsp::detail

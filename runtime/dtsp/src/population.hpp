@@ -1,0 +1,45 @@
+// The coupled search's memetic phase: several local optima kept at once and
+// recombined, where one tour's kicks stall in a funnel (issue 15's dense
+// clustered fields: 30 000 kicks in a row do not leave it, while searches
+// from other seeds end in shorter ones).
+#pragma once
+
+#include <functional>
+#include <random>
+#include <vector>
+
+#include "dubins_costs.hpp"
+#include "kicks.hpp"
+#include "tour.hpp"
+
+namespace rumex::dtsp::detail {
+
+// A child of two tours over the same weeds (and the same anchor, if any):
+// a stretch of `first` as it stands (its order and headings), then every
+// other weed in the order `second` visits them after the stretch's last
+// weed, with `second`'s headings. An open path's anchor stays at position 0.
+Tour order_crossover(const Tour& first, const Tour& second, std::mt19937_64& rng);
+
+struct PopulationSettings {
+  int members = 8;
+  // Double bridges at once that set each new member off from the first,
+  // before its local search and kicks.
+  int bridges_apart = 10;
+  // Children in a row that leave the best member as it was end the search.
+  long generations_in_a_row = 200;
+};
+
+// From `first` (a local optimum), `settings.members - 1` more members, each
+// the first kicked apart, searched and given `improve`; then children of
+// two members picked at random (order_crossover, the local search of the
+// whole tour, `improve`), each taking the place of the longest member when
+// it is shorter and no member has its length already (so that the
+// population does not fill with one tour). `keep_going()` is asked before
+// every member and child; the local searches stop once `time_left()` is
+// false. Returns the shortest member: never longer than `first`.
+LengthedTour evolve(const DubinsCosts& c, const std::vector<std::vector<int>>& near, LengthedTour first,
+                    const PopulationSettings& settings, std::mt19937_64& rng,
+                    const std::function<void(LengthedTour&)>& improve, const std::function<bool()>& keep_going,
+                    const std::function<bool()>& time_left);
+
+}  // namespace rumex::dtsp::detail
