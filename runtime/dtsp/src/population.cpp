@@ -1,14 +1,31 @@
 // A small population of tours recombined by order crossover, each child
-// searched and kicked before it may replace the longest member.
+// searched where it is new and kicked before it may replace the longest
+// member.
 #include "population.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_set>
 #include <utility>
 
 #include "local_search.hpp"
 
 namespace rumex::dtsp::detail {
+std::vector<int> weeds_at_new_edges(const Tour& child, const Tour& first, const Tour& second, int headings) {
+  const auto n = static_cast<std::int64_t>(child.size());
+  auto key = [&](const Tour& t, int i) {
+    const int j = t.next(i);
+    return ((t.order[i] * std::int64_t{headings} + t.heading[i]) * n + t.order[j]) * headings + t.heading[j];
+  };
+  std::unordered_set<std::int64_t> parents;
+  for (const Tour* t : {&first, &second})
+    for (int i = 0; i < t->size(); ++i) parents.insert(key(*t, i));
+  std::vector<int> ends;
+  for (int i = 0; i < child.size(); ++i)
+    if (!parents.count(key(child, i))) ends.insert(ends.end(), {child.order[i], child.order[child.next(i)]});
+  return ends;
+}
 
 Tour order_crossover(const Tour& first, const Tour& second, std::mt19937_64& rng) {
   const int n = first.size();
@@ -46,19 +63,15 @@ LengthedTour evolve(const DubinsCosts& c, const std::vector<std::vector<int>>& n
                     const PopulationSettings& settings, std::mt19937_64& rng,
                     const std::function<void(LengthedTour&)>& improve, const std::function<bool()>& keep_going,
                     const std::function<bool()>& time_left) {
-  auto searched = [&](Tour t) {
-    local_search(c, near, t, time_left);
-    LengthedTour out{std::move(t), 0.0};
-    out.length_m = length(c, out.tour);
-    improve(out);
-    return out;
-  };
   std::vector<LengthedTour> members{std::move(first)};
   while (static_cast<int>(members.size()) < settings.members && keep_going()) {
-    Tour apart = members.front().tour;
-    for (int b = 0; b < settings.bridges_apart; ++b) double_bridge(apart, rng);
-    best_headings(c, apart);
-    members.push_back(searched(std::move(apart)));
+    LengthedTour apart{members.front().tour, 0.0};
+    for (int b = 0; b < settings.bridges_apart; ++b) double_bridge(apart.tour, rng);
+    best_headings(c, apart.tour);
+    local_search(c, near, apart.tour, time_left);
+    apart.length_m = length(c, apart.tour);
+    improve(apart);
+    members.push_back(std::move(apart));
   }
   const auto shorter = [](const LengthedTour& x, const LengthedTour& y) { return x.length_m < y.length_m; };
   double best_m = std::min_element(members.begin(), members.end(), shorter)->length_m;
@@ -67,7 +80,13 @@ LengthedTour evolve(const DubinsCosts& c, const std::vector<std::vector<int>>& n
   for (long since_improved = 0; since_improved < settings.generations_in_a_row && keep_going(); ++since_improved) {
     const int a = pick(rng);
     const int b = (a + 1 + pick(rng) % (static_cast<int>(members.size()) - 1)) % static_cast<int>(members.size());
-    LengthedTour child = searched(order_crossover(members[a].tour, members[b].tour, rng));
+    const Tour& first_parent = members[a].tour;
+    const Tour& second_parent = members[b].tour;
+    LengthedTour child{order_crossover(first_parent, second_parent, rng), 0.0};
+    local_search_around(c, near, child.tour,
+                        weeds_at_new_edges(child.tour, first_parent, second_parent, c.headings()));
+    child.length_m = length(c, child.tour);
+    improve(child);
     const bool known = std::any_of(members.begin(), members.end(), [&](const LengthedTour& m) {
       return std::abs(m.length_m - child.length_m) < 1e-7;
     });

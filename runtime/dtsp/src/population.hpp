@@ -20,6 +20,16 @@ namespace rumex::dtsp::detail {
 // weed, with `second`'s headings. An open path's anchor stays at position 0.
 Tour order_crossover(const Tour& first, const Tour& second, std::mt19937_64& rng);
 
+// The weeds at the ends of the child's edges that neither parent has (the
+// same weeds and headings at both ends): where the crossover joined its
+// pieces and where the second parent's order skips the stretch's weeds. The
+// child's other edges are edges of local optima already, so its local
+// search starts from these (local_search_around), as a kick's does from its
+// cuts: at 150 weeds on the dense fields that gives a 20 s search some
+// twice the children of a full local search each, and shorter plans
+// (benchmarks/RESULTS.md).
+std::vector<int> weeds_at_new_edges(const Tour& child, const Tour& first, const Tour& second, int headings);
+
 struct PopulationSettings {
   int members = 8;
   // Double bridges at once that set each new member off from the first,
@@ -31,8 +41,8 @@ struct PopulationSettings {
 
 // From `first` (a local optimum), `settings.members - 1` more members, each
 // the first kicked apart, searched and given `improve`; then children of
-// two members picked at random (order_crossover, the local search of the
-// whole tour, `improve`), each taking the place of the longest member when
+// two members picked at random (order_crossover, the local search around
+// its new edges, `improve`), each taking the place of the longest member when
 // it is shorter and no member has its length already (so that the
 // population does not fill with one tour). `keep_going()` is asked before
 // every member and child; the local searches stop once `time_left()` is

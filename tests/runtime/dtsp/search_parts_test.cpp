@@ -337,6 +337,22 @@ TEST_CASE("an order crossover: a stretch of one tour, the other weeds in the oth
   }
 }
 
+TEST_CASE("a child's new edges: none in a parent's own tour, the weeds round a swap in a changed one",
+          "[dtsp][search][population]") {
+  const Tour first = scrambled_tour(20, 6, 1), second = scrambled_tour(20, 6, 2);
+  CHECK(weeds_at_new_edges(first, first, second, 6).empty());
+  CHECK(weeds_at_new_edges(second, first, second, 6).empty());
+  Tour swapped = first;
+  std::swap(swapped.order[5], swapped.order[12]);  // four edges of first's changed, unless second has them
+  std::vector<int> ends = weeds_at_new_edges(swapped, first, second, 6);
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  std::vector<int> around_swap;
+  for (int i : {4, 5, 6, 11, 12, 13}) around_swap.push_back(swapped.order[i]);
+  std::sort(around_swap.begin(), around_swap.end());
+  CHECK(ends == around_swap);
+}
+
 TEST_CASE("a population of tours: never longer than its first, shorter on a dense field, the same for the same seed",
           "[dtsp][search][population]") {
   const auto weeds = clustered_field(60, 5.0, 6.0, 4);  // most weeds closer than 2 rho
