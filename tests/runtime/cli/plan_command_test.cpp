@@ -1,6 +1,7 @@
 // `rumex plan` end to end: the files it writes agree with each other, and bad
 // input gets one clear line, a non-zero exit and no output folder.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "rumex/dtsp/planner.hpp"
+#include "rumex/dtsp/synthetic_fields.hpp"
 #include "../../support/cli_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -114,6 +116,33 @@ TEST_CASE("rumex plan --method exact writes the optimum, never longer than the c
   CHECK(r.code != 0);
   CHECK_THAT(r.err, Catch::Contains("exact plan: 21 weeds"));
   CHECK_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("rumex plan --population searches with a population of tours, as plan_coupled does with one",
+          "[cli][plan][population]") {
+  const fs::path dir = fresh_folder();
+  const std::vector<rumex::dtsp::Weed> weeds = rumex::dtsp::clustered_field(40, 5.0, 5.0, 3);
+  std::string csv = "x,y\n";
+  for (const auto& w : weeds) csv += fmt::format("{:.17g},{:.17g}\n", w.x_m, w.y_m);
+  const auto field = write(dir, "field.csv", csv);
+  rumex::dtsp::PlanOptions o;
+  o.turning_radius_m = 0.5;
+  o.rounds = 2;  // a short single-tour search, so that the population's plan differs from it
+  o.time_limit_s = 1e6;
+  const double one_tour = rumex::dtsp::plan_coupled(weeds, o).length_m;
+  o.population = 4;
+  o.generations = 10;
+  const double population = rumex::dtsp::plan_coupled(weeds, o).length_m;
+  REQUIRE(population < one_tour - 1e-6);  // the premise: the option is visible in the plan
+
+  const std::string out = (dir / "out").string();
+  const Run r = run_rumex_command({"plan", field.string(), "--radius", "0.5", "--rounds", "2", "--population", "4",
+                                   "--generations", "10", "--refine", "0", "--out", out});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const auto plan = nlohmann::json::parse(std::ifstream(fs::path(out) / "plan.json"));
+  CHECK(plan["search_length_m"].get<double>() == Approx(population).epsilon(1e-12));
   fs::remove_all(dir);
 }
 
