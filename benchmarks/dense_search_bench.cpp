@@ -14,7 +14,7 @@
 // each search given --long-limit seconds (the kicks stop after so many in a
 // row without improvement, which on these fields can take minutes).
 // --population sets PlanOptions::population for both (default: the
-// planner's).
+// planner's); the long runs get --long-factor times its generations too.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -83,6 +83,7 @@ int main(int argc, char** argv) try {
         PlanOptions long_run = o;
         long_run.time_limit_s = long_limit_s;
         long_run.rounds = o.rounds * long_factor;
+        long_run.generations = o.generations * long_factor;
         long_run.removal_rounds = std::max(100 * static_cast<int>(weeds.size()), 10000) * long_factor;  // the default, times the factor
         double longest = plan.length_m;
         t0 = std::chrono::steady_clock::now();

@@ -72,6 +72,9 @@ LiveStage live_stage(const PlanStage& plan, const DiscoveryArgs& discovery_args,
     improve = mission::BackgroundSearch{planning.planner, discovery_args.improve_every};
     dtsp::PlanOptions& search = improve->options;
     search.rounds = discovery_args.improve_rounds;
+    // One tour's kicks, ended by --improve-rounds: a population would end
+    // by its generations, which a leg of a few seconds does not hold.
+    search.population = 0;
     search.removal_rounds = 20 * static_cast<int>(plan.loaded.field.weeds.size());
     // Ended by its rounds, so that the run stays seeded (each search is
     // waited for at a weed); the limit only keeps a slow machine moving.

@@ -67,7 +67,7 @@ const CLI::Validator kHeadings = within(1, 360, "headings");
 const CLI::Validator kRounds = within(0, 1e7, "rounds");
 const CLI::Validator kRemovalRounds = within(-1, 1e9, "rounds");
 const CLI::Validator kPopulation = within(0, 1000, "tours");
-const CLI::Validator kGenerations = within(1, 1e7, "children");
+const CLI::Validator kGenerations = within(1, 1e7, "generations");
 const CLI::Validator kTimeLimit = within(0.001, 3600.0, "s");
 const CLI::Validator kRefine = within(0, 720, "headings");
 const CLI::Validator kStartPosition = within(-dtsp::kMaxCoordinate_m, dtsp::kMaxCoordinate_m, "m");
@@ -100,7 +100,7 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
       ->check(kHeadings)
       ->capture_default_str();
   c.add_option("--seed", a.seed, "Seed of the coupled search (same seed, same tour)")->check(kSeed)->capture_default_str();
-  c.add_option("--rounds", a.rounds, "The coupled search stops after this many rounds of double-bridge kicks (one per five weeds) in a row found nothing shorter")
+  c.add_option("--rounds", a.rounds, "The coupled search stops after this many rounds of double-bridge kicks (one per five weeds) in a row found nothing shorter (without --population)")
       ->check(kRounds)
       ->capture_default_str();
   c.add_option("--removal-rounds", a.removal_rounds,
@@ -112,7 +112,7 @@ void add_planner_options(CLI::App& c, PlannerArgs& a) {
       ->check(kPopulation)
       ->capture_default_str();
   c.add_option("--generations", a.generations,
-               "With --population: the search ends after this many children in a row left its shortest tour as it was")
+               "With --population: the search ends after this many generations (one child each) in a row left its shortest tour as it was")
       ->check(kGenerations)
       ->capture_default_str();
   c.add_option("--time-limit", a.time_limit_s,

@@ -1,6 +1,6 @@
 // The coupled planner: generalized-TSP search over order and headings, its
-// phases put together (the moves are in local_search, remove_reinsert and
-// window_reorder).
+// phases put together (the moves are in local_search, remove_reinsert,
+// window_reorder and kicks; the population phase in population).
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -58,10 +58,11 @@ long kicks_per_round(int weeds) { return std::max(1, (weeds + kWeedsPerKick - 1)
 constexpr long kKicksPerProgress = 64;
 constexpr double kKicksOfMargin = 2.0;
 // With a population (PlanOptions::population): each new member and child
-// is kicked until this many rounds in a row found nothing (210 kicks at 150
-// weeds), and set apart from the first member by 10 double bridges at
-// once. On the dense clustered fields 100 and 400 kicks a child were within
-// the runs' spread of this (benchmarks/RESULTS.md).
+// is kicked until this many rounds in a row found nothing (210 kicks in a
+// row at 150 weeds), and set apart from the first member by 10 double
+// bridges at once. On the dense clustered fields 100 or 400 kicks in a row
+// instead were within the spread of two builds at 200, 3 rounds gave
+// longer plans (benchmarks/RESULTS.md).
 constexpr long kRoundsPerChild = 7;
 constexpr int kBridgesApart = 10;
 
@@ -267,26 +268,28 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
     // of the whole tour, which is what a kick was searched with until
     // session 14: at the same time limit those found 0.5-2 % longer plans on
     // the dense clustered fields (benchmarks/RESULTS.md).
-    const long kicks_per_round_here = kicks_per_round(static_cast<int>(all.size()));
+    const long kicks_a_round = kicks_per_round(static_cast<int>(all.size()));
     const double kicks_from_s = seconds_so_far();
     long kicks = 0;
-    double shown_m = out.length_m;  // the shortest tour so far, for the progress line
+    double shown_m = out.length_m;  // the population's shortest tour so far, for the progress line
     auto room_for_a_kick = [&](double elapsed_s) {
       const double per_kick_s = kicks > 0 ? (elapsed_s - kicks_from_s) / static_cast<double>(kicks) : 0.0;
       return elapsed_s + std::max(kKicksOfMargin * per_kick_s, reserve_s) <= options.time_limit_s;
     };
     auto before_kick = [&] {
       const double elapsed_s = seconds_so_far();
-      if (report && options.progress && kicks % kKicksPerProgress == 0) options.progress(elapsed_s, shown_m);
+      if (report && options.progress && kicks % kKicksPerProgress == 0)
+        options.progress(elapsed_s, std::min(shown_m, out.length_m));  // out: the single tour's kicks
       if (!room_for_a_kick(elapsed_s)) return false;
       ++kicks;
       return true;
     };
     bool improved = false;
     if (options.population >= 2) {
-      const detail::PopulationSettings settings{options.population, kBridgesApart, options.generations};
+      const detail::PopulationSettings settings{
+          .members = options.population, .bridges_apart = kBridgesApart, .generations_in_a_row = options.generations};
       auto improve = [&](LengthedTour& t) {
-        detail::kick_until_stuck(costs, near, t, kRoundsPerChild * kicks_per_round_here, rng, before_kick,
+        detail::kick_until_stuck(costs, near, t, kRoundsPerChild * kicks_a_round, rng, before_kick,
                                  within_limit);
         shown_m = std::min(shown_m, t.length_m);
       };
@@ -295,7 +298,7 @@ Plan plan_coupled(const std::vector<Weed>& weeds, const PlanOptions& options) {
       improved = best.length_m < out.length_m - 1e-9;
       if (improved) out = std::move(best);
     } else {
-      improved = detail::kick_until_stuck(costs, near, out, static_cast<long>(options.rounds) * kicks_per_round_here,
+      improved = detail::kick_until_stuck(costs, near, out, static_cast<long>(options.rounds) * kicks_a_round,
                                           rng, before_kick, within_limit);
     }
     // The stretches of an unchanged tour are re-ordered already.

@@ -17,12 +17,6 @@ namespace rumex::dtsp::detail {
 // instead) or a kick that did nothing.
 std::vector<int> double_bridge(Tour& t, std::mt19937_64& rng);
 
-// A tour and its length, as a search keeps them.
-struct LengthedTour {
-  Tour tour;
-  double length_m = 0.0;
-};
-
 // Kicks `best` until `in_a_row` kicks in a row found nothing shorter or
 // `before_kick()` says stop (it is asked before every kick; the caller's
 // clock and progress live there). A kick is searched only around its cuts

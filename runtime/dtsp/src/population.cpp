@@ -9,6 +9,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "kicks.hpp"
 #include "local_search.hpp"
 
 namespace rumex::dtsp::detail {
@@ -73,13 +74,14 @@ LengthedTour evolve(const DubinsCosts& c, const std::vector<std::vector<int>>& n
     improve(apart);
     members.push_back(std::move(apart));
   }
+  if (members.size() < 2) return members.front();
   const auto shorter = [](const LengthedTour& x, const LengthedTour& y) { return x.length_m < y.length_m; };
   double best_m = std::min_element(members.begin(), members.end(), shorter)->length_m;
-  if (members.size() < 2) return members.front();
-  std::uniform_int_distribution<int> pick(0, static_cast<int>(members.size()) - 1);
+  const int count = static_cast<int>(members.size());
+  std::uniform_int_distribution<int> pick(0, count - 1), other(1, count - 1);  // the second parent: any other member
   for (long since_improved = 0; since_improved < settings.generations_in_a_row && keep_going(); ++since_improved) {
     const int a = pick(rng);
-    const int b = (a + 1 + pick(rng) % (static_cast<int>(members.size()) - 1)) % static_cast<int>(members.size());
+    const int b = (a + other(rng)) % count;
     const Tour& first_parent = members[a].tour;
     const Tour& second_parent = members[b].tour;
     LengthedTour child{order_crossover(first_parent, second_parent, rng), 0.0};
@@ -94,7 +96,10 @@ LengthedTour evolve(const DubinsCosts& c, const std::vector<std::vector<int>>& n
     if (known || child.length_m >= longest->length_m - 1e-9) continue;
     *longest = std::move(child);
     const double now_m = std::min_element(members.begin(), members.end(), shorter)->length_m;
-    if (now_m < best_m - 1e-9) best_m = now_m, since_improved = -1;
+    if (now_m < best_m - 1e-9) {
+      best_m = now_m;
+      since_improved = -1;
+    }
   }
   return *std::min_element(members.begin(), members.end(), shorter);
 }

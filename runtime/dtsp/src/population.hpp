@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "dubins_costs.hpp"
-#include "kicks.hpp"
 #include "tour.hpp"
 
 namespace rumex::dtsp::detail {
@@ -31,12 +30,13 @@ Tour order_crossover(const Tour& first, const Tour& second, std::mt19937_64& rng
 std::vector<int> weeds_at_new_edges(const Tour& child, const Tour& first, const Tour& second, int headings);
 
 struct PopulationSettings {
-  int members = 8;
+  int members;  // PlanOptions::population
   // Double bridges at once that set each new member off from the first,
   // before its local search and kicks.
-  int bridges_apart = 10;
-  // Children in a row that leave the best member as it was end the search.
-  long generations_in_a_row = 200;
+  int bridges_apart;
+  // Children in a row that leave the shortest member as it was end the
+  // search (PlanOptions::generations).
+  long generations_in_a_row;
 };
 
 // From `first` (a local optimum), `settings.members - 1` more members, each
@@ -45,8 +45,11 @@ struct PopulationSettings {
 // its new edges, `improve`), each taking the place of the longest member when
 // it is shorter and no member has its length already (so that the
 // population does not fill with one tour). `keep_going()` is asked before
-// every member and child; the local searches stop once `time_left()` is
-// false. Returns the shortest member: never longer than `first`.
+// every member and child, and `improve` is expected to ask the clock
+// before each kick; a new member's local search of the whole tour stops
+// between sweeps once `time_left()` is false, and a child's search around
+// its new edges is a few kicks' worth, so neither runs far past the caller's
+// reserve. Returns the shortest member: never longer than `first`.
 LengthedTour evolve(const DubinsCosts& c, const std::vector<std::vector<int>>& near, LengthedTour first,
                     const PopulationSettings& settings, std::mt19937_64& rng,
                     const std::function<void(LengthedTour&)>& improve, const std::function<bool()>& keep_going,

@@ -22,6 +22,12 @@ struct Tour {
   int previous(int i) const { return i == 0 ? size() - 1 : i - 1; }
 };
 
+// A tour and its length, as a search keeps them.
+struct LengthedTour {
+  Tour tour;
+  double length_m = 0.0;
+};
+
 // pos[weed] = its position in the tour, for the weeds in it; pos must have
 // room for every weed index (weeds taken out keep stale entries).
 inline void fill_positions(const Tour& t, std::vector<int>& pos) {

@@ -138,7 +138,7 @@ TEST_CASE("rumex plan --population searches with a population of tours, as plan_
 
   const std::string out = (dir / "out").string();
   const Run r = run_rumex_command({"plan", field.string(), "--radius", "0.5", "--rounds", "2", "--population", "4",
-                                   "--generations", "10", "--refine", "0", "--out", out});
+                                   "--generations", "10", "--refine", "0", "--time-limit", "3600", "--out", out});  // ended by its counts
   INFO(r.err);
   REQUIRE(r.code == 0);
   const auto plan = nlohmann::json::parse(std::ifstream(fs::path(out) / "plan.json"));

@@ -326,6 +326,7 @@ TEST_CASE("an order crossover: a stretch of one tour, the other weeds in the oth
       }
     }
     std::mt19937_64 rng(3);
+    int new_tours = 0;  // neither parent's order: most children, since the stretch is seldom the whole tour
     for (int child_number = 0; child_number < 50; ++child_number) {
       const Tour child = order_crossover(first, second, rng);
       INFO((open ? "open" : "closed") << ", child " << child_number);
@@ -333,7 +334,9 @@ TEST_CASE("an order crossover: a stretch of one tour, the other weeds in the oth
       CHECK(child.anchor == first.anchor);
       if (open) CHECK(child.order[0] == 7);
       CHECK(is_order_crossover(child, first, second));
+      new_tours += child.order != first.order && child.order != second.order;
     }
+    CHECK(new_tours >= 45);
   }
 }
 
@@ -361,9 +364,7 @@ TEST_CASE("a population of tours: never longer than its first, shorter on a dens
   Tour start = scrambled_tour(60, 10, 5);
   local_search(c, near, start);
   const LengthedTour first{start, length(c, start)};
-  PopulationSettings settings;
-  settings.members = 6;
-  settings.generations_in_a_row = 30;
+  const PopulationSettings settings{.members = 6, .bridges_apart = 10, .generations_in_a_row = 30};
   auto evolved = [&](std::uint64_t seed, int* children) {
     std::mt19937_64 rng(seed);
     auto improve = [&](LengthedTour& t) {
@@ -383,10 +384,75 @@ TEST_CASE("a population of tours: never longer than its first, shorter on a dens
   // members and the 30 children in a row that end it.
   CHECK(asked >= 2 * (5 + 30));
 
+  // Without kicks, any gain beyond the members' own is the children's: the
+  // same members (the same draws), then 100 children in a row or none.
+  auto without_kicks = [&](long children_in_a_row) {
+    PopulationSettings plain = settings;
+    plain.generations_in_a_row = children_in_a_row;
+    std::mt19937_64 rng(11);
+    return evolve(c, near, first, plain, rng, [](LengthedTour&) {}, [] { return true; }, [] { return true; });
+  };
+  CHECK(without_kicks(100).length_m < 0.95 * without_kicks(0).length_m);  // measured: 59.92 m against 65.22
+
   // Told to stop at once: the first, as it was.
   std::mt19937_64 rng(1);
   const LengthedTour kept =
       evolve(c, near, first, settings, rng, [](LengthedTour&) {}, [] { return false; }, [] { return true; });
   CHECK(kept.tour.order == first.tour.order);
   CHECK(kept.length_m == first.length_m);
+}
+
+TEST_CASE("a double bridge: every weed once, an anchor kept first, the ends of its three new edges returned",
+          "[dtsp][search][kicks]") {
+  for (bool open : {false, true}) {
+    Tour t = scrambled_tour(40, 6, 8);
+    if (open) t.anchor = t.order[0];
+    std::mt19937_64 rng(2);
+    for (int kick = 0; kick < 30; ++kick) {
+      const Tour before = t;
+      const std::vector<int> ends = double_bridge(t, rng);
+      INFO((open ? "open" : "closed") << ", kick " << kick);
+      CHECK(visits_each_once(t, 40));
+      if (open) CHECK(t.order[0] == before.order[0]);
+      if (ends.empty()) continue;  // two cuts at one place: nothing moved
+      REQUIRE(ends.size() == 6);
+      const std::vector<int> was = positions(before);
+      const std::vector<int> at = positions(t);
+      for (std::size_t e = 0; e < 6; e += 2) {
+        // Each returned pair is an edge of the kicked tour that the tour before did not have.
+        CHECK(t.order[t.next(at[ends[e]])] == ends[e + 1]);
+        CHECK(before.order[before.next(was[ends[e]])] != ends[e + 1]);
+      }
+    }
+  }
+}
+
+TEST_CASE("kicks end after so many in a row found nothing, or when the caller says stop", "[dtsp][search][kicks]") {
+  // Three weeds at K = 4: both directions of the cycle have the same best
+  // length (D(a, b) = D(b + pi, a + pi)), so no kick can shorten the tour.
+  const auto weeds = uniform_field(3, 2.0, 2.0, 5);
+  const auto near = nearest_weeds(weeds, 2);
+  const DubinsCosts c(weeds, 4, 0.5, near);
+  Tour start{{0, 1, 2}, {0, 0, 0}, -1};
+  best_headings(c, start);
+  LengthedTour best{start, length(c, start)};
+  std::mt19937_64 rng(4);
+  int asked = 0;
+  CHECK_FALSE(kick_until_stuck(c, near, best, 7, rng, [&] { return ++asked, true; }, [] { return true; }));
+  CHECK(asked == 7);
+  CHECK(best.tour.order == start.order);
+
+  // On a poor tour of 30 weeds the kicks shorten it, and stop when told.
+  const auto field = uniform_field(30, 6.0, 6.0, 7);
+  const auto candidates = nearest_weeds(field, 8);
+  const DubinsCosts costs(field, 8, 0.5, candidates);
+  LengthedTour poor{scrambled_tour(30, 8, 9), 0.0};
+  poor.length_m = length(costs, poor.tour);
+  const double before = poor.length_m;
+  asked = 0;
+  CHECK(kick_until_stuck(costs, candidates, poor, 1000000, rng, [&] { return ++asked <= 200; }, [] { return true; }));
+  CHECK(asked == 201);  // 200 kicks, then told to stop
+  CHECK(poor.length_m < before);
+  CHECK(poor.length_m == Approx(length(costs, poor.tour)).epsilon(1e-12));
+  CHECK(visits_each_once(poor.tour, 30));
 }

@@ -43,21 +43,22 @@ struct PlanOptions {
   // nothing shorter, a round being one kick per five weeds (30 at 150
   // weeds: about the work of one local search of the whole tour): on dense
   // clustered fields improvements still come after thousands of failed
-  // kicks, on sparse ones the search ends soon after its last one.
+  // kicks, on sparse ones the search ends soon after its last one. Without
+  // a population only (below).
   int rounds = 1000;
   // Beyond the paper: instead of one tour's kicks, a population of this
-  // many tours (memetic search): the first the tour the rounds above start
-  // from, the others kicked apart from it, then children of two members
-  // (a stretch of one, the rest in the other's order) searched and kicked
-  // for a few rounds each, a child replacing the longest member when it is
-  // shorter. On dense clustered fields one tour's kicks end in a funnel that
+  // many tours (memetic search): the first is the tour the kicks would
+  // start from, the others that tour kicked apart; then children of two
+  // members (a stretch of one, the rest in the other's order), each
+  // searched and kicked until seven rounds in a row find nothing, a child
+  // replacing the longest member when it is shorter. On dense clustered fields one tour's kicks end in a funnel that
   // a population leaves (benchmarks/RESULTS.md, "The search on dense
   // clustered fields"). 0 or 1: one tour, ended by `rounds`.
   int population = 0;
   // With a population: the search ends after this many children in a row
   // left the shortest member as it was (or at the time limit).
   int generations = 200;
-  // Remove-and-reinsert rounds before them (-1: 100 per weed, at least
+  // Remove-and-reinsert rounds before the kicks (-1: 100 per weed, at least
   // 10 000); they stop at 60 % of what the set-up left of the time limit.
   int removal_rounds = -1;
   double time_limit_s = 5;  // stops the rounds early (then results depend on speed)
