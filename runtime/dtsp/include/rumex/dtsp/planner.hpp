@@ -51,9 +51,10 @@ struct PlanOptions {
   // start from, the others that tour kicked apart; then children of two
   // members (a stretch of one, the rest in the other's order), each
   // searched and kicked until seven rounds in a row find nothing, a child
-  // replacing the longest member when it is shorter. On dense clustered fields one tour's kicks end in a funnel that
-  // a population leaves (benchmarks/RESULTS.md, "The search on dense
-  // clustered fields"). 0 or 1: one tour, ended by `rounds`.
+  // replacing the longest member when it is shorter. On dense clustered
+  // fields one tour's kicks end in a funnel that a population leaves
+  // (benchmarks/RESULTS.md, "The search on dense clustered fields"). 0 or
+  // 1: one tour, ended by `rounds`.
   int population = 0;
   // With a population: the search ends after this many children in a row
   // left the shortest member as it was (or at the time limit).
