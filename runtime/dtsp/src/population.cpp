@@ -13,6 +13,7 @@
 #include "local_search.hpp"
 
 namespace rumex::dtsp::detail {
+
 std::vector<int> weeds_at_new_edges(const Tour& child, const Tour& first, const Tour& second, int headings) {
   const auto n = static_cast<std::int64_t>(child.size());
   auto key = [&](const Tour& t, int i) {
@@ -94,12 +95,12 @@ LengthedTour evolve(const DubinsCosts& c, const std::vector<std::vector<int>>& n
     });
     auto longest = std::max_element(members.begin(), members.end(), shorter);
     if (known || child.length_m >= longest->length_m - 1e-9) continue;
-    *longest = std::move(child);
-    const double now_m = std::min_element(members.begin(), members.end(), shorter)->length_m;
-    if (now_m < best_m - 1e-9) {
-      best_m = now_m;
+    // The longest member goes, so the shortest stays unless the child is shorter still.
+    if (child.length_m < best_m - 1e-9) {
+      best_m = child.length_m;
       since_improved = -1;
     }
+    *longest = std::move(child);
   }
   return *std::min_element(members.begin(), members.end(), shorter);
 }
